@@ -93,7 +93,7 @@ $(BUILD)/bench/uel-bench: $(OBJ)/tests/bench/uel_bench.o $(UEL_A)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(UEL_LIBS)
 
 # Each further module owns its build rules in its own fragment.
--include driver/module.mk preprocessor/module.mk
+-include driver/module.mk preprocessor/module.mk postprocessor/module.mk
 
 all: $(PROGRAMS)
 
@@ -103,6 +103,11 @@ deps:
 check: deps
 	$(Q)$(MAKE) --no-print-directory all $(TESTS) $(TEST_HELPERS)
 	$(Q)scripts/run-tests $(TESTS)
+
+# The element's unit tests alone: what CI also runs under ASAN=1.
+check-uel: deps
+	$(Q)$(MAKE) --no-print-directory $(UEL_A) $(UEL_TESTS) $(FORTRAN_HOST)
+	$(Q)scripts/run-tests $(UEL_TESTS)
 
 bench: deps
 	$(Q)$(MAKE) --no-print-directory all $(BENCHES)
@@ -115,7 +120,7 @@ demo: deps
 clean:
 	rm -rf build
 
-.PHONY: all check bench demo clean deps
+.PHONY: all check check-uel bench demo clean deps
 .SECONDARY:
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

@@ -76,7 +76,8 @@ $(OBJ)/%.o: %.f
 UEL_TEST_SRC := $(wildcard tests/uel/t[0-9][0-9]-*.c)
 UEL_TESTS    := $(UEL_TEST_SRC:tests/uel/%.c=$(BUILD)/tests/uel/%)
 TESTS        += $(UEL_TESTS)
-$(BUILD)/tests/uel/%: $(OBJ)/tests/uel/%.o $(TEST_REPORT_OBJ) $(UEL_A)
+UEL_HARNESS_OBJ := $(OBJ)/tests/uel/uel_harness.o
+$(BUILD)/tests/uel/%: $(OBJ)/tests/uel/%.o $(UEL_HARNESS_OBJ) $(TEST_REPORT_OBJ) $(UEL_A)
 	@mkdir -p $(@D)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(UEL_LIBS)
 

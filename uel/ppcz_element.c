@@ -1,0 +1,275 @@
+/* ppcz_element.c: residual and consistent tangent of the 6-node PPCZ element.
+ *
+ * Mechanics: the separation jump = u_top - u_bottom, interpolated linearly
+ * along the midplane, is split into normal and shear parts in the midplane
+ * frame.  The faces carry the cohesive traction minus the fracture-fluid
+ * pressure p_f, which pushes them apart.
+ *
+ * Fracture fluid (middle nodes 5, 6, p_f linear along the element): the
+ * continuity equation per unit length,
+ *     dw_s/dt + dq/ds + q_top + q_bottom = 0,
+ * in weak form, with storage width w_s = <delta_n>, flow width
+ * w = <delta_n> + g0, q from fracture_flow.c, leak-off q_top = ct (p_f - p_top)
+ * and q_bottom = cb (p_f - p_bottom).  In the 14-dof form p_top and p_bottom are
+ * the corner pore pressures of the faces and the leaked volume enters those
+ * corners' flow rows, so volume is conserved exactly; in the 10-dof form they
+ * are the fixed formation pressure and the leaked volume leaves the model.
+ *
+ * Internal vector per row: forces for displacement rows, volume rates leaving
+ * the node for flow rows.  RHS = -internal (no element loads), AMATRX =
+ * d internal / dU.  Transient storage is backward Euler: the old opening comes
+ * from U - DU, so the rate is (w_s(U) - w_s(U - DU)) / DTIME. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "uel_private.h"
+
+#define MAX_DOF 14
+
+/* Where each quantity sits in U for one of the two forms. */
+struct dof_layout {
+    int displacement[4][2]; /* corner c (node c+1), direction x/y */
+    int pore_pressure[4];   /* corner pore pressure, -1 in the 10-dof form */
+    int fluid[2];           /* p_f at nodes 5 and 6 */
+};
+
+static void layout_for(int ndofel, struct dof_layout *l)
+{
+    const int per_corner = ndofel == 14 ? 3 : 2;
+    for (int c = 0; c < 4; c++) {
+        l->displacement[c][0] = per_corner * c;
+        l->displacement[c][1] = per_corner * c + 1;
+        l->pore_pressure[c] = ndofel == 14 ? per_corner * c + 2 : -1;
+    }
+    l->fluid[0] = 4 * per_corner;
+    l->fluid[1] = 4 * per_corner + 1;
+}
+
+/* Midplane geometry: frame, length, and a check against inverted faces. */
+struct midplane {
+    double tangent[2], normal[2];
+    double length;
+};
+
+static int midplane_of(const double *coords, int mcrd, struct midplane *g, char *why,
+                       size_t why_size)
+{
+    const double *x1 = coords, *x2 = coords + mcrd, *x3 = coords + 2 * mcrd,
+                 *x4 = coords + 3 * mcrd;
+    double start[2], end[2];
+    for (int i = 0; i < 2; i++) {
+        start[i] = 0.5 * (x1[i] + x4[i]);
+        end[i] = 0.5 * (x2[i] + x3[i]);
+    }
+    double dx = end[0] - start[0], dy = end[1] - start[1];
+    g->length = hypot(dx, dy);
+    double face = hypot(x2[0] - x1[0], x2[1] - x1[1]);
+    if (!(g->length > 1e-9 * (face + fabs(x1[0]) + fabs(x1[1])) && g->length > 0)) {
+        snprintf(why, why_size, "degenerate element: midplane length %g", g->length);
+        return UEL_FATAL;
+    }
+    g->tangent[0] = dx / g->length;
+    g->tangent[1] = dy / g->length;
+    g->normal[0] = -g->tangent[1];
+    g->normal[1] = g->tangent[0];
+    /* The top face must lie on the +normal side of the bottom face (or on it). */
+    for (int end_node = 0; end_node < 2; end_node++) {
+        const double *bottom = end_node ? x2 : x1, *top = end_node ? x3 : x4;
+        double gap = (top[0] - bottom[0]) * g->normal[0] + (top[1] - bottom[1]) * g->normal[1];
+        if (gap < -1e-9 * g->length) {
+            snprintf(why, why_size,
+                     "inverted element: top face lies %g m below the bottom face "
+                     "(check the node order 1-2 bottom, 3-4 top)", -gap);
+            return UEL_FATAL;
+        }
+    }
+    return UEL_OK;
+}
+
+/* Integration points along the element and their weights (in xi). */
+static int points_of(int integration, double xi[2], double weight[2])
+{
+    const double gauss = 1.0 / sqrt(3.0);
+    double p = integration == PPCZ_INTEGRATION_GAUSS ? gauss : 1.0;
+    xi[0] = -p;
+    xi[1] = p;
+    weight[0] = weight[1] = 1.0;
+    return 2;
+}
+
+/* d(separation[k]) / dU for the 8 corner displacement components, and the
+ * separation itself from a displacement vector. */
+struct jump_operator {
+    int dof[8];
+    double row[2][8];
+};
+
+static void jump_operator_at(const struct dof_layout *l, const struct midplane *g, double xi,
+                             struct jump_operator *b)
+{
+    const double n1 = 0.5 * (1 - xi), n2 = 0.5 * (1 + xi);
+    /* corner c: node 1 bottom (n1), 2 bottom (n2), 3 top (n2), 4 top (n1) */
+    const double shape[4] = {-n1, -n2, n2, n1};
+    for (int c = 0; c < 4; c++)
+        for (int d = 0; d < 2; d++) {
+            int k = 2 * c + d;
+            b->dof[k] = l->displacement[c][d];
+            b->row[0][k] = shape[c] * g->normal[d];
+            b->row[1][k] = shape[c] * g->tangent[d];
+        }
+}
+
+static void separation_of(const struct jump_operator *b, const double *u, double separation[2])
+{
+    for (int i = 0; i < 2; i++) {
+        double sum = 0.0;
+        for (int k = 0; k < 8; k++)
+            sum += b->row[i][k] * u[b->dof[k]];
+        separation[i] = sum;
+    }
+}
+
+int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, double *amatrx,
+                          double *svars, double *energy, char *why, size_t why_size)
+{
+    const struct ppcz_material *m = call->material;
+    const int nd = call->ndofel;
+    struct dof_layout l;
+    struct midplane g;
+    layout_for(nd, &l);
+    if (midplane_of(call->coords, call->mcrd, &g, why, why_size) != UEL_OK)
+        return UEL_FATAL;
+
+    double u_old[MAX_DOF], internal[MAX_DOF] = {0};
+    double k[MAX_DOF * MAX_DOF] = {0}; /* column-major nd x nd */
+    for (int i = 0; i < nd; i++)
+        u_old[i] = call->u[i] - call->du[i];
+
+    double xi[2], weight[2];
+    int npoints = points_of(m->integration, xi, weight);
+    const double pf5 = call->u[l.fluid[0]], pf6 = call->u[l.fluid[1]];
+    const double gradient = (pf6 - pf5) / g.length;
+    const double dpsi_ds[2] = {-1.0 / g.length, 1.0 / g.length};
+    const double rate_factor = call->transient && call->dtime > 0 ? 1.0 / call->dtime : 0.0;
+    double elastic_energy = 0.0, work_increment = 0.0, elastic_old = 0.0;
+
+#define K(i, j) k[(i) + (j) * nd]
+    for (int ip = 0; ip < npoints; ip++) {
+        const double n1 = 0.5 * (1 - xi[ip]), n2 = 0.5 * (1 + xi[ip]);
+        const double psi[2] = {n1, n2};
+        const double ds = weight[ip] * 0.5 * g.length * m->thickness; /* area weight */
+        struct jump_operator b;
+        jump_operator_at(&l, &g, xi[ip], &b);
+
+        double separation[2], separation_old[2];
+        separation_of(&b, call->u, separation);
+        separation_of(&b, u_old, separation_old);
+
+        double *point_svars = svars + PPCZ_SVARS_PER_POINT * ip;
+        struct cohesive_state start = {point_svars[PPCZ_SVAR_DAMAGE],
+                                       point_svars[PPCZ_SVAR_MAX_SEPARATION],
+                                       point_svars[PPCZ_SVAR_VISCOUS_DAMAGE]};
+        struct cohesive_response r;
+        if (cohesive_law_evaluate(m, separation, &start, call->dtime, &r) != UEL_OK) {
+            snprintf(why, why_size,
+                     "mixed-mode softening snaps back at integration point %d: raise the "
+                     "penalty stiffness or the fracture energies", ip + 1);
+            return UEL_FATAL;
+        }
+
+        /* Work and energy bookkeeping (trapezoidal work on the increment). */
+        double traction_old[2], energy_old;
+        cohesive_law_traction(m, separation_old, start.viscous_damage, traction_old, &energy_old);
+        for (int i = 0; i < 2; i++)
+            work_increment += ds * 0.5 * (traction_old[i] + r.traction[i]) *
+                              (separation[i] - separation_old[i]);
+        elastic_energy += ds * r.elastic_energy;
+        elastic_old += ds * energy_old;
+
+        /* Mechanical rows: faces carry traction - p_f (normal). */
+        const double pf = n1 * pf5 + n2 * pf6;
+        const double face_traction[2] = {r.traction[0] - pf, r.traction[1]};
+        for (int a = 0; a < 8; a++) {
+            const int row = b.dof[a];
+            internal[row] += ds * (b.row[0][a] * face_traction[0] + b.row[1][a] * face_traction[1]);
+            for (int c = 0; c < 8; c++) {
+                double kac = 0.0;
+                for (int i = 0; i < 2; i++)
+                    for (int j = 0; j < 2; j++)
+                        kac += b.row[i][a] * r.tangent[i][j] * b.row[j][c];
+                K(row, b.dof[c]) += ds * kac;
+            }
+            for (int f = 0; f < 2; f++)
+                K(row, l.fluid[f]) -= ds * b.row[0][a] * psi[f];
+        }
+
+        /* Flow rows.  Opening enters through storage and flow width. */
+        const double open = separation[0] > 0 ? separation[0] : 0.0;
+        const double open_old = separation_old[0] > 0 ? separation_old[0] : 0.0;
+        const double d_open = separation[0] > 0 ? 1.0 : 0.0;
+        const double storage_rate = rate_factor * (open - open_old);
+        struct fracture_flux q;
+        fracture_flow_flux(m, open + m->initial_gap, gradient, &q);
+
+        double p_top = m->formation_pressure, p_bottom = m->formation_pressure;
+        if (l.pore_pressure[0] >= 0) {
+            p_top = n1 * call->u[l.pore_pressure[3]] + n2 * call->u[l.pore_pressure[2]];
+            p_bottom = n1 * call->u[l.pore_pressure[0]] + n2 * call->u[l.pore_pressure[1]];
+        }
+        const double leak_top = m->leakoff_top * (pf - p_top);
+        const double leak_bottom = m->leakoff_bottom * (pf - p_bottom);
+
+        for (int f = 0; f < 2; f++) {
+            const int row = l.fluid[f];
+            internal[row] += ds * (psi[f] * (storage_rate + leak_top + leak_bottom) -
+                                   dpsi_ds[f] * q.flux);
+            /* opening: storage rate and conductivity */
+            for (int c = 0; c < 8; c++) {
+                double d_sep_n = b.row[0][c] * d_open;
+                K(row, b.dof[c]) += ds * (psi[f] * rate_factor - dpsi_ds[f] * q.d_width) * d_sep_n;
+            }
+            for (int h = 0; h < 2; h++)
+                K(row, l.fluid[h]) += ds * (psi[f] * (m->leakoff_top + m->leakoff_bottom) * psi[h] -
+                                            dpsi_ds[f] * q.d_gradient * dpsi_ds[h]);
+        }
+        if (l.pore_pressure[0] >= 0) {
+            /* The leaked volume arrives at the faces' corner pore-pressure nodes. */
+            const int top[2] = {l.pore_pressure[3], l.pore_pressure[2]};
+            const int bottom[2] = {l.pore_pressure[0], l.pore_pressure[1]};
+            for (int e = 0; e < 2; e++) {
+                internal[top[e]] -= ds * psi[e] * leak_top;
+                internal[bottom[e]] -= ds * psi[e] * leak_bottom;
+                for (int h = 0; h < 2; h++) {
+                    K(top[e], l.fluid[h]) -= ds * psi[e] * m->leakoff_top * psi[h];
+                    K(bottom[e], l.fluid[h]) -= ds * psi[e] * m->leakoff_bottom * psi[h];
+                    K(top[e], top[h]) += ds * psi[e] * m->leakoff_top * psi[h];
+                    K(bottom[e], bottom[h]) += ds * psi[e] * m->leakoff_bottom * psi[h];
+                    K(l.fluid[h], top[e]) -= ds * psi[h] * m->leakoff_top * psi[e];
+                    K(l.fluid[h], bottom[e]) -= ds * psi[h] * m->leakoff_bottom * psi[e];
+                }
+            }
+        }
+
+        point_svars[PPCZ_SVAR_DAMAGE] = r.state.damage;
+        point_svars[PPCZ_SVAR_MAX_SEPARATION] = r.state.max_separation;
+        point_svars[PPCZ_SVAR_VISCOUS_DAMAGE] = r.state.viscous_damage;
+        point_svars[PPCZ_SVAR_OPENING] = separation[0];
+    }
+#undef K
+
+    for (int i = 0; i < nd; i++)
+        if (!isfinite(internal[i])) {
+            snprintf(why, why_size, "non-finite residual in row %d", i + 1);
+            return UEL_CUTBACK;
+        }
+    if (call->want_residual)
+        for (int i = 0; i < nd; i++)
+            rhs[i] = -internal[i];
+    if (call->want_jacobian)
+        memcpy(amatrx, k, sizeof(double) * (size_t)(nd * nd));
+    /* Dissipation = work done on the springs minus what they store now. */
+    energy[PPCZ_ENERGY_DISSIPATED] += work_increment - (elastic_energy - elastic_old);
+    energy[PPCZ_ENERGY_ELASTIC] = elastic_energy;
+    return UEL_OK;
+}

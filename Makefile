@@ -22,7 +22,7 @@ endif
 
 CC      := gcc
 FC      := gfortran
-CFLAGS  := -std=c11 -D_POSIX_C_SOURCE=200809L -g $(OPTFLAGS) -Wall -Wextra -fPIC -MMD -MP
+CFLAGS  := -std=c11 -D_DEFAULT_SOURCE -g $(OPTFLAGS) -Wall -Wextra -fPIC -MMD -MP
 FFLAGS  := -g $(OPTFLAGS) -Wall -fimplicit-none -std=legacy
 CPPFLAGS := -Icommon -Iuel -Idriver -Ipreprocessor -Itests -I/usr/include/suitesparse -I/usr/include/hdf5/serial
 OBJ     := $(BUILD)/obj

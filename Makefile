@@ -23,7 +23,7 @@ endif
 CC      := gcc
 FC      := gfortran
 CFLAGS  := -std=c11 -D_DEFAULT_SOURCE -g $(OPTFLAGS) -Wall -Wextra -fPIC -MMD -MP
-FFLAGS  := -g $(OPTFLAGS) -Wall -fimplicit-none -std=legacy
+FFLAGS  := -g $(OPTFLAGS) -Wall -std=legacy
 CPPFLAGS := -Icommon -Iuel -Idriver -Ipreprocessor -Itests -I/usr/include/suitesparse -I/usr/include/hdf5/serial
 OBJ     := $(BUILD)/obj
 

@@ -98,8 +98,7 @@ static int points_of(int integration, double xi[2], double weight[2])
     return 2;
 }
 
-/* d(separation[k]) / dU for the 8 corner displacement components, and the
- * separation itself from a displacement vector. */
+/* d(separation[k]) / dU for the 8 corner displacement components. */
 struct jump_operator {
     int dof[8];
     double row[2][8];
@@ -120,14 +119,19 @@ static void jump_operator_at(const struct dof_layout *l, const struct midplane *
         }
 }
 
-static void separation_of(const struct jump_operator *b, const double *u, double separation[2])
+/* Separation from a displacement vector.  The face jumps are formed first,
+ * pair by pair, so a rigid motion gives exactly zero: round-off in the
+ * displacements is not multiplied by the penalty stiffness. */
+static void separation_of(const struct dof_layout *l, const struct midplane *g, double xi,
+                          const double *u, double separation[2])
 {
-    for (int i = 0; i < 2; i++) {
-        double sum = 0.0;
-        for (int k = 0; k < 8; k++)
-            sum += b->row[i][k] * u[b->dof[k]];
-        separation[i] = sum;
-    }
+    const double n1 = 0.5 * (1 - xi), n2 = 0.5 * (1 + xi);
+    double jump[2];
+    for (int d = 0; d < 2; d++)
+        jump[d] = n1 * (u[l->displacement[3][d]] - u[l->displacement[0][d]]) +
+                  n2 * (u[l->displacement[2][d]] - u[l->displacement[1][d]]);
+    separation[0] = g->normal[0] * jump[0] + g->normal[1] * jump[1];
+    separation[1] = g->tangent[0] * jump[0] + g->tangent[1] * jump[1];
 }
 
 int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, double *amatrx,
@@ -163,8 +167,8 @@ int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, dou
         jump_operator_at(&l, &g, xi[ip], &b);
 
         double separation[2], separation_old[2];
-        separation_of(&b, call->u, separation);
-        separation_of(&b, u_old, separation_old);
+        separation_of(&l, &g, xi[ip], call->u, separation);
+        separation_of(&l, &g, xi[ip], u_old, separation_old);
 
         double *point_svars = svars + PPCZ_SVARS_PER_POINT * ip;
         struct cohesive_state start = {point_svars[PPCZ_SVAR_DAMAGE],

@@ -1,0 +1,61 @@
+/* uel_bench: element evaluations per second of uel_ (residual + tangent) in
+ * the softening regime, both dof forms and both integration schemes.  A
+ * benchmark: it prints figures and asserts nothing. */
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "ppcz_uel.h"
+
+static double seconds(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static double evaluations_per_second(int ndofel, int scheme, double *checksum)
+{
+    double props[16] = {1e13, 1e13, 8.1e6, 81e6, 40, 1800, 2.284, 0.12, 1.0, 1e-14, 1e-14,
+                        1e-6, 0.0, 1.0, 0.0, 1.0};
+    double coords[12] = {0, 0, 0.01, 0, 0.01, 0, 0, 0, 0, 0, 0.01, 0};
+    int nrhs = 1, nsvars = 8, nprops = 16, mcrd = 2, nnode = 6, jtype = 1, kstep = 1, kinc = 1;
+    int jelem = 1, ndload = 0, npredf = 0, mdload = 1, jdltyp[1] = {0}, njprop = 1;
+    int jprops[1] = {scheme}, lflags[5] = {PPCZ_PROC_TRANSIENT_AUTO, 0, 1, 0, 0};
+    double v[14] = {0}, a[14] = {0}, time[2] = {0, 0}, params[3] = {0}, adlmag[1] = {0};
+    double ddlmag[1] = {0}, predef[1] = {0}, period = 1, dtime = 1e-3;
+    double rhs[14], amatrx[196], svars[8], energy[8], u[14] = {0}, du[14] = {0};
+    const int top_y[2] = {ndofel == 14 ? 7 : 5, ndofel == 14 ? 10 : 7};
+    const int fluid = ndofel == 14 ? 12 : 8;
+    const int calls = 2000000;
+    double start = seconds();
+    for (int k = 0; k < calls; k++) {
+        memset(svars, 0, sizeof svars);
+        memset(energy, 0, sizeof energy);
+        double opening = 2e-6 + 1e-12 * (k % 1000); /* on the softening branch */
+        u[top_y[0]] = u[top_y[1]] = opening;
+        du[top_y[0]] = du[top_y[1]] = 0.1 * opening;
+        u[fluid] = 5e6;
+        u[fluid + 1] = 4e6;
+        double pnewdt = 1e36;
+        uel_(rhs, amatrx, svars, energy, &ndofel, &nrhs, &nsvars, props, &nprops, coords, &mcrd,
+             &nnode, u, du, v, a, &jtype, time, &dtime, &kstep, &kinc, &jelem, params, &ndload,
+             jdltyp, adlmag, predef, &npredf, lflags, &ndofel, ddlmag, &mdload, &pnewdt, jprops,
+             &njprop, &period);
+        *checksum += rhs[0] + svars[0];
+    }
+    return calls / (seconds() - start);
+}
+
+int main(void)
+{
+    double checksum = 0;
+    printf("uel_ evaluations per second (residual + tangent, softening, transient):\n");
+    const int forms[] = {14, 10};
+    for (int f = 0; f < 2; f++)
+        for (int s = 1; s <= 2; s++)
+            printf("  NDOFEL %2d, %-5s integration: %.3g /s\n", forms[f], s == 1 ? "Gauss" : "nodal",
+                   evaluations_per_second(forms[f], s, &checksum));
+    printf("  (checksum %g)\n", checksum);
+    return 0;
+}

@@ -59,6 +59,19 @@ $(UEL_A): $(UEL_OBJ)
 $(UEL_SO): $(UEL_OBJ)
 	@mkdir -p $(@D)
 	$(Q)$(CC) -shared $(LDFLAGS) -o $@ $^ $(UEL_LIBS)
+# The same sources built for Abaqus: fatal errors go to STDB_ABQERR + XIT.
+# One relocatable object to pass as `abaqus job=... user=ppcz_uel_abaqus.o`.
+UEL_ABAQUS_OBJ := $(UEL_SRC:%.c=$(OBJ)/abaqus/%.o)
+UEL_ABAQUS     := $(BUILD)/lib/ppcz_uel_abaqus.o
+$(OBJ)/abaqus/%.o: %.c
+	@mkdir -p $(@D)
+	@echo "  CC    $< (Abaqus)"
+	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -DPPCZ_ABAQUS -c -o $@ $<
+$(UEL_ABAQUS): $(UEL_ABAQUS_OBJ)
+	@mkdir -p $(@D)
+	$(Q)ld -r -o $@ $^
+abaqus-object: $(UEL_ABAQUS)
+
 $(COMMON_A): $(COMMON_OBJ)
 	@mkdir -p $(@D)
 	$(Q)ar rcs $@ $^
@@ -88,6 +101,13 @@ $(FORTRAN_HOST): $(OBJ)/tests/uel/fortran_host.o $(UEL_A)
 	@mkdir -p $(@D)
 	$(Q)$(FC) $(LDFLAGS) -o $@ $^ $(UEL_LIBS)
 
+# The Abaqus error path, with stand-ins for STDB_ABQERR and XIT.
+ABAQUS_ERROR_HOST := $(BUILD)/tests/uel/abaqus-error-host
+TEST_HELPERS += $(ABAQUS_ERROR_HOST)
+$(ABAQUS_ERROR_HOST): $(OBJ)/tests/uel/abaqus_error_host.o $(OBJ)/tests/uel/abaqus_stand_ins.o $(UEL_ABAQUS)
+	@mkdir -p $(@D)
+	$(Q)$(FC) $(LDFLAGS) -o $@ $^ $(UEL_LIBS)
+
 BENCHES += $(BUILD)/bench/uel-bench
 $(BUILD)/bench/uel-bench: $(OBJ)/tests/bench/uel_bench.o $(UEL_A)
 	@mkdir -p $(@D)
@@ -107,7 +127,7 @@ check: deps
 
 # The element's unit tests alone: what CI also runs under ASAN=1.
 check-uel: deps
-	$(Q)$(MAKE) --no-print-directory $(UEL_A) $(UEL_TESTS) $(FORTRAN_HOST)
+	$(Q)$(MAKE) --no-print-directory $(UEL_A) $(UEL_TESTS) $(FORTRAN_HOST) $(ABAQUS_ERROR_HOST)
 	$(Q)scripts/run-tests $(UEL_TESTS)
 
 bench: deps
@@ -121,7 +141,7 @@ demo: deps
 clean:
 	rm -rf build
 
-.PHONY: all check check-uel bench demo clean deps
+.PHONY: abaqus-object all check check-uel bench demo clean deps
 .SECONDARY:
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

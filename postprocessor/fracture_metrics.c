@@ -1,0 +1,54 @@
+/* fracture_metrics.c: the morphology of one frame: extract the trace, measure
+ * its box-counting dimension, split it into wings about the wellbore, and
+ * measure L_i, H_i, L = L1 + L2 and SRS = L1 H1 + L2 H2 (equations 19-20). */
+#include "ppcz_post.h"
+#include "ppcz_error.h"
+
+#include <math.h>
+#include <string.h>
+
+void ppcz_post_options_default(ppcz_post_options *options)
+{
+    memset(options, 0, sizeof *options);
+    options->damage_threshold = PPCZ_DEFAULT_DAMAGE_THRESHOLD;
+}
+
+static int measure(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+                   const ppcz_post_options *options, const double wellbore[2],
+                   ppcz_fracture_metrics *metrics, ppcz_fracture_set *set)
+{
+    PPCZ_CALL(ppcz_fracture_extract(mesh, fields, options->damage_threshold, options->deformed, set,
+                                    &metrics->n_fractured));
+    /* The dimension of the trace as extracted, before the wing split cuts segments. */
+    ppcz_box_range range = options->box_range;
+    if (!options->has_box_range) PPCZ_CALL(ppcz_box_range_default(set->segments, set->count, &range));
+    PPCZ_CALL(ppcz_box_counting_dimension(set->segments, set->count, &range, &metrics->box));
+    metrics->D = metrics->box.dimension;
+    metrics->D_R2 = metrics->box.r_squared;
+
+    metrics->wellbore[0] = wellbore[0];
+    metrics->wellbore[1] = wellbore[1];
+    ppcz_fracture_principal_direction(set, wellbore, metrics->direction);
+    PPCZ_CALL(ppcz_wings_split(set, wellbore, metrics->direction));
+    for (int w = 0; w < 2; w++) ppcz_wing_extent_compute(set, w + 1, wellbore, &metrics->wing[w]);
+    metrics->L1 = metrics->wing[0].length;
+    metrics->H1 = metrics->wing[0].width;
+    metrics->L2 = metrics->wing[1].length;
+    metrics->H2 = metrics->wing[1].width;
+    metrics->L = metrics->L1 + metrics->L2;
+    metrics->SRS = metrics->L1 * metrics->H1 + metrics->L2 * metrics->H2;
+    return 0;
+}
+
+int ppcz_fracture_metrics_compute(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+                                  const ppcz_post_options *options, const double wellbore[2],
+                                  ppcz_fracture_metrics *metrics, ppcz_fracture_set *set)
+{
+    memset(metrics, 0, sizeof *metrics);
+    metrics->D = metrics->D_R2 = NAN;
+    ppcz_fracture_set local = {0};
+    ppcz_fracture_set *target = set ? set : &local;
+    int status = measure(mesh, fields, options, wellbore, metrics, target);
+    ppcz_fracture_set_free(&local);
+    return status;
+}

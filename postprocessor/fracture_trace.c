@@ -1,0 +1,82 @@
+/* fracture_trace.c: the fracture trace of a frame, as segments.  A cohesive
+ * element whose damage SDEG has reached the threshold is fractured; its trace
+ * is its midplane, from the midpoint of nodes 1 and 4 to the midpoint of nodes
+ * 2 and 3 (node 4 faces node 1, node 3 faces node 2).  In the reference
+ * position both faces coincide, so the trace is the element's line in the mesh;
+ * the deformed trace adds the displacement U of the four face nodes. */
+#include "ppcz_post.h"
+#include "ppcz_error.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+int ppcz_fracture_set_add(ppcz_fracture_set *set, const ppcz_segment *segment, long element,
+                          double opening)
+{
+    if (set->count == set->capacity) {
+        long capacity = set->capacity ? 2 * set->capacity : 256;
+        ppcz_segment *segments = realloc(set->segments, (size_t)capacity * sizeof *segments);
+        if (segments) set->segments = segments;
+        long *elements = realloc(set->element, (size_t)capacity * sizeof *elements);
+        if (elements) set->element = elements;
+        double *openings = realloc(set->opening, (size_t)capacity * sizeof *openings);
+        if (openings) set->opening = openings;
+        int *wings = realloc(set->wing, (size_t)capacity * sizeof *wings);
+        if (wings) set->wing = wings;
+        PPCZ_CHECK(segments && elements && openings && wings, PPCZ_ERR_NOMEM,
+                   "fracture trace: no memory for %ld segments", capacity);
+        set->capacity = capacity;
+    }
+    set->segments[set->count] = *segment;
+    set->element[set->count] = element;
+    set->opening[set->count] = opening;
+    set->wing[set->count] = 0;
+    set->count++;
+    return 0;
+}
+
+void ppcz_fracture_set_free(ppcz_fracture_set *set)
+{
+    if (!set) return;
+    free(set->segments);
+    free(set->element);
+    free(set->opening);
+    free(set->wing);
+    *set = (ppcz_fracture_set){0};
+}
+
+static void face_midpoint(const ppcz_mesh *mesh, const ppcz_frame_fields *fields, int deformed,
+                          long node_a, long node_b, double point[2])
+{
+    for (int d = 0; d < 2; d++) {
+        double a = mesh->nodes[2 * node_a + d], b = mesh->nodes[2 * node_b + d];
+        if (deformed) {
+            a += fields->displacement[2 * node_a + d];
+            b += fields->displacement[2 * node_b + d];
+        }
+        point[d] = 0.5 * (a + b);
+    }
+}
+
+int ppcz_fracture_extract(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+                          double damage_threshold, int deformed, ppcz_fracture_set *set,
+                          long *fractured_count)
+{
+    *fractured_count = 0;
+    PPCZ_CHECK(damage_threshold > 0 && damage_threshold <= 1, PPCZ_ERR_INPUT,
+               "damage threshold %g is outside (0, 1]", damage_threshold);
+    for (long e = 0; e < mesh->cohesive_count; e++) {
+        /* NaN damage (an element not output) never counts as fractured. */
+        if (!(fields->damage[e] >= damage_threshold)) continue;
+        const long *node = &mesh->cohesive[6 * e];
+        ppcz_segment segment;
+        face_midpoint(mesh, fields, deformed, node[0], node[3], segment.a);
+        face_midpoint(mesh, fields, deformed, node[1], node[2], segment.b);
+        PPCZ_CHECK(isfinite(segment.a[0]) && isfinite(segment.a[1]) && isfinite(segment.b[0]) &&
+                   isfinite(segment.b[1]), PPCZ_ERR_INPUT,
+                   "cohesive element %ld: position is not finite", mesh->cohesive_ids[e]);
+        PPCZ_CALL(ppcz_fracture_set_add(set, &segment, e, fields->opening[e]));
+        (*fractured_count)++;
+    }
+    return 0;
+}

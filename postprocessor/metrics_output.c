@@ -1,0 +1,124 @@
+/* metrics_output.c: the metrics as JSON (one frame, on stdout) and CSV (every
+ * frame), and the per-frame tables the picture scripts draw: the trace's
+ * segments with their wings, the wing rectangles, and the box counts over a
+ * wide range of box sizes (the fitted ones marked). */
+#include "ppcz_post.h"
+#include "ppcz_error.h"
+
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+
+/* JSON has no NaN: an undefined value (D of an empty trace) is null. */
+static void json_number(FILE *out, const char *key, double value, const char *after)
+{
+    if (isfinite(value)) fprintf(out, "\"%s\": %.10g%s", key, value, after);
+    else fprintf(out, "\"%s\": null%s", key, after);
+}
+
+void ppcz_metrics_write_json(FILE *out, const ppcz_fracture_metrics *m)
+{
+    fputc('{', out);
+    json_number(out, "L1", m->L1, ", ");
+    json_number(out, "L2", m->L2, ", ");
+    json_number(out, "H1", m->H1, ", ");
+    json_number(out, "H2", m->H2, ", ");
+    json_number(out, "L", m->L, ", ");
+    json_number(out, "SRS", m->SRS, ", ");
+    json_number(out, "D", m->D, ", ");
+    json_number(out, "D_R2", m->D_R2, ", ");
+    fprintf(out, "\"n_fractured\": %ld}\n", m->n_fractured);
+}
+
+void ppcz_metrics_write_csv_header(FILE *out)
+{
+    fputs("frame,time,step,increment,n_fractured,L1,L2,H1,H2,L,SRS,D,D_R2,box_min,box_max,boxes\n", out);
+}
+
+void ppcz_metrics_write_csv_row(FILE *out, const ppcz_frame_info *frame, const ppcz_fracture_metrics *m)
+{
+    const ppcz_box_counting *box = &m->box;
+    fprintf(out, "%ld,%.10g,%ld,%ld,%ld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n",
+            frame->number, frame->time, frame->step, frame->increment, m->n_fractured, m->L1, m->L2,
+            m->H1, m->H2, m->L, m->SRS, m->D, m->D_R2,
+            box->count ? box->box_size[box->count - 1] : NAN, box->count ? box->box_size[0] : NAN,
+            box->count);
+}
+
+static int open_table(const char *path, FILE **out)
+{
+    *out = fopen(path, "w");
+    PPCZ_CHECK(*out, PPCZ_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
+    return 0;
+}
+
+static int close_table(const char *path, FILE *out)
+{
+    int failed = ferror(out);
+    failed |= fclose(out) != 0;
+    PPCZ_CHECK(!failed, PPCZ_ERR_IO, "%s: write failed", path);
+    return 0;
+}
+
+int ppcz_segments_write_csv(const char *path, const ppcz_fracture_set *set, const ppcz_mesh *mesh)
+{
+    FILE *out;
+    PPCZ_CALL(open_table(path, &out));
+    fputs("x0,y0,x1,y1,wing,element,opening,elset\n", out);
+    for (long s = 0; s < set->count; s++) {
+        const ppcz_segment *g = &set->segments[s];
+        long e = set->element[s];
+        int elset = mesh->cohesive_elset ? mesh->cohesive_elset[e] : -1;
+        fprintf(out, "%.10g,%.10g,%.10g,%.10g,%d,%ld,%.6g,%s\n", g->a[0], g->a[1], g->b[0], g->b[1],
+                set->wing[s], mesh->cohesive_ids[e], set->opening[s],
+                elset >= 0 ? mesh->elset_names[elset] : "");
+    }
+    return close_table(path, out);
+}
+
+int ppcz_wings_write_csv(const char *path, const ppcz_fracture_metrics *m)
+{
+    FILE *out;
+    PPCZ_CALL(open_table(path, &out));
+    fputs("wing,segments,length,width,direction_x,direction_y,wellbore_x,wellbore_y,"
+          "along_min,along_max,across_min,across_max\n", out);
+    for (int w = 0; w < 2; w++) {
+        const ppcz_wing_extent *x = &m->wing[w];
+        fprintf(out, "%d,%ld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", w + 1,
+                x->segment_count, x->length, x->width, x->direction[0], x->direction[1],
+                m->wellbore[0], m->wellbore[1], x->along[0], x->along[1], x->across[0], x->across[1]);
+    }
+    return close_table(path, out);
+}
+
+/* The fitted sizes, then a scan from twice the trace's extent down to a
+ * quarter of the smallest fitted box in steps of 2^(1/4), so that the picture
+ * can show how D depends on the range. */
+int ppcz_box_counts_write_csv(const char *path, const ppcz_segment *segments, long count,
+                              const ppcz_fracture_metrics *m)
+{
+    FILE *out;
+    PPCZ_CALL(open_table(path, &out));
+    fputs("box_size,box_count,in_fit\n", out);
+    const ppcz_box_counting *box = &m->box;
+    for (int k = 0; k < box->count; k++)
+        fprintf(out, "%.10g,%ld,1\n", box->box_size[k], box->box_count[k]);
+    int status = 0;
+    if (count > 0 && box->count > 0) {
+        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+        for (long s = 0; s < count; s++)
+            for (int d = 0; d < 2; d++) {
+                lo[d] = fmin(lo[d], fmin(segments[s].a[d], segments[s].b[d]));
+                hi[d] = fmax(hi[d], fmax(segments[s].a[d], segments[s].b[d]));
+            }
+        double extent = fmax(hi[0] - lo[0], hi[1] - lo[1]);
+        double smallest = box->box_size[box->count - 1] / 4;
+        for (double size = 2 * extent; size >= smallest && status == 0; size /= pow(2, 0.25)) {
+            long boxes;
+            status = ppcz_box_count(segments, count, size, &boxes);
+            if (status == 0) fprintf(out, "%.10g,%ld,0\n", size, boxes);
+        }
+    }
+    int closed = close_table(path, out);
+    return status < 0 ? status : closed;
+}

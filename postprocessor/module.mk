@@ -1,0 +1,31 @@
+# postprocessor/module.mk: ppcz-post (fracture morphology of a ppcz-run result)
+# and its tests tests/post/tNN-*.c.  Included by the root Makefile.
+
+CPPFLAGS += -Ipostprocessor
+
+POST_SRC  := $(filter-out postprocessor/ppcz_post_main.c,$(wildcard postprocessor/*.c))
+POST_OBJ  := $(POST_SRC:%.c=$(OBJ)/%.o)
+POST_A    := $(BUILD)/lib/libppcz_post.a
+POST_BIN  := $(BUILD)/bin/ppcz-post
+POST_LIBS := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5 -lm
+
+PROGRAMS += $(POST_BIN)
+
+$(POST_A): $(POST_OBJ)
+	@mkdir -p $(@D)
+	$(Q)ar rcs $@ $^
+
+$(POST_BIN): $(OBJ)/postprocessor/ppcz_post_main.o $(POST_A) $(COMMON_A)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(POST_LIBS)
+
+# Tests: one program each; the fixture writer makes result files in the driver's layout.
+POST_TEST_SRC := $(wildcard tests/post/t[0-9][0-9]-*.c)
+POST_TESTS    := $(POST_TEST_SRC:tests/post/%.c=$(BUILD)/tests/post/%)
+POST_FIXTURE  := $(OBJ)/tests/post/result_fixture.o
+TESTS         += $(POST_TESTS)
+
+# The command-line tests run the program next to them: build it first.
+$(BUILD)/tests/post/%: $(OBJ)/tests/post/%.o $(POST_FIXTURE) $(TEST_REPORT_OBJ) $(POST_A) $(COMMON_A) | $(POST_BIN)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(LDFLAGS) -o $@ $(filter %.o %.a,$^) $(POST_LIBS)

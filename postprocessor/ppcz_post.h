@@ -1,0 +1,188 @@
+/* ppcz_post.h: the fracture-morphology post-processor's public interface.
+ *
+ * Reads a ppcz-run result (HDF5, layout in docs/postprocessor.md), extracts the
+ * fractured cohesive elements as segments, splits them into the two wings either
+ * side of the wellbore, and measures the paper's morphology: each wing's length
+ * L_i and width H_i (Figure 7), L = L1 + L2, SRS = L1 H1 + L2 H2 (equations
+ * 19-20) and the box-counting fractal dimension D with its regression R^2
+ * (equations 21-22).  All lengths in metres.  Functions that can fail return 0
+ * or a negative PPCZ_ERR_* (common/ppcz_error.h); destroy functions take NULL. */
+#ifndef PPCZ_POST_H
+#define PPCZ_POST_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+/* ---- result file (result_file.c, result_frame.c) ---- */
+
+typedef struct {
+    long node_count;         /* N */
+    double *nodes;           /* [N][2] reference coordinates, m */
+    long bulk_count;         /* Eb */
+    long *bulk;              /* [Eb][4] 0-based rows of nodes */
+    int *bulk_elset;         /* [Eb] index into elset_names, -1 if unknown */
+    long cohesive_count;     /* Ec */
+    long *cohesive;          /* [Ec][6] 0-based rows: 1,2 bottom, 3 opposite 2, 4 opposite 1, 5,6 middle */
+    long *cohesive_ids;      /* [Ec] element numbers of the deck (row index + 1 if absent) */
+    int *cohesive_elset;     /* [Ec] index into elset_names, -1 if unknown */
+    int elset_count;
+    char **elset_names;      /* [elset_count] element-set names */
+    int has_wellbore;        /* 1 if the file names the wellbore position */
+    double wellbore[2];      /* from the attribute "wellbore" of / or /mesh */
+} ppcz_mesh;
+
+typedef struct {
+    long number;             /* NNNNNN in /frames/NNNNNN */
+    char group[40];          /* the group's name under /frames */
+    double time;             /* attribute time, s (NaN if absent) */
+    long step, increment;    /* attributes step, increment (-1 if absent) */
+} ppcz_frame_info;
+
+typedef struct {
+    int64_t file;            /* the open HDF5 file (hid_t) */
+    char *path;
+    ppcz_mesh mesh;
+    long frame_count;
+    ppcz_frame_info *frames; /* sorted by number */
+} ppcz_result;
+
+typedef struct {
+    double *displacement;    /* [N][2] U, m */
+    double *fluid_pressure;  /* [N] PF, Pa, NaN where no fracture fluid (NULL if absent) */
+    double *damage;          /* [Ec] SDEG */
+    double *opening;         /* [Ec] normal opening, m */
+} ppcz_frame_fields;
+
+/* Open and validate a result; reads the mesh and the list of frames.  A file
+ * that is missing, not HDF5, or lacks the layout fails with a message. */
+int ppcz_result_open(const char *path, ppcz_result **result);
+void ppcz_result_close(ppcz_result *result);
+/* Position in result->frames of frame number `number`; fails if there is none. */
+int ppcz_result_find_frame(const ppcz_result *result, long number, long *index);
+int ppcz_result_read_frame(const ppcz_result *result, long index, ppcz_frame_fields *fields);
+void ppcz_frame_fields_free(ppcz_frame_fields *fields);
+
+/* ---- fracture trace (fracture_trace.c) ---- */
+
+typedef struct {
+    double a[2], b[2];       /* end points, m */
+} ppcz_segment;
+
+typedef struct {
+    long count, capacity;
+    ppcz_segment *segments;
+    long *element;           /* [count] cohesive row the segment comes from */
+    double *opening;         /* [count] normal opening of that element, m */
+    int *wing;               /* [count] 1 or 2 after ppcz_wings_split, else 0 */
+} ppcz_fracture_set;
+
+/* Damage at or above which a cohesive element counts as fractured. */
+#define PPCZ_DEFAULT_DAMAGE_THRESHOLD 0.99
+
+int ppcz_fracture_set_add(ppcz_fracture_set *set, const ppcz_segment *segment,
+                          long element, double opening);
+void ppcz_fracture_set_free(ppcz_fracture_set *set);
+/* Every cohesive element with damage >= threshold becomes one segment: its
+ * midplane, between the midpoints of nodes 1-4 and 2-3, in the reference
+ * position, or in the deformed one (x + U) when deformed != 0. */
+int ppcz_fracture_extract(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+                          double damage_threshold, int deformed, ppcz_fracture_set *set,
+                          long *fractured_count);
+
+/* ---- wellbore and wing split (fracture_wings.c) ---- */
+
+/* Principal direction through the wellbore of the length-weighted second moment
+ * of the segments about it, oriented with a positive x (or y) component. */
+void ppcz_fracture_principal_direction(const ppcz_fracture_set *set, const double wellbore[2],
+                                       double direction[2]);
+/* Wing 1 is the side where (x - wellbore) . direction < 0 ("left"), wing 2 the
+ * other; a segment crossing the dividing line is cut there into two. */
+int ppcz_wings_split(ppcz_fracture_set *set, const double wellbore[2], const double direction[2]);
+
+/* ---- wing geometry (wing_geometry.c) ---- */
+
+typedef struct {
+    long segment_count;
+    double direction[2];     /* unit vector from the wellbore to the wing's farthest point */
+    double length;           /* L_i: extent along direction */
+    double width;            /* H_i: extent across direction */
+    double along[2], across[2]; /* [min,max] of the projections, relative to the wellbore */
+} ppcz_wing_extent;
+
+void ppcz_wing_extent_compute(const ppcz_fracture_set *set, int wing, const double wellbore[2],
+                              ppcz_wing_extent *extent);
+
+/* ---- box counting (box_counting.c) ---- */
+
+typedef struct {
+    double min_box, max_box; /* smallest and largest box side of the fit, m */
+    int box_sizes;           /* sizes, log-spaced from max_box down to min_box */
+} ppcz_box_range;
+
+#define PPCZ_MAX_BOX_SIZES 64
+
+typedef struct {
+    int count;
+    double box_size[PPCZ_MAX_BOX_SIZES];
+    long box_count[PPCZ_MAX_BOX_SIZES];      /* N(lambda): boxes holding some fracture */
+    double dimension;        /* D = -slope of ln N against ln lambda (NaN if undefined) */
+    double intercept;        /* ln A */
+    double r_squared;        /* of that fit (NaN if undefined) */
+} ppcz_box_counting;
+
+/* Number of square boxes of side box_size, on a grid anchored at the lower-left
+ * corner of the segments' bounding box, that a segment meets (exact traversal). */
+int ppcz_box_count(const ppcz_segment *segments, long count, double box_size, long *boxes);
+/* The default range: max_box = extent / 4, min_box = 2 x the median segment
+ * length (at least two octaves below max_box), steps of 2^(1/2). */
+int ppcz_box_range_default(const ppcz_segment *segments, long count, ppcz_box_range *range);
+int ppcz_box_counting_dimension(const ppcz_segment *segments, long count,
+                                const ppcz_box_range *range, ppcz_box_counting *result);
+/* Least-squares fit of y = a + b x; R^2 of the fit. */
+void ppcz_line_fit(const double *x, const double *y, int n, double *intercept, double *slope,
+                   double *r_squared);
+
+/* ---- the metrics of one frame (fracture_metrics.c) ---- */
+
+typedef struct {
+    double damage_threshold;
+    int deformed;            /* measure on the deformed midplane */
+    int has_wellbore;        /* wellbore given on the command line */
+    double wellbore[2];
+    int has_box_range;       /* box range given on the command line */
+    ppcz_box_range box_range;
+} ppcz_post_options;
+
+typedef struct {
+    double L1, L2, H1, H2, L, SRS, D, D_R2;
+    long n_fractured;
+    double wellbore[2];
+    double direction[2];     /* the fracture set's main direction (wing split) */
+    ppcz_wing_extent wing[2];
+    ppcz_box_counting box;
+} ppcz_fracture_metrics;
+
+void ppcz_post_options_default(ppcz_post_options *options);
+/* The wellbore position and where it came from (wellbore.c): the option, the
+ * file's "wellbore" attribute, the highest PF of the last frame, the centre of
+ * the last frame's trace, or the origin, in that order. */
+int ppcz_wellbore_locate(const ppcz_result *result, const ppcz_post_options *options,
+                         double wellbore[2], const char **source);
+/* Extract, split and measure one frame about the wellbore; set (may be NULL)
+ * receives the split segments, to be freed by the caller. */
+int ppcz_fracture_metrics_compute(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+                                  const ppcz_post_options *options, const double wellbore[2],
+                                  ppcz_fracture_metrics *metrics, ppcz_fracture_set *set);
+
+/* ---- output (metrics_output.c) ---- */
+
+void ppcz_metrics_write_json(FILE *out, const ppcz_fracture_metrics *metrics);
+void ppcz_metrics_write_csv_header(FILE *out);
+void ppcz_metrics_write_csv_row(FILE *out, const ppcz_frame_info *frame,
+                                const ppcz_fracture_metrics *metrics);
+int ppcz_segments_write_csv(const char *path, const ppcz_fracture_set *set, const ppcz_mesh *mesh);
+int ppcz_box_counts_write_csv(const char *path, const ppcz_segment *segments, long count,
+                              const ppcz_fracture_metrics *metrics);
+int ppcz_wings_write_csv(const char *path, const ppcz_fracture_metrics *metrics);
+
+#endif

@@ -1,0 +1,262 @@
+/* ppcz_post_main.c: the ppcz-post command.
+ *
+ *   ppcz-post RESULTS.h5 [--frame K | --last] [--json] [-o DIR]
+ *             [--damage-threshold X] [--deformed] [--wellbore X,Y]
+ *             [--box-range MIN,MAX[,COUNT]]
+ *
+ * Measures the fracture morphology of one frame (the last by default) and
+ * prints it, as a summary or, with --json, as one JSON object.  With -o DIR it
+ * also writes DIR/metrics.csv (every frame) and, for the chosen frame,
+ * metrics.json, summary.txt, fractures.csv, wings.csv and box_counts.csv.
+ * Exit status: 0 done, 1 bad input or a file that cannot be written. */
+#include "ppcz_post.h"
+#include "ppcz_error.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+typedef struct {
+    const char *results, *directory;
+    long frame;            /* frame number, or -1 for the last */
+    int json;
+    ppcz_post_options post;
+} command_line;
+
+static void usage(FILE *out)
+{
+    fputs("usage: ppcz-post RESULTS.h5 [--frame K | --last] [--json] [-o DIR]\n"
+          "                 [--damage-threshold X] [--deformed] [--wellbore X,Y]\n"
+          "                 [--box-range MIN,MAX[,COUNT]]\n"
+          "Fracture morphology of a ppcz-run result: wing lengths L1, L2 and widths H1, H2,\n"
+          "L = L1 + L2, SRS = L1 H1 + L2 H2 and the box-counting dimension D (docs/postprocessor.md).\n"
+          "  --frame K            frame number K of /frames (default: the last frame)\n"
+          "  --json               print {\"L1\",\"L2\",\"H1\",\"H2\",\"L\",\"SRS\",\"D\",\"D_R2\",\"n_fractured\"}\n"
+          "  -o DIR               also write metrics.csv (every frame) and the frame's tables to DIR\n"
+          "  --damage-threshold X damage from which a cohesive element is fractured (default 0.99)\n"
+          "  --deformed           measure the deformed midplane instead of the reference one\n"
+          "  --wellbore X,Y       wellbore position, m (default: from the file, else the highest PF)\n"
+          "  --box-range MIN,MAX[,COUNT]  box sizes of the D fit, m (default: docs/postprocessor.md)\n",
+          out);
+}
+
+/* Parses "a,b" or "a,b,c" into up to `most` finite numbers; returns how many. */
+static int parse_numbers(const char *text, double *values, int most)
+{
+    int found = 0;
+    const char *p = text;
+    while (found < most) {
+        char *end;
+        errno = 0;
+        values[found] = strtod(p, &end);
+        if (end == p || errno || !isfinite(values[found])) return -1;
+        found++;
+        if (*end == '\0') return found;
+        if (*end != ',') return -1;
+        p = end + 1;
+    }
+    return -1;
+}
+
+static int parse_command_line(int argc, char **argv, command_line *cl)
+{
+    memset(cl, 0, sizeof *cl);
+    cl->frame = -1;
+    ppcz_post_options_default(&cl->post);
+    for (int k = 1; k < argc; k++) {
+        const char *a = argv[k], *value = k + 1 < argc ? argv[k + 1] : NULL;
+        double v[3];
+        char *end;
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage(stdout); exit(0); }
+        else if (!strcmp(a, "--json")) cl->json = 1;
+        else if (!strcmp(a, "--last")) cl->frame = -1;
+        else if (!strcmp(a, "--deformed")) cl->post.deformed = 1;
+        else if (a[0] == '-' && a[1] != '\0' && !value)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s needs a value (see --help)", a);
+        else if (!strcmp(a, "--frame")) {
+            errno = 0;
+            cl->frame = strtol(value, &end, 10);
+            PPCZ_CHECK(end != value && *end == '\0' && !errno && cl->frame >= 0, PPCZ_ERR_INPUT,
+                       "--frame %s: not a frame number", value);
+            k++;
+        } else if (!strcmp(a, "-o")) { cl->directory = value; k++; }
+        else if (!strcmp(a, "--damage-threshold")) {
+            PPCZ_CHECK(parse_numbers(value, v, 1) == 1 && v[0] > 0 && v[0] <= 1, PPCZ_ERR_INPUT,
+                       "--damage-threshold %s: need a number in (0, 1]", value);
+            cl->post.damage_threshold = v[0];
+            k++;
+        } else if (!strcmp(a, "--wellbore")) {
+            PPCZ_CHECK(parse_numbers(value, v, 2) == 2, PPCZ_ERR_INPUT,
+                       "--wellbore %s: need X,Y in metres", value);
+            cl->post.has_wellbore = 1;
+            cl->post.wellbore[0] = v[0];
+            cl->post.wellbore[1] = v[1];
+            k++;
+        } else if (!strcmp(a, "--box-range")) {
+            int n = parse_numbers(value, v, 3);
+            PPCZ_CHECK(n >= 2 && v[0] > 0 && v[1] > v[0] && (n < 3 || (v[2] >= 2 && v[2] <= PPCZ_MAX_BOX_SIZES)),
+                       PPCZ_ERR_INPUT, "--box-range %s: need MIN,MAX[,COUNT] with 0 < MIN < MAX, "
+                       "2 <= COUNT <= %d", value, PPCZ_MAX_BOX_SIZES);
+            cl->post.has_box_range = 1;
+            cl->post.box_range.min_box = v[0];
+            cl->post.box_range.max_box = v[1];
+            cl->post.box_range.box_sizes =
+                n == 3 ? (int)v[2] : 1 + (int)floor(2 * log2(v[1] / v[0]) + 1e-9);
+            if (cl->post.box_range.box_sizes < 2) cl->post.box_range.box_sizes = 2;
+            if (cl->post.box_range.box_sizes > PPCZ_MAX_BOX_SIZES)
+                cl->post.box_range.box_sizes = PPCZ_MAX_BOX_SIZES;
+            k++;
+        } else if (a[0] == '-' && a[1] != '\0') {
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "unknown option %s (see --help)", a);
+        } else {
+            PPCZ_CHECK(!cl->results, PPCZ_ERR_INPUT, "one results file only, got %s and %s",
+                       cl->results, a);
+            cl->results = a;
+        }
+    }
+    PPCZ_CHECK(cl->results, PPCZ_ERR_INPUT, "no results file given (see --help)");
+    return 0;
+}
+
+static int make_directory(const char *path)
+{
+    char partial[4096];
+    size_t length = strlen(path);
+    PPCZ_CHECK(length > 0 && length < sizeof partial, PPCZ_ERR_INPUT, "-o %s: bad directory name", path);
+    for (size_t k = 1; k <= length; k++) {
+        if (path[k] != '/' && path[k] != '\0') continue;
+        memcpy(partial, path, k);
+        partial[k] = '\0';
+        if (mkdir(partial, 0777) != 0 && errno != EEXIST)
+            return PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot create directory: %s", partial, strerror(errno));
+    }
+    struct stat info;
+    PPCZ_CHECK(stat(path, &info) == 0 && S_ISDIR(info.st_mode), PPCZ_ERR_IO,
+               "%s: not a directory", path);
+    return 0;
+}
+
+static void write_summary(FILE *out, const command_line *cl, const ppcz_frame_info *frame,
+                          const ppcz_fracture_metrics *m, const char *wellbore_source)
+{
+    fprintf(out, "%s, frame %ld (time %g s): %ld fractured cohesive elements (damage >= %g)\n",
+            cl->results, frame->number, frame->time, m->n_fractured, cl->post.damage_threshold);
+    fprintf(out, "wellbore (%g, %g) m, from the %s; fracture direction (%.4f, %.4f)\n", m->wellbore[0],
+            m->wellbore[1], wellbore_source, m->direction[0], m->direction[1]);
+    for (int w = 0; w < 2; w++)
+        fprintf(out, "wing %d: L%d = %.6g m, H%d = %.6g m (%ld segments)\n", w + 1, w + 1,
+                m->wing[w].length, w + 1, m->wing[w].width, m->wing[w].segment_count);
+    fprintf(out, "L = %.6g m, SRS = %.6g m^2\n", m->L, m->SRS);
+    if (m->box.count)
+        fprintf(out, "D = %.4f (R^2 = %.4f) over boxes %.4g..%.4g m (%d sizes)\n", m->D, m->D_R2,
+                m->box.box_size[m->box.count - 1], m->box.box_size[0], m->box.count);
+    else
+        fprintf(out, "D undefined: no fractured trace of positive extent\n");
+}
+
+static int write_file_with(const char *directory, const char *name, char *path, size_t size)
+{
+    int n = snprintf(path, size, "%s/%s", directory, name);
+    PPCZ_CHECK(n > 0 && (size_t)n < size, PPCZ_ERR_INPUT, "%s/%s: path too long", directory, name);
+    return 0;
+}
+
+/* metrics.csv: every frame, measured about the same wellbore. */
+static int write_time_series(const ppcz_result *result, const command_line *cl, const double wellbore[2])
+{
+    char path[4200];
+    PPCZ_CALL(write_file_with(cl->directory, "metrics.csv", path, sizeof path));
+    FILE *out = fopen(path, "w");
+    PPCZ_CHECK(out, PPCZ_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
+    ppcz_metrics_write_csv_header(out);
+    int status = 0;
+    for (long k = 0; k < result->frame_count && status == 0; k++) {
+        ppcz_frame_fields fields;
+        ppcz_fracture_metrics m;
+        status = ppcz_result_read_frame(result, k, &fields);
+        if (status == 0) status = ppcz_fracture_metrics_compute(&result->mesh, &fields, &cl->post,
+                                                                wellbore, &m, NULL);
+        if (status == 0) ppcz_metrics_write_csv_row(out, &result->frames[k], &m);
+        ppcz_frame_fields_free(&fields);
+    }
+    int failed = ferror(out);
+    failed |= fclose(out) != 0;
+    PPCZ_CALL(status);
+    PPCZ_CHECK(!failed, PPCZ_ERR_IO, "%s: write failed", path);
+    return 0;
+}
+
+static int write_frame_tables(const ppcz_result *result, const command_line *cl,
+                              const ppcz_frame_info *frame, const ppcz_fracture_metrics *m,
+                              const ppcz_fracture_set *set, const ppcz_fracture_set *trace,
+                              const char *wellbore_source)
+{
+    char path[4200];
+    PPCZ_CALL(write_file_with(cl->directory, "fractures.csv", path, sizeof path));
+    PPCZ_CALL(ppcz_segments_write_csv(path, set, &result->mesh));
+    PPCZ_CALL(write_file_with(cl->directory, "wings.csv", path, sizeof path));
+    PPCZ_CALL(ppcz_wings_write_csv(path, m));
+    PPCZ_CALL(write_file_with(cl->directory, "box_counts.csv", path, sizeof path));
+    PPCZ_CALL(ppcz_box_counts_write_csv(path, trace->segments, trace->count, m));
+    const char *names[2] = {"metrics.json", "summary.txt"};
+    for (int k = 0; k < 2; k++) {
+        PPCZ_CALL(write_file_with(cl->directory, names[k], path, sizeof path));
+        FILE *out = fopen(path, "w");
+        PPCZ_CHECK(out, PPCZ_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
+        if (k == 0) ppcz_metrics_write_json(out, m);
+        else write_summary(out, cl, frame, m, wellbore_source);
+        int failed = ferror(out);
+        failed |= fclose(out) != 0;
+        PPCZ_CHECK(!failed, PPCZ_ERR_IO, "%s: write failed", path);
+    }
+    return 0;
+}
+
+static int run(const command_line *cl)
+{
+    ppcz_result *result;
+    PPCZ_CALL(ppcz_result_open(cl->results, &result));
+    long index = result->frame_count - 1;
+    double wellbore[2];
+    const char *source = "";
+    ppcz_frame_fields fields = {0};
+    ppcz_fracture_set set = {0}, trace = {0};
+    ppcz_fracture_metrics m;
+    long unused;
+    int status = cl->frame >= 0 ? ppcz_result_find_frame(result, cl->frame, &index) : 0;
+    if (status == 0) status = ppcz_wellbore_locate(result, &cl->post, wellbore, &source);
+    if (status == 0) status = ppcz_result_read_frame(result, index, &fields);
+    if (status == 0) status = ppcz_fracture_metrics_compute(&result->mesh, &fields, &cl->post, wellbore,
+                                                            &m, &set);
+    /* the unsplit trace, for the box counts table */
+    if (status == 0 && cl->directory)
+        status = ppcz_fracture_extract(&result->mesh, &fields, cl->post.damage_threshold,
+                                       cl->post.deformed, &trace, &unused);
+    if (status == 0 && cl->directory) status = make_directory(cl->directory);
+    if (status == 0 && cl->directory) status = write_time_series(result, cl, wellbore);
+    if (status == 0 && cl->directory)
+        status = write_frame_tables(result, cl, &result->frames[index], &m, &set, &trace, source);
+    if (status == 0) {
+        if (cl->json) ppcz_metrics_write_json(stdout, &m);
+        else write_summary(stdout, cl, &result->frames[index], &m, source);
+    }
+    ppcz_fracture_set_free(&set);
+    ppcz_fracture_set_free(&trace);
+    ppcz_frame_fields_free(&fields);
+    ppcz_result_close(result);
+    return status;
+}
+
+int main(int argc, char **argv)
+{
+    command_line cl;
+    int status = parse_command_line(argc, argv, &cl);
+    if (status == 0) status = run(&cl);
+    if (status < 0) {
+        fprintf(stderr, "ppcz-post: %s\n", ppcz_error_message());
+        return 1;
+    }
+    return fflush(stdout) == 0 ? 0 : 1;
+}

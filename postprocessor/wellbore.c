@@ -1,0 +1,78 @@
+/* wellbore.c: where the wellbore is, the centre of the wing split.  In order:
+ * the --wellbore option; the attribute "wellbore" of /mesh or / in the result;
+ * the node of highest fracture-fluid pressure PF in the last frame (the fluid
+ * flows away from the injection, so PF peaks there); the length-weighted centre
+ * of the last frame's fractured trace; the origin.  One position serves every
+ * frame, so the wings of a time series are comparable. */
+#include "ppcz_post.h"
+#include "ppcz_error.h"
+
+#include <math.h>
+
+/* 1 and the position if some node carries a finite PF, else 0. */
+static int highest_fluid_pressure(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+                                  double wellbore[2])
+{
+    if (!fields->fluid_pressure) return 0;
+    long best = -1;
+    for (long n = 0; n < mesh->node_count; n++)
+        if (isfinite(fields->fluid_pressure[n]) &&
+            (best < 0 || fields->fluid_pressure[n] > fields->fluid_pressure[best]))
+            best = n;
+    if (best < 0) return 0;
+    wellbore[0] = mesh->nodes[2 * best];
+    wellbore[1] = mesh->nodes[2 * best + 1];
+    return 1;
+}
+
+static int trace_centre(const ppcz_fracture_set *set, double centre[2])
+{
+    double total = 0, sum[2] = {0, 0};
+    for (long s = 0; s < set->count; s++) {
+        const ppcz_segment *g = &set->segments[s];
+        double length = hypot(g->b[0] - g->a[0], g->b[1] - g->a[1]);
+        for (int d = 0; d < 2; d++) sum[d] += length * 0.5 * (g->a[d] + g->b[d]);
+        total += length;
+    }
+    if (!(total > 0)) return 0;
+    centre[0] = sum[0] / total;
+    centre[1] = sum[1] / total;
+    return 1;
+}
+
+int ppcz_wellbore_locate(const ppcz_result *result, const ppcz_post_options *options,
+                         double wellbore[2], const char **source)
+{
+    if (options->has_wellbore) {
+        wellbore[0] = options->wellbore[0];
+        wellbore[1] = options->wellbore[1];
+        *source = "command line";
+        return 0;
+    }
+    if (result->mesh.has_wellbore) {
+        wellbore[0] = result->mesh.wellbore[0];
+        wellbore[1] = result->mesh.wellbore[1];
+        *source = "result file";
+        return 0;
+    }
+    ppcz_frame_fields fields;
+    PPCZ_CALL(ppcz_result_read_frame(result, result->frame_count - 1, &fields));
+    int found = highest_fluid_pressure(&result->mesh, &fields, wellbore);
+    *source = "highest fracture-fluid pressure";
+    if (!found) {
+        ppcz_fracture_set set = {0};
+        long fractured;
+        int status = ppcz_fracture_extract(&result->mesh, &fields, options->damage_threshold, 0,
+                                           &set, &fractured);
+        found = status == 0 && trace_centre(&set, wellbore);
+        ppcz_fracture_set_free(&set);
+        *source = "centre of the fractured trace";
+        if (status < 0) { ppcz_frame_fields_free(&fields); return status; }
+    }
+    ppcz_frame_fields_free(&fields);
+    if (!found) {
+        wellbore[0] = wellbore[1] = 0;
+        *source = "origin (no other clue)";
+    }
+    return 0;
+}

@@ -60,6 +60,14 @@ static int parse_numbers(const char *text, double *values, int most)
     return -1;
 }
 
+static int takes_value(const char *option)
+{
+    const char *options[5] = {"--frame", "-o", "--damage-threshold", "--wellbore", "--box-range"};
+    for (int k = 0; k < 5; k++)
+        if (!strcmp(option, options[k])) return 1;
+    return 0;
+}
+
 static int parse_command_line(int argc, char **argv, command_line *cl)
 {
     memset(cl, 0, sizeof *cl);
@@ -73,7 +81,7 @@ static int parse_command_line(int argc, char **argv, command_line *cl)
         else if (!strcmp(a, "--json")) cl->json = 1;
         else if (!strcmp(a, "--last")) cl->frame = -1;
         else if (!strcmp(a, "--deformed")) cl->post.deformed = 1;
-        else if (a[0] == '-' && a[1] != '\0' && !value)
+        else if (takes_value(a) && !value)
             return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s needs a value (see --help)", a);
         else if (!strcmp(a, "--frame")) {
             errno = 0;

@@ -1,0 +1,226 @@
+/* t03-post-cli: ppcz-post end to end on result files in the driver's layout,
+ * written by the fixture: known L, H, SRS of a fracture drawn on a grid, the
+ * JSON keys, an earlier frame, the wellbore from the attribute, the option and
+ * the fluid pressure, the CSV of every frame, and bad input (missing file, not
+ * HDF5, no frames, no such frame, bad connectivity, bad options) exiting
+ * non-zero with a clear message. */
+#include "result_fixture.h"
+#include "test_report.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+
+static char program[512], data[512];
+
+/* Runs ppcz-post with `arguments`; returns its exit status, output in `out`. */
+static int post(const char *arguments, char *out, size_t size)
+{
+    char command[2048];
+    snprintf(command, sizeof command, "%s %s 2>&1", program, arguments);
+    FILE *pipe = popen(command, "r");
+    if (!pipe) return -1;
+    size_t n = fread(out, 1, size - 1, pipe);
+    out[n] = '\0';
+    int status = pclose(pipe);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+static double json_value(const char *json, const char *key)
+{
+    char pattern[64];
+    snprintf(pattern, sizeof pattern, "\"%s\": ", key);
+    const char *p = strstr(json, pattern);
+    return p ? strtod(p + strlen(pattern), NULL) : NAN;
+}
+
+/* The JSON object has exactly the nine keys, in this order, and nothing else. */
+static int json_has_exactly_the_keys(const char *json)
+{
+    const char *keys[9] = {"L1", "L2", "H1", "H2", "L", "SRS", "D", "D_R2", "n_fractured"};
+    const char *p = json;
+    for (int k = 0; k < 9; k++) {
+        char pattern[32];
+        snprintf(pattern, sizeof pattern, "\"%s\": ", keys[k]);
+        p = strstr(p, pattern);
+        if (!p) return 0;
+    }
+    int colons = 0, quotes = 0;
+    for (const char *c = json; *c; c++) colons += *c == ':', quotes += *c == '"';
+    return json[0] == '{' && colons == 9 && quotes == 18;
+}
+
+/* The grid of 0.05 m quads over [-1, 1]^2 and two frames: frame 0 a short
+ * fracture (x from -0.2 to 0.3 on y = 0), frame 1 the grown one: left wing to
+ * x = -0.5 with a branch down to y = -0.1 at x = -0.2, right wing to x = 0.7
+ * with a branch up to y = 0.2 at x = 0.3.  Grid point (i, j) is at
+ * (-1 + 0.05 i, -1 + 0.05 j), so x = 0 is i = 20 and y = 0 is j = 20. */
+static fixture_grid grid;
+static fixture_frame frames[2];
+
+static int draw_fractures(void)
+{
+    if (fixture_grid_create(&grid, 40, 40, -1, -1, 0.05) < 0) return -1;
+    for (int k = 0; k < 2; k++)
+        if (fixture_frame_create(&frames[k], &grid, 0.5 * (k + 1)) < 0) return -1;
+    int bad = 0;
+    /* higher PF nearer the wellbore (20, 20), as the flow from the injection */
+    bad |= fixture_frame_fracture(&frames[0], &grid, 20, 20, 16, 20, 1e-4, 30e6);
+    bad |= fixture_frame_fracture(&frames[0], &grid, 20, 20, 26, 20, 1e-4, 29e6);
+    bad |= fixture_frame_fracture(&frames[1], &grid, 20, 20, 10, 20, 2e-4, 29e6);
+    bad |= fixture_frame_fracture(&frames[1], &grid, 16, 20, 16, 18, 1e-4, 28e6);
+    bad |= fixture_frame_fracture(&frames[1], &grid, 20, 20, 34, 20, 2e-4, 29e6);
+    bad |= fixture_frame_fracture(&frames[1], &grid, 26, 20, 26, 24, 1e-4, 28e6);
+    /* the node of highest PF: the wellbore at (0, 0) */
+    frames[1].fluid_pressure[(long)20 * 41 + 20] = 31e6;
+    /* a damaged element below the threshold does not count */
+    frames[1].damage[grid.vertical_edge[(long)5 * 41 + 5]] = 0.5;
+    return bad;
+}
+
+static void path_in_data(char *path, size_t size, const char *name)
+{
+    snprintf(path, size, "%s/%s", data, name);
+}
+
+static void check_known_answers(const char *label, const char *json, double tol)
+{
+    char name[128];
+    const double L1 = 0.5, H1 = 0.1, L2 = 0.7, H2 = 0.2;
+    snprintf(name, sizeof name, "%s: L1 - 0.5", label);
+    test_error_bound(name, json_value(json, "L1") - L1, tol);
+    snprintf(name, sizeof name, "%s: H1 - 0.1", label);
+    test_error_bound(name, json_value(json, "H1") - H1, tol);
+    snprintf(name, sizeof name, "%s: L2 - 0.7", label);
+    test_error_bound(name, json_value(json, "L2") - L2, tol);
+    snprintf(name, sizeof name, "%s: H2 - 0.2", label);
+    test_error_bound(name, json_value(json, "H2") - H2, tol);
+    snprintf(name, sizeof name, "%s: L - 1.2", label);
+    test_error_bound(name, json_value(json, "L") - (L1 + L2), tol);
+    snprintf(name, sizeof name, "%s: SRS - 0.19", label);
+    test_error_bound(name, json_value(json, "SRS") - (L1 * H1 + L2 * H2), tol);
+    /* 10 + 2 + 14 + 4 fully damaged edges */
+    CHECK_MSG(json_value(json, "n_fractured") == 30, label);
+}
+
+static long count_lines(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return -1;
+    long lines = 0;
+    for (int c; (c = fgetc(f)) != EOF;) lines += c == '\n';
+    fclose(f);
+    return lines;
+}
+
+int main(int argc, char **argv)
+{
+    (void)argc;
+    /* build/.../tests/post/t03-post-cli -> build/.../bin/ppcz-post */
+    snprintf(program, sizeof program, "%s", argv[0]);
+    char *tests = strstr(program, "tests/post/");
+    if (!tests) { puts("run me as BUILD/tests/post/t03-post-cli"); return 1; }
+    snprintf(data, sizeof data, "%.*stests/post/t03-data", (int)(tests - program), program);
+    strcpy(tests, "bin/ppcz-post");
+    char command[1200], out[16384], path[1300], arguments[2048];
+    snprintf(command, sizeof command, "rm -rf %s && mkdir -p %s", data, data);
+    if (system(command) != 0 || draw_fractures() != 0) { puts("cannot set up the fixture"); return 1; }
+
+    char with_wellbore[600], without_wellbore[600];
+    path_in_data(with_wellbore, sizeof with_wellbore, "grown.h5");
+    path_in_data(without_wellbore, sizeof without_wellbore, "no-wellbore.h5");
+    fixture_options options = {.write_wellbore = 1, .wellbore = {0, 0}, .write_frames = 1,
+                               .frame_count = 2, .frames = frames};
+    CHECK(fixture_write(with_wellbore, &grid, &options) == 0);
+    options.write_wellbore = 0;
+    CHECK(fixture_write(without_wellbore, &grid, &options) == 0);
+
+    /* The last frame, wellbore from the attribute. */
+    snprintf(arguments, sizeof arguments, "%s --json", with_wellbore);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    printf("ppcz-post --json: %s", out);
+    CHECK(json_has_exactly_the_keys(out));
+    check_known_answers("attribute wellbore", out, 1e-9);
+    double dimension = json_value(out, "D"), r2 = json_value(out, "D_R2");
+    CHECK(dimension > 0.9 && dimension < 1.6 && r2 > 0.8 && r2 <= 1);
+
+    /* Wellbore from the highest PF, and from the option: the same answers. */
+    snprintf(arguments, sizeof arguments, "%s --json --last", without_wellbore);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    check_known_answers("wellbore from PF", out, 1e-9);
+    snprintf(arguments, sizeof arguments, "%s --json --wellbore 0,0", without_wellbore);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    check_known_answers("wellbore option", out, 1e-9);
+    /* A wellbore moved 0.1 m left shortens the left wing and lengthens the right. */
+    snprintf(arguments, sizeof arguments, "%s --json --wellbore -0.1,0", without_wellbore);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    test_error_bound("moved wellbore: L1 - 0.4", json_value(out, "L1") - 0.4, 1e-9);
+    test_error_bound("moved wellbore: L2 - 0.8", json_value(out, "L2") - 0.8, 1e-9);
+
+    /* Frame 0: x from -0.2 to 0.3, no branches. */
+    snprintf(arguments, sizeof arguments, "%s --json --frame 0", with_wellbore);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    test_error_bound("frame 0: L1 - 0.2", json_value(out, "L1") - 0.2, 1e-9);
+    test_error_bound("frame 0: L2 - 0.3", json_value(out, "L2") - 0.3, 1e-9);
+    test_error_bound("frame 0: SRS", json_value(out, "SRS"), 1e-12);
+    CHECK(json_value(out, "n_fractured") == 10);
+
+    /* A lower damage threshold takes in the half-damaged element too. */
+    snprintf(arguments, sizeof arguments, "%s --json --damage-threshold 0.4", with_wellbore);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    CHECK(json_value(out, "n_fractured") == 31);
+
+    /* -o DIR: a row per frame in metrics.csv, and the frame's tables. */
+    char directory[600];
+    path_in_data(directory, sizeof directory, "out/nested");
+    snprintf(arguments, sizeof arguments, "%s -o %s", with_wellbore, directory);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    CHECK(strstr(out, "L = 1.2 m, SRS = 0.19 m^2") != NULL);
+    const char *tables[6] = {"metrics.csv", "metrics.json", "summary.txt", "fractures.csv",
+                             "wings.csv", "box_counts.csv"};
+    long expected_lines[6] = {3, 1, 6, 1 + 30, 3, -1};
+    for (int k = 0; k < 6; k++) {
+        snprintf(path, sizeof path, "%s/%s", directory, tables[k]);
+        long lines = count_lines(path);
+        printf("%s: %ld lines\n", tables[k], lines);
+        CHECK_MSG(expected_lines[k] < 0 ? lines > 10 : lines == expected_lines[k], tables[k]);
+    }
+
+    /* Bad input: each exits 1 with a message naming the problem. */
+    struct { const char *arguments, *message; } bad[] = {
+        {"%s/missing.h5", "cannot open"},
+        {"%s/not-hdf5.h5", "not an HDF5 file"},
+        {"%s/no-frames.h5", "no frames"},
+        {"%s/grown.h5 --frame 7", "no frame 7"},
+        {"%s/bad-rows.h5", "outside 0.."},
+        {"%s/grown.h5 --frame x", "not a frame number"},
+        {"%s/grown.h5 --damage-threshold 2", "(0, 1]"},
+        {"%s/grown.h5 --box-range 1,0.1", "MIN,MAX"},
+        {"%s/grown.h5 --bogus", "unknown option"},
+        {"", "no results file"},
+    };
+    path_in_data(path, sizeof path, "not-hdf5.h5");
+    FILE *text = fopen(path, "w");
+    if (text) { fputs("*NODE\n1, 0, 0\n", text); fclose(text); }
+    path_in_data(path, sizeof path, "no-frames.h5");
+    options.write_frames = 0;
+    CHECK(fixture_write(path, &grid, &options) == 0);
+    path_in_data(path, sizeof path, "bad-rows.h5");
+    options.write_frames = 1;
+    options.node_row_offset = 100000;
+    CHECK(fixture_write(path, &grid, &options) == 0);
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        snprintf(arguments, sizeof arguments, bad[k].arguments, data);
+        int status = post(arguments, out, sizeof out);
+        printf("ppcz-post %s -> exit %d: %s", arguments, status, out);
+        CHECK_MSG(status == 1, bad[k].arguments);
+        CHECK_MSG(strstr(out, bad[k].message) != NULL, bad[k].message);
+        CHECK_MSG(strstr(out, "HDF5-DIAG") == NULL, "no HDF5 error stack printed");
+    }
+
+    for (int k = 0; k < 2; k++) fixture_frame_free(&frames[k]);
+    fixture_grid_free(&grid);
+    return test_summary();
+}

@@ -1,0 +1,90 @@
+# plot-common.py: what the plot-* scripts and scripts/study share: finding ppcz-post, making sure
+# its tables exist for a result, reading CSV tables, a straight-line fit with R^2.
+# Run the scripts with /usr/bin/python3 (Debian's h5py and matplotlib).
+import csv
+import math
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def fail(message):
+    sys.stderr.write("%s: %s\n" % (os.path.basename(sys.argv[0]), message))
+    sys.exit(1)
+
+
+def post_program():
+    for build in ("build", "build/asan"):
+        path = os.path.join(ROOT, build, "bin", "ppcz-post")
+        if os.access(path, os.X_OK):
+            return path
+    fail("ppcz-post is not built (run make)")
+
+
+def ensure_tables(results, directory, extra=()):
+    """Runs ppcz-post RESULTS -o DIR unless DIR holds its tables newer than RESULTS."""
+    wanted = [os.path.join(directory, name) for name in ("fractures.csv", "wings.csv", "box_counts.csv", "metrics.csv")]
+    fresh = all(os.path.exists(p) and os.path.getmtime(p) >= os.path.getmtime(results) for p in wanted)
+    if fresh and not extra:
+        return
+    command = [post_program(), results, "-o", directory] + list(extra)
+    done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        fail(done.stderr.strip() or "ppcz-post failed")
+
+
+def read_table(path):
+    """A CSV with a header as a dict of columns (numbers where they parse)."""
+    if not os.path.exists(path):
+        fail("%s: no such table" % path)
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    columns = {}
+    for row in rows:
+        for key, value in row.items():
+            try:
+                value = float(value)
+            except (TypeError, ValueError):
+                pass
+            columns.setdefault(key, []).append(value)
+    return columns
+
+
+def line_fit(x, y):
+    """Least-squares y = a + b x; returns (a, b, R^2), NaN where undefined."""
+    pairs = [(a, b) for a, b in zip(x, y) if math.isfinite(a) and math.isfinite(b)]
+    n = len(pairs)
+    if n < 2:
+        return float("nan"), float("nan"), float("nan")
+    mx = sum(p[0] for p in pairs) / n
+    my = sum(p[1] for p in pairs) / n
+    sxx = sum((p[0] - mx) ** 2 for p in pairs)
+    sxy = sum((p[0] - mx) * (p[1] - my) for p in pairs)
+    syy = sum((p[1] - my) ** 2 for p in pairs)
+    if sxx == 0:
+        return float("nan"), float("nan"), float("nan")
+    b = sxy / sxx
+    a = my - b * mx
+    r2 = 1 - max(syy - b * sxy, 0) / syy if syy > 0 else 1.0
+    return a, b, r2
+
+
+def elset_names(h5):
+    if "mesh/elset_names" not in h5:
+        return []
+    return [n.decode() if isinstance(n, bytes) else str(n) for n in h5["mesh/elset_names"][()]]
+
+
+def frame_group(h5, frame):
+    """The /frames/NNNNNN group of frame number `frame` (None: the last)."""
+    if "frames" not in h5 or len(h5["frames"]) == 0:
+        fail("%s: no frames" % h5.filename)
+    names = sorted((int(n), n) for n in h5["frames"] if n.isdigit())
+    if frame is None:
+        return h5["frames"][names[-1][1]], names[-1][0]
+    for number, name in names:
+        if number == frame:
+            return h5["frames"][name], number
+    fail("%s: no frame %d" % (h5.filename, frame))

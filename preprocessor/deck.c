@@ -1,0 +1,306 @@
+/* deck.c: the Abaqus-format deck, in the keyword subset ppcz-run reads
+ * (docs/preprocessor.md lists what each block is for).  Units are SI; the
+ * permeability is written as Abaqus wants it, k = kappa gamma_w / mu_pore in
+ * m/s with SPECIFIC = gamma_w, and the porosity n as the void ratio n/(1-n).
+ * The deck is written to a temporary file in the target's directory and
+ * renamed at the end, so a failed run never leaves a deck that looks done. */
+#include "ppcz_prep.h"
+#include "ppcz_error.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static const char *class_elset[PPCZ_COH_CLASSES] = {"COH_MATRIX", "COH_GRAVEL", "COH_INTERFACE"};
+static const char *class_title[PPCZ_COH_CLASSES] = {"matrix-matrix", "gravel-gravel",
+                                                    "matrix-gravel interface"};
+
+void ppcz_cohesive_properties(const struct ppcz_scene *s, int cls, double h, double p[16])
+{
+    double tn0, ts0, g1, g2, modulus;
+    if (cls == PPCZ_COH_MATRIX) {
+        tn0 = s->matrix.tensile_strength; ts0 = s->matrix.shear_strength;
+        g1 = s->matrix.mode_I_energy; g2 = s->matrix.mode_II_energy;
+        modulus = s->matrix.young_modulus;
+    } else if (cls == PPCZ_COH_GRAVEL) {
+        tn0 = s->gravel.tensile_strength; ts0 = s->gravel.shear_strength;
+        g1 = s->gravel.mode_I_energy; g2 = s->gravel.mode_II_energy;
+        modulus = s->gravel.young_modulus;
+    } else {
+        tn0 = s->interface.tensile_strength; ts0 = s->interface.shear_strength;
+        g1 = s->interface.mode_I_energy; g2 = s->interface.mode_II_energy;
+        /* the stiffer side: the added compliance stays small on both */
+        modulus = fmax(s->matrix.young_modulus, s->gravel.young_modulus);
+    }
+    double kn = s->penalty_rule == PPCZ_PENALTY_FIXED ? s->penalty_stiffness
+                                                       : s->penalty_factor * modulus / h;
+    double values[16] = {kn, s->shear_penalty_ratio * kn, tn0, ts0, g1, g2, s->bk_eta,
+                         s->viscosity, s->power_law_index, s->leakoff, s->leakoff,
+                         s->initial_gap, s->viscous_regularization, s->thickness,
+                         s->pore_pressure, s->max_damage};
+    memcpy(p, values, sizeof values);
+}
+
+struct writer {
+    FILE *f;
+    int count; /* items on the current line */
+};
+
+static void list_item(struct writer *w, int id)
+{
+    fprintf(w->f, w->count == 0 ? "%d" : ", %d", id);
+    if (++w->count == 16) {
+        fputc('\n', w->f);
+        w->count = 0;
+    }
+}
+
+static void list_end(struct writer *w)
+{
+    if (w->count)
+        fputc('\n', w->f);
+    w->count = 0;
+}
+
+static void write_nset_flag(FILE *f, const struct ppcz_model *m, const char *name, int flags)
+{
+    struct writer w = {f, 0};
+    fprintf(f, "*NSET, NSET=%s\n", name);
+    for (int v = 0; v < m->bulk_node_count; v++)
+        if (m->boundary_flags[v] & flags)
+            list_item(&w, v + 1);
+    list_end(&w);
+}
+
+static void write_header(FILE *f, const struct ppcz_scene *s, const struct ppcz_model *m,
+                         const struct ppcz_deck_info *info)
+{
+    int phase_count[2] = {0, 0};
+    for (int q = 0; q < m->quad_count; q++)
+        phase_count[m->phase[q]]++;
+    fprintf(f, "** ppcz-prep deck: %s\n", s->name);
+    fprintf(f, "** scene: %s\n", info->scene_path ? info->scene_path : "(none)");
+    if (info->geometry_path)
+        fprintf(f, "** geometry: %s\n", info->geometry_path);
+    else
+        fprintf(f, "** mesh: %s, size %g m; seed %llu\n",
+                s->mesh_method == PPCZ_MESH_CONFORMING ? "conforming (gmsh)" : "structured",
+                s->mesh_size, (unsigned long long)s->seed);
+    if (info->packing) {
+        const struct ppcz_packing *p = info->packing;
+        fprintf(f, "** gravels: %d, area fraction %.4f (target %.4f), max deviation from the grading "
+                "%.2f points\n", p->count, p->achieved_fraction, p->target_fraction,
+                100 * p->max_grading_deviation);
+        for (int c = 0; c < s->class_count; c++)
+            fprintf(f, "**   class %d, %g-%g mm: %d gravels, %.4f of the specimen\n", c + 1,
+                    1e3 * s->class_min[c], 1e3 * s->class_max[c], p->per_class[c],
+                    p->class_area[c] / p->specimen_area);
+    }
+    fprintf(f, "** nodes: %d (bulk %d, fracture-fluid %d)\n", m->node_count, m->bulk_node_count,
+            m->node_count - m->bulk_node_count);
+    fprintf(f, "** quads: %d (matrix %d, gravel %d); interior edges %d\n", m->quad_count,
+            phase_count[0], phase_count[1], m->interior_edge_count);
+    fprintf(f, "** cohesive elements: %d (matrix %d, gravel %d, interface %d)\n", m->cohesive_count,
+            m->class_count[0], m->class_count[1], m->class_count[2]);
+    if (info->mesh)
+        fprintf(f, "** mesh quality: scaled Jacobian min %.3f mean %.3f; aspect ratio max %.2f; "
+                "edges %.4g-%.4g m\n", info->mesh->min_quality, info->mesh->mean_quality,
+                info->mesh->max_aspect, info->mesh->min_edge, info->mesh->max_edge);
+    fprintf(f, "** element form: %d dof (bulk %s); injection node %d\n", s->element_form,
+            s->element_form == 14 ? "CPE4P" : "CPE4", m->injection_node + 1);
+}
+
+static double void_ratio(double porosity) { return porosity / (1 - porosity); }
+
+static void write_material(FILE *f, const struct ppcz_scene *s, const char *name,
+                           const struct ppcz_material *mat)
+{
+    fprintf(f, "*SOLID SECTION, ELSET=%s, MATERIAL=%s\n%.10g\n", name, name, s->thickness);
+    fprintf(f, "*MATERIAL, NAME=%s\n*ELASTIC\n%.10g, %.10g\n", name, mat->young_modulus,
+            mat->poisson_ratio);
+    if (s->element_form == 14) {
+        double gamma = s->pore_fluid_density * s->gravity;
+        fprintf(f, "*PERMEABILITY, SPECIFIC=%.10g\n%.10g\n", gamma,
+                mat->permeability * gamma / s->pore_fluid_viscosity);
+        if (s->grain_bulk_modulus > 0 || s->fluid_bulk_modulus > 0)
+            fprintf(f, "*POROUS BULK MODULI\n%.10g, %.10g\n", s->grain_bulk_modulus,
+                    s->fluid_bulk_modulus);
+    }
+}
+
+/* Initial stress, tension positive: effective for CPE4P, total for CPE4. */
+static void initial_stress(const struct ppcz_scene *s, double nu, double out[4])
+{
+    double c = cos(s->sigma_H_azimuth), sn = sin(s->sigma_H_azimuth);
+    double sxx = -(s->sigma_H * c * c + s->sigma_h * sn * sn);
+    double syy = -(s->sigma_H * sn * sn + s->sigma_h * c * c);
+    double sxy = -(s->sigma_H - s->sigma_h) * c * sn;
+    if (s->element_form == 14) {
+        sxx += s->pore_pressure;
+        syy += s->pore_pressure;
+    }
+    out[0] = sxx;
+    out[1] = syy;
+    out[2] = nu * (sxx + syy); /* plane strain */
+    out[3] = sxy;
+}
+
+static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_model *m,
+                       const struct ppcz_deck_info *info, int *quad_id)
+{
+    const int nb = m->bulk_node_count, n = m->node_count;
+    const int poro = s->element_form == 14;
+    write_header(f, s, m, info);
+    fputs("*NODE\n", f);
+    for (int v = 0; v < n; v++)
+        fprintf(f, "%d, %.12g, %.12g\n", v + 1, m->xy[2 * v], m->xy[2 * v + 1]);
+    int id = 0;
+    const char *phase_name[2] = {"MATRIX", "GRAVEL"};
+    for (int ph = 0; ph < 2; ph++) {
+        fprintf(f, "*ELEMENT, TYPE=%s, ELSET=%s\n", poro ? "CPE4P" : "CPE4", phase_name[ph]);
+        for (int q = 0; q < m->quad_count; q++)
+            if (m->phase[q] == ph) {
+                const int *v = &m->quad[4 * q];
+                quad_id[q] = ++id;
+                fprintf(f, "%d, %d, %d, %d, %d\n", id, v[0] + 1, v[1] + 1, v[2] + 1, v[3] + 1);
+            }
+    }
+    fprintf(f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, UNSYMM\n"
+               "%s\n5, 8\n", poro ? "1, 2, 8" : "1, 2");
+    for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
+        fprintf(f, "** %s cohesive elements: %d\n*ELEMENT, TYPE=U1, ELSET=%s\n", class_title[cls],
+                m->class_count[cls], class_elset[cls]);
+        for (int e = 0; e < m->cohesive_count; e++)
+            if (m->cohesive_class[e] == cls) {
+                const int *v = &m->cohesive[6 * e];
+                fprintf(f, "%d, %d, %d, %d, %d, %d, %d\n", ++id, v[0] + 1, v[1] + 1, v[2] + 1,
+                        v[3] + 1, v[4] + 1, v[5] + 1);
+            }
+    }
+    for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
+        double p[16];
+        ppcz_cohesive_properties(s, cls, m->mesh_size, p);
+        fprintf(f, "** Kn Ks tn0 ts0 GIc GIIc eta mu / n' ct cb g0 zeta thick p_far Dmax\n"
+                   "*UEL PROPERTY, ELSET=%s\n", class_elset[cls]);
+        for (int i = 0; i < 16; i++)
+            fprintf(f, i % 8 == 7 ? "%.10g\n" : "%.10g, ", p[i]);
+    }
+    fprintf(f, "*NSET, NSET=BULK_NODES, GENERATE\n1, %d, 1\n", nb);
+    if (n > nb)
+        fprintf(f, "*NSET, NSET=FRACTURE_FLUID, GENERATE\n%d, %d, 1\n", nb + 1, n);
+    write_nset_flag(f, m, "LEFT", PPCZ_ON_LEFT);
+    write_nset_flag(f, m, "RIGHT", PPCZ_ON_RIGHT);
+    write_nset_flag(f, m, "BOTTOM", PPCZ_ON_BOTTOM);
+    write_nset_flag(f, m, "TOP", PPCZ_ON_TOP);
+    write_nset_flag(f, m, "OUTER", PPCZ_ON_LEFT | PPCZ_ON_RIGHT | PPCZ_ON_BOTTOM | PPCZ_ON_TOP);
+    if (m->injection_node >= 0)
+        fprintf(f, "*NSET, NSET=INJECTION\n%d\n", m->injection_node + 1);
+    /* Void ratio by node: gravel where every quad at the node is gravel. */
+    int *gravel_only = malloc((size_t)(nb ? nb : 1) * sizeof(int));
+    if (poro && gravel_only) {
+        for (int v = 0; v < nb; v++)
+            gravel_only[v] = -1;
+        for (int q = 0; q < m->quad_count; q++)
+            for (int k = 0; k < 4; k++) {
+                int v = m->quad[4 * q + k];
+                gravel_only[v] = (gravel_only[v] != 0) && m->phase[q] == PPCZ_PHASE_GRAVEL;
+            }
+        for (int ph = 0; ph < 2; ph++) {
+            struct writer w = {f, 0};
+            fprintf(f, "*NSET, NSET=%s_NODES\n", phase_name[ph]);
+            for (int v = 0; v < nb; v++)
+                if (gravel_only[v] == ph)
+                    list_item(&w, v + 1);
+            list_end(&w);
+        }
+    }
+    free(gravel_only);
+    write_material(f, s, "MATRIX", &s->matrix);
+    write_material(f, s, "GRAVEL", &s->gravel);
+
+    if (poro)
+        fprintf(f, "*INITIAL CONDITIONS, TYPE=PORE PRESSURE\nBULK_NODES, %.10g\n", s->pore_pressure);
+    if (n > nb)
+        fprintf(f, "*INITIAL CONDITIONS, TYPE=PORE PRESSURE\nFRACTURE_FLUID, %.10g\n", s->pore_pressure);
+    if (poro)
+        fprintf(f, "*INITIAL CONDITIONS, TYPE=RATIO\nMATRIX_NODES, %.10g\nGRAVEL_NODES, %.10g\n",
+                void_ratio(s->matrix.porosity), void_ratio(s->gravel.porosity));
+    double sm[4], sg[4];
+    initial_stress(s, s->matrix.poisson_ratio, sm);
+    initial_stress(s, s->gravel.poisson_ratio, sg);
+    fprintf(f, "** %s stress, tension positive\n*INITIAL CONDITIONS, TYPE=STRESS\n"
+               "MATRIX, %.10g, %.10g, %.10g, %.10g\nGRAVEL, %.10g, %.10g, %.10g, %.10g\n",
+            poro ? "effective" : "total", sm[0], sm[1], sm[2], sm[3], sg[0], sg[1], sg[2], sg[3]);
+
+    fputs("*STEP, NAME=GEOSTATIC\n*GEOSTATIC\n*BOUNDARY\nLEFT, 1, 1\nRIGHT, 1, 1\n"
+          "BOTTOM, 2, 2\nTOP, 2, 2\n", f);
+    if (poro && s->drained_boundary)
+        fprintf(f, "OUTER, 8, 8, %.10g\n", s->pore_pressure);
+    if (m->wall_face_count > 0) {
+        fputs("** wellbore wall: the well fluid at the initial pore pressure\n*DLOAD\n", f);
+        for (int i = 0; i < m->wall_face_count; i++)
+            fprintf(f, "%d, P%d, %.10g\n", quad_id[m->wall_face[2 * i]], m->wall_face[2 * i + 1] + 1,
+                    s->pore_pressure);
+    }
+    fputs("*END STEP\n", f);
+    if (s->injection_mode == PPCZ_INJECT_PRESSURE) {
+        fprintf(f, "*STEP, NAME=PRESSURE, INC=%d, AMPLITUDE=RAMP\n*STATIC\n%.10g, 1, %.10g, %.10g\n"
+                   "*BOUNDARY\nFRACTURE_FLUID, 8, 8, %.10g\n",
+                s->max_increments, fmin(1.0, s->dt_initial / s->injection_duration),
+                fmin(1.0, s->dt_min / s->injection_duration), fmin(1.0, s->dt_max / s->injection_duration),
+                s->injection_pressure);
+    } else {
+        fprintf(f, "*STEP, NAME=INJECTION, INC=%d, AMPLITUDE=STEP\n*SOILS, CONSOLIDATION, UTOL=%.10g\n"
+                   "%.10g, %.10g, %.10g, %.10g\n", s->max_increments, s->utol, s->dt_initial,
+                s->injection_duration, s->dt_min, s->dt_max);
+        if (m->injection_node >= 0)
+            fprintf(f, "** injection: %.10g m^3/s into the model of thickness %g m\n*CFLOW\n%d, , %.10g\n",
+                    s->injection_rate, s->thickness, m->injection_node + 1, s->injection_rate);
+    }
+    fprintf(f, "*OUTPUT, FIELD, FREQUENCY=%d\n*NODE OUTPUT\nU, POR\n*END STEP\n", s->output_frequency);
+}
+
+int ppcz_write_deck(const struct ppcz_scene *s, const struct ppcz_model *m,
+                    const struct ppcz_deck_info *info, const char *path)
+{
+    size_t len = strlen(path);
+    char *tmp = malloc(len + 16);
+    int *quad_id = malloc((size_t)(m->quad_count ? m->quad_count : 1) * sizeof(int));
+    if (!tmp || !quad_id) {
+        free(tmp);
+        free(quad_id);
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "deck: no memory");
+    }
+    snprintf(tmp, len + 16, "%s.tmp.XXXXXX", path);
+    int fd = mkstemp(tmp);
+    if (fd < 0) {
+        int rc = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot create the deck (temporary %s)", path, tmp);
+        free(tmp);
+        free(quad_id);
+        return rc;
+    }
+    fchmod(fd, 0644);
+    FILE *f = fdopen(fd, "w");
+    int rc = 0;
+    if (!f) {
+        close(fd);
+        rc = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot write the deck", path);
+    } else {
+        static char buffer[1 << 20];
+        setvbuf(f, buffer, _IOFBF, sizeof buffer);
+        write_body(f, s, m, info, quad_id);
+        int bad = ferror(f);
+        if (fclose(f) != 0 || bad)
+            rc = PPCZ_FAIL(PPCZ_ERR_IO, "%s: write failed (disk full?)", path);
+    }
+    if (rc == 0 && rename(tmp, path) != 0)
+        rc = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot rename the finished deck into place", path);
+    if (rc < 0)
+        unlink(tmp);
+    free(tmp);
+    free(quad_id);
+    return rc;
+}

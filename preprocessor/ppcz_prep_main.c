@@ -1,0 +1,144 @@
+/* ppcz_prep_main.c: the ppcz-prep command line.  Reads the scene, packs the
+ * gravel (or reads the user's geometry), meshes, inserts the cohesive
+ * elements, renumbers and writes the deck, reporting each stage. */
+#include "prep_internal.h"
+#include "ppcz_error.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void usage(FILE *f)
+{
+    fputs("usage: ppcz-prep SCENE.ini -o DECK.inp [--set section.key=value ...]\n"
+          "                 [--write-geo SPECIMEN.geo] [--geometry USER.geo|USER.msh] [--quiet]\n"
+          "Builds an Abaqus-style deck with PPCZ cohesive elements (see docs/scene.md).\n", f);
+}
+
+struct options {
+    const char *scene, *deck, *geo_out, *geometry;
+    int quiet;
+};
+
+static int run(const struct options *o, struct ppcz_scene *s)
+{
+    double t0 = prep_seconds();
+    struct ppcz_packing *packing = NULL;
+    struct ppcz_mesh *mesh = NULL;
+    struct ppcz_model *model = NULL;
+    int rc = 0;
+    FILE *out = o->quiet ? NULL : stdout;
+    if (!o->geometry) {
+        rc = ppcz_packing_create(s, &packing);
+        if (rc == 0 && out) {
+            fprintf(out, "packing: %d gravels, area fraction %.4f (target %.4f), %d drawn found no place, "
+                    "max deviation from the grading %.2f points, %.2f s\n", packing->count,
+                    packing->achieved_fraction, packing->target_fraction, packing->rejected,
+                    100 * packing->max_grading_deviation, packing->seconds);
+            for (int c = 0; c < s->class_count; c++)
+                fprintf(out, "  class %d (%g-%g mm): %d gravels, %.4f of the specimen\n", c + 1,
+                        1e3 * s->class_min[c], 1e3 * s->class_max[c], packing->per_class[c],
+                        packing->class_area[c] / packing->specimen_area);
+        }
+        if (rc == 0 && o->geo_out) {
+            rc = ppcz_write_geo(s, packing, o->geo_out);
+            if (rc == 0 && out)
+                fprintf(out, "geometry script: %s\n", o->geo_out);
+        }
+    }
+    if (rc == 0 && o->deck) {
+        if (o->geometry)
+            rc = ppcz_user_mesh(s, o->geometry, &mesh);
+        else if (s->mesh_method == PPCZ_MESH_CONFORMING)
+            rc = ppcz_conforming_mesh(s, packing, &mesh);
+        else
+            rc = ppcz_structured_mesh(s, packing, &mesh);
+    }
+    if (rc == 0 && mesh && out) {
+        int gravel = 0;
+        for (int q = 0; q < mesh->quad_count; q++)
+            gravel += mesh->phase[q] == PPCZ_PHASE_GRAVEL;
+        fprintf(out, "mesh: %d quads (matrix %d, gravel %d), %d nodes, 0 triangles; scaled Jacobian "
+                "min %.3f mean %.3f, aspect max %.2f, edges %.4g-%.4g m, %.2f s\n",
+                mesh->quad_count, mesh->quad_count - gravel, gravel, mesh->node_count,
+                mesh->min_quality, mesh->mean_quality, mesh->max_aspect, mesh->min_edge,
+                mesh->max_edge, mesh->seconds);
+    }
+    if (rc == 0 && mesh)
+        rc = ppcz_insert_cohesive(s, mesh, &model);
+    if (rc == 0 && model && s->renumber)
+        rc = ppcz_renumber(model);
+    if (rc == 0 && model && out)
+        fprintf(out, "cohesive: %d elements (matrix %d, gravel %d, interface %d) on %d interior edges; "
+                "%d nodes (%d fracture-fluid); %d wall vertices joined to injection node %d; %.2f s\n",
+                model->cohesive_count, model->class_count[0], model->class_count[1],
+                model->class_count[2], model->interior_edge_count, model->node_count,
+                model->node_count - model->bulk_node_count, model->wall_middle_count,
+                model->injection_node + 1, model->seconds);
+    if (rc == 0 && model) {
+        struct ppcz_deck_info info = {o->scene, o->geometry, packing, mesh};
+        rc = ppcz_write_deck(s, model, &info, o->deck);
+    }
+    if (rc == 0 && out && o->deck)
+        fprintf(out, "deck: %s, %.2f s in all\n", o->deck, prep_seconds() - t0);
+    ppcz_model_destroy(model);
+    ppcz_mesh_destroy(mesh);
+    ppcz_packing_destroy(packing);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    struct options o = {0};
+    static struct ppcz_scene scene;
+    const char **sets = calloc((size_t)argc, sizeof *sets);
+    int set_count = 0;
+    if (!sets)
+        return 1;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        int has_value = i + 1 < argc;
+        if (strcmp(a, "-o") == 0 && has_value)
+            o.deck = argv[++i];
+        else if (strcmp(a, "--set") == 0 && has_value)
+            sets[set_count++] = argv[++i];
+        else if (strcmp(a, "--write-geo") == 0 && has_value)
+            o.geo_out = argv[++i];
+        else if (strcmp(a, "--geometry") == 0 && has_value)
+            o.geometry = argv[++i];
+        else if (strcmp(a, "--quiet") == 0)
+            o.quiet = 1;
+        else if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+            usage(stdout);
+            free(sets);
+            return 0;
+        } else if (a[0] != '-' && !o.scene)
+            o.scene = a;
+        else {
+            fprintf(stderr, "ppcz-prep: unexpected argument '%s'%s\n", a,
+                    has_value ? "" : " (or its value is missing)");
+            usage(stderr);
+            free(sets);
+            return 1;
+        }
+    }
+    if (!o.scene || (!o.deck && !o.geo_out)) {
+        usage(stderr);
+        free(sets);
+        return 1;
+    }
+    ppcz_scene_defaults(&scene);
+    int rc = ppcz_scene_read(&scene, o.scene);
+    for (int i = 0; rc == 0 && i < set_count; i++)
+        rc = ppcz_scene_set(&scene, sets[i]);
+    if (rc == 0)
+        rc = ppcz_scene_validate(&scene);
+    if (rc == 0)
+        rc = run(&o, &scene);
+    free(sets);
+    if (rc < 0) {
+        fprintf(stderr, "ppcz-prep: %s\n", ppcz_error_message());
+        return 1;
+    }
+    return 0;
+}

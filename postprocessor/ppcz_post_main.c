@@ -222,6 +222,19 @@ static int write_frame_tables(const ppcz_result *result, const command_line *cl,
     return 0;
 }
 
+/* A cohesive law that caps damage below the threshold would leave nothing
+ * "fractured": say so rather than report an empty trace silently. */
+static void warn_if_damage_capped(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+                                  const ppcz_post_options *options)
+{
+    double largest = 0;
+    for (long e = 0; e < mesh->cohesive_count; e++)
+        if (fields->damage[e] > largest) largest = fields->damage[e];
+    if (largest >= 0.5 * options->damage_threshold)
+        fprintf(stderr, "ppcz-post: warning: no cohesive element reached damage %g (largest %g); "
+                "see --damage-threshold\n", options->damage_threshold, largest);
+}
+
 static int run(const command_line *cl)
 {
     ppcz_result *result;
@@ -246,6 +259,7 @@ static int run(const command_line *cl)
     if (status == 0 && cl->directory) status = write_time_series(result, cl, wellbore);
     if (status == 0 && cl->directory)
         status = write_frame_tables(result, cl, &result->frames[index], &m, &set, &trace, source);
+    if (status == 0 && m.n_fractured == 0) warn_if_damage_capped(&result->mesh, &fields, &cl->post);
     if (status == 0) {
         if (cl->json) ppcz_metrics_write_json(stdout, &m);
         else write_summary(stdout, cl, &result->frames[index], &m, source);

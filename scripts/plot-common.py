@@ -16,6 +16,9 @@ def fail(message):
 
 
 def post_program():
+    """$PPCZ_POST if set (the tests point it at their build), else build/bin/ppcz-post."""
+    if os.environ.get("PPCZ_POST"):
+        return os.environ["PPCZ_POST"]
     for build in ("build", "build/asan"):
         path = os.path.join(ROOT, build, "bin", "ppcz-post")
         if os.access(path, os.X_OK):

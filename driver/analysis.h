@@ -1,0 +1,151 @@
+/* analysis.h: private state of a running analysis, shared by the files that
+ * number dofs, assemble, solve, step and write results. */
+#ifndef PPCZ_ANALYSIS_H
+#define PPCZ_ANALYSIS_H
+
+#include "bulk_elements.h"
+#include "ppcz_driver.h"
+
+/* The Abaqus UEL entry point, linked or loaded. */
+typedef void (*uel_function)(double *, double *, double *, double *, const int *, const int *,
+                             const int *, const double *, const int *, const double *,
+                             const int *, const int *, const double *, const double *,
+                             const double *, const double *, const int *, const double *,
+                             const double *, const int *, const int *, const int *,
+                             const double *, const int *, const int *, const double *,
+                             const double *, const int *, const int *, const int *,
+                             const double *, const int *, double *, const int *, const int *,
+                             const double *);
+typedef int (*uel_error_function)(const char **message);
+
+typedef struct user_element_library {
+    uel_function uel;
+    uel_error_function last_error; /* may be NULL for a foreign plugin */
+    void *handle;                  /* dlopen handle, NULL when linked */
+} user_element_library;
+
+int user_element_library_open(const char *plugin, user_element_library *library);
+void user_element_library_close(user_element_library *library);
+
+/* Sparse matrix pattern (compressed sparse columns) built once. */
+typedef struct sparse_pattern {
+    int n, nnz;
+    int *column_start; /* [n + 1] */
+    int *row;          /* [nnz], sorted within a column */
+    int *diagonal;     /* [n] position of (i, i) */
+} sparse_pattern;
+
+typedef struct linear_solver linear_solver;
+int linear_solver_create(const sparse_pattern *pattern, int ordering, linear_solver **solver);
+void linear_solver_destroy(linear_solver *solver);
+/* Factor the matrix with these values (symbolic analysis only the first time)
+ * and solve A x = b. */
+int linear_solver_solve(linear_solver *solver, const double *values, const double *b,
+                        double *x);
+/* Statistics for progress and benchmarks. */
+typedef struct linear_solver_stats {
+    int factorizations;
+    double symbolic_seconds, numeric_seconds, solve_seconds;
+    double lu_nonzeros;   /* nnz(L) + nnz(U) of the last factorization */
+    const char *ordering; /* "METIS" or "AMD" */
+} linear_solver_stats;
+void linear_solver_statistics(const linear_solver *solver, linear_solver_stats *stats);
+
+/* Active load values of the current step, per global dof or per face. */
+typedef struct load_state {
+    /* prescribed values */
+    char *prescribed;          /* [dofs] 1 when a *BOUNDARY holds the dof */
+    double *bc_start, *bc_end; /* [dofs] */
+    int *bc_amplitude;         /* [dofs] amplitude row or -1 */
+    /* concentrated forces (dofs 1, 2) and flows (dof 8) */
+    double *load_start, *load_end; /* [dofs] */
+    int *load_amplitude;
+    /* face pressures of bulk elements, [elements * 4] */
+    double *pressure_start, *pressure_end;
+    int *pressure_amplitude;
+    int injection_dof;         /* the first *CFLOW dof, or -1 */
+} load_state;
+
+struct ppcz_analysis {
+    ppcz_model *model;
+    ppcz_run_options options;
+    user_element_library library;
+
+    /* dofs */
+    int dof_count;
+    int *node_dof;      /* [3 * nodes]: global dof of (ux, uy, p) or -1 */
+    char *dof_field;    /* [dofs]: 0 displacement, 1 pressure */
+    int *dof_node;      /* [dofs]: a node row that carries the dof (for messages) */
+    char *fracture_node; /* [nodes]: 1 at middle (fracture fluid) nodes of user elements */
+    int *element_dof_start; /* [elements + 1] */
+    int *element_dofs;
+    long *element_scatter_start; /* [elements + 1] */
+    int *element_scatter;        /* positions in the CSC values */
+    bulk_material *materials;    /* per model material */
+    double *porosity;            /* [nodes] from the void ratio */
+
+    /* state: x at the end of the trial increment, x_start at its start */
+    double *x, *x_start, *x_initial;
+    int *svars_start_index;      /* [elements + 1] */
+    double *svars, *svars_start;
+    double *energy, *energy_start; /* [8 * elements] */
+    double step_time, time, increment_size;
+    int step, increment, total_increments;
+    int newton_iterations, cutbacks;
+
+    /* linear system */
+    sparse_pattern pattern;
+    double *values, *internal, *external, *residual, *correction;
+    char *held;                  /* [dofs] dofs nothing stiffens, held fixed (reported) */
+    linear_solver *solver;
+    load_state loads;
+
+    /* volumes accumulated over increments */
+    double injected_volume, drained_volume, far_field_volume, leakoff_volume;
+    double fracture_volume_initial, bulk_storage_initial;
+
+    /* output */
+    struct results_file *results;
+    int frame_count;
+    double wall_start;
+    double force_scale_sum, flow_scale_sum; int scale_count; /* time-averaged fluxes */
+};
+
+/* dof_map.c */
+int dof_map_build(ppcz_analysis *a);
+/* sparse_pattern.c */
+int sparse_pattern_build(ppcz_analysis *a);
+void sparse_pattern_free(sparse_pattern *pattern);
+/* assembly.c: internal forces/flows and the Jacobian at a->x.  *pnewdt gets
+ * the smallest PNEWDT of the user elements (large when none asked). */
+typedef struct assembly_context {
+    int procedure, lflag_procedure; /* enum ppcz_procedure; LFLAGS(1) */
+    double dt;
+    int want_matrix;
+} assembly_context;
+int assembly_evaluate(ppcz_analysis *a, const assembly_context *context, double *pnewdt);
+/* loads.c */
+int loads_begin_step(ppcz_analysis *a, int step_row);
+/* Fill a->external and the prescribed values into a->x at step time t. */
+int loads_apply(ppcz_analysis *a, double step_time, double period, int amplitude_step);
+void loads_free(load_state *loads);
+double amplitude_value(const ppcz_amplitude *amplitude, double time);
+/* volumes.c */
+double volumes_fracture(const ppcz_analysis *a, const double *x);
+double volumes_bulk_storage(const ppcz_analysis *a, const double *x);
+/* Leak-off rates at state x: into the formation and to the far field. */
+void volumes_leakoff_rates(const ppcz_analysis *a, const double *x, double *leakoff,
+                           double *far_field);
+/* results_hdf5.c */
+int results_open(ppcz_analysis *a, const char *path);
+int results_write_frame(ppcz_analysis *a);
+int results_write_history(ppcz_analysis *a, int iterations, int cutbacks);
+/* Close; status is "complete", "not converged" or NULL to delete the files. */
+int results_close(ppcz_analysis *a, const char *status);
+/* newton.c: one increment attempt: 0 converged, 1 not converged (cut back with
+ * *factor), negative on a fatal error. */
+int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,
+                     double *factor);
+double analysis_wall_seconds(void);
+
+#endif

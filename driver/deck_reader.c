@@ -1,0 +1,733 @@
+/* deck_reader.c: the model-data keywords of a deck (*NODE, *ELEMENT, sets,
+ * materials, sections, user elements, initial conditions, amplitudes) into a
+ * ppcz_model.  History data (*STEP ... *END STEP) is read by deck_steps.c. */
+#include "model_private.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ppcz_error.h"
+
+#define WHERE(card) (card)->where.file, (card)->where.line
+
+/* Keywords that change nothing the driver computes: skipped with a warning,
+ * together with their data lines.  Listed in docs/driver.md. */
+static const char *const harmless_keywords[] = {
+    "PREPRINT", "RESTART", "MONITOR", "PRINT", "FILE FORMAT", "NODE PRINT", "EL PRINT",
+    "NODE FILE", "EL FILE", "ENERGY PRINT", "ENERGY FILE", "CONTACT PRINT", "DENSITY",
+    "DIAGNOSTICS", "SECTION PRINT", "FILE OUTPUT", "CONTACT OUTPUT", "ENERGY OUTPUT",
+    "INTEGRATED OUTPUT", "RADIATION OUTPUT", NULL};
+
+int deck_is_harmless(const char *keyword)
+{
+    for (int i = 0; harmless_keywords[i]; i++)
+        if (strcmp(keyword, harmless_keywords[i]) == 0)
+            return 1;
+    return 0;
+}
+
+static int skip_data(const deck_card *card, void *context)
+{
+    (void)card;
+    (void)context;
+    return 0;
+}
+
+/* --- sets --- */
+
+static int find_or_add_set(ppcz_set **sets, int *count, int *capacity, const char *name,
+                           const deck_card *card, ppcz_set **set)
+{
+    char upper[PPCZ_NAME_MAX];
+    PPCZ_CALL(deck_copy_name(upper, name, card, "set name"));
+    for (int i = 0; i < *count; i++) {
+        if (strcmp((*sets)[i].name, upper) == 0) {
+            *set = &(*sets)[i];
+            return 0;
+        }
+    }
+    PPCZ_CALL(model_grow((void **)sets, capacity, *count + 1, sizeof **sets));
+    *set = &(*sets)[(*count)++];
+    memcpy((*set)->name, upper, sizeof upper);
+    (*set)->where = card->where;
+    return 0;
+}
+
+static int set_add(ppcz_set *set, int id)
+{
+    PPCZ_CALL(MODEL_GROW(set->ids, set->capacity, set->count + 1));
+    set->ids[set->count++] = id;
+    return 0;
+}
+
+typedef struct set_context {
+    ppcz_model *model;
+    ppcz_set *set;
+    int generate, is_node;
+} set_context;
+
+static int set_data(const deck_card *card, void *context)
+{
+    set_context *c = context;
+    const char *keyword = c->is_node ? "NSET" : "ELSET";
+    if (c->generate) {
+        int first, last, step = 1;
+        PPCZ_CALL(deck_field_int(card, keyword, 0, &first));
+        PPCZ_CALL(deck_field_int(card, keyword, 1, &last));
+        if (!deck_field_is_blank(card, 2))
+            PPCZ_CALL(deck_field_int(card, keyword, 2, &step));
+        if (step <= 0 || last < first)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s, GENERATE: bad range %d, %d, %d",
+                             WHERE(card), keyword, first, last, step);
+        for (int id = first; id <= last; id += step)
+            PPCZ_CALL(set_add(c->set, id));
+        return 0;
+    }
+    for (int i = 0; i < card->field_count; i++) {
+        if (card->fields[i][0] == '\0')
+            continue;
+        char *end;
+        long id = strtol(card->fields[i], &end, 10);
+        if (*end == '\0') {
+            PPCZ_CALL(set_add(c->set, (int)id));
+            continue;
+        }
+        /* a set name inside a set definition: copy its labels */
+        const ppcz_set *other = c->is_node ? ppcz_model_nset(c->model, card->fields[i])
+                                           : ppcz_model_elset(c->model, card->fields[i]);
+        if (!other || other == c->set)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: '%s' is neither a label nor a "
+                             "defined set", WHERE(card), keyword, card->fields[i]);
+        int n = other->count;
+        for (int k = 0; k < n; k++)
+            PPCZ_CALL(set_add(c->set, other->ids[k]));
+    }
+    return 0;
+}
+
+static int read_set(deck_lines *lines, ppcz_model *model, deck_card *card, int is_node)
+{
+    const char *name = deck_param(card, is_node ? "NSET" : "ELSET");
+    if (!name || !name[0])
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s needs %s=", WHERE(card),
+                         card->keyword, is_node ? "NSET" : "ELSET");
+    set_context c = {.model = model, .is_node = is_node,
+                     .generate = deck_param(card, "GENERATE") != NULL};
+    if (is_node)
+        PPCZ_CALL(find_or_add_set(&model->nsets, &model->nset_count, &model->nset_capacity,
+                                  name, card, &c.set));
+    else
+        PPCZ_CALL(find_or_add_set(&model->elsets, &model->elset_count,
+                                  &model->elset_capacity, name, card, &c.set));
+    return deck_each_data(lines, card, set_data, &c);
+}
+
+/* --- nodes and elements --- */
+
+typedef struct node_context {
+    ppcz_model *model;
+    ppcz_set *set;
+} node_context;
+
+static int node_data(const deck_card *card, void *context)
+{
+    node_context *c = context;
+    ppcz_model *m = c->model;
+    int id;
+    double x, y;
+    PPCZ_CALL(deck_field_int(card, "NODE", 0, &id));
+    PPCZ_CALL(deck_field_double(card, "NODE", 1, &x));
+    PPCZ_CALL(deck_field_double(card, "NODE", 2, &y));
+    if (card->field_count > 4)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *NODE %d: %d coordinates; this is a 2D "
+                         "driver", WHERE(card), id, card->field_count - 1);
+    PPCZ_CALL(MODEL_GROW(m->node_ids, m->node_capacity, m->node_count + 1));
+    int capacity = m->node_capacity / 2;
+    (void)capacity;
+    double *coords = realloc(m->coords, sizeof *coords * 2 * (size_t)m->node_capacity);
+    if (!coords)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory reading nodes");
+    m->coords = coords;
+    m->node_ids[m->node_count] = id;
+    m->coords[2 * m->node_count] = x;
+    m->coords[2 * m->node_count + 1] = y;
+    m->node_count++;
+    if (c->set)
+        PPCZ_CALL(set_add(c->set, id));
+    return 0;
+}
+
+static int read_node(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    node_context c = {.model = model};
+    const char *nset = deck_param(card, "NSET");
+    if (nset)
+        PPCZ_CALL(find_or_add_set(&model->nsets, &model->nset_count, &model->nset_capacity,
+                                  nset, card, &c.set));
+    if (deck_param(card, "INPUT"))
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *NODE, INPUT= is not supported; use "
+                         "*INCLUDE", WHERE(card));
+    return deck_each_data(lines, card, node_data, &c);
+}
+
+typedef struct element_context {
+    ppcz_model *model;
+    int kind, user_type, node_count, elset;
+    ppcz_set *set;
+    const char *type;
+} element_context;
+
+static int element_data(const deck_card *card, void *context)
+{
+    element_context *c = context;
+    ppcz_model *m = c->model;
+    int id;
+    PPCZ_CALL(deck_field_int(card, "ELEMENT", 0, &id));
+    int given = card->field_count - 1;
+    if (given != c->node_count)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *ELEMENT %d of type %s needs %d nodes, got "
+                         "%d", WHERE(card), id, c->type, c->node_count, given);
+    PPCZ_CALL(MODEL_GROW(m->elements, m->element_capacity, m->element_count + 1));
+    ppcz_element *e = &m->elements[m->element_count++];
+    e->id = id;
+    e->kind = c->kind;
+    e->user_type = c->user_type;
+    e->node_count = c->node_count;
+    e->elset = c->elset;
+    e->material = -1;
+    e->property = -1;
+    e->thickness = 1.0;
+    e->where = card->where;
+    for (int i = 0; i < c->node_count; i++)
+        PPCZ_CALL(deck_field_int(card, "ELEMENT", i + 1, &e->node_ids[i]));
+    if (c->set)
+        PPCZ_CALL(set_add(c->set, id));
+    return 0;
+}
+
+static int read_element(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    const char *type = deck_param(card, "TYPE");
+    if (!type || !type[0])
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *ELEMENT needs TYPE=", WHERE(card));
+    char upper[PPCZ_NAME_MAX];
+    PPCZ_CALL(deck_copy_name(upper, type, card, "element type"));
+    element_context c = {.model = model, .user_type = -1, .elset = -1, .type = type};
+    if (strcmp(upper, "CPE4") == 0) {
+        c.kind = PPCZ_CPE4;
+        c.node_count = 4;
+    } else if (strcmp(upper, "CPE4P") == 0) {
+        c.kind = PPCZ_CPE4P;
+        c.node_count = 4;
+    } else {
+        for (int i = 0; i < model->user_type_count; i++)
+            if (strcmp(model->user_types[i].type, upper) == 0)
+                c.user_type = i;
+        if (c.user_type < 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: element type %s is neither CPE4, "
+                             "CPE4P nor a *USER ELEMENT defined above", WHERE(card), type);
+        c.kind = PPCZ_USER;
+        c.node_count = model->user_types[c.user_type].nodes;
+    }
+    const char *elset = deck_param(card, "ELSET");
+    if (elset) {
+        PPCZ_CALL(find_or_add_set(&model->elsets, &model->elset_count,
+                                  &model->elset_capacity, elset, card, &c.set));
+        c.elset = (int)(c.set - model->elsets);
+    }
+    return deck_each_data(lines, card, element_data, &c);
+}
+
+/* --- user elements --- */
+
+static int param_positive_int(const deck_card *card, const char *name, int fallback,
+                              int *value)
+{
+    if (!deck_param(card, name)) {
+        if (fallback < 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *USER ELEMENT needs %s=", WHERE(card),
+                             name);
+        *value = fallback;
+        return 0;
+    }
+    PPCZ_CALL(deck_param_int(card, name, value));
+    if (*value < 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *USER ELEMENT: %s=%d is negative",
+                         WHERE(card), name, *value);
+    return 0;
+}
+
+static int read_user_element(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    PPCZ_CALL(MODEL_GROW(model->user_types, model->user_type_capacity,
+                         model->user_type_count + 1));
+    ppcz_user_type *t = &model->user_types[model->user_type_count];
+    memset(t, 0, sizeof *t);
+    t->where = card->where;
+    const char *type = deck_param(card, "TYPE");
+    if (!type || !type[0])
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *USER ELEMENT needs TYPE=", WHERE(card));
+    PPCZ_CALL(deck_copy_name(t->type, type, card, "user element type"));
+    if (strcmp(t->type, "CPE4") == 0 || strcmp(t->type, "CPE4P") == 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *USER ELEMENT TYPE=%s is a built-in name",
+                         WHERE(card), t->type);
+    PPCZ_CALL(param_positive_int(card, "NODES", -1, &t->nodes));
+    PPCZ_CALL(param_positive_int(card, "COORDINATES", 2, &t->coordinates));
+    PPCZ_CALL(param_positive_int(card, "PROPERTIES", 0, &t->properties));
+    PPCZ_CALL(param_positive_int(card, "I PROPERTIES", 0, &t->integer_properties));
+    PPCZ_CALL(param_positive_int(card, "VARIABLES", 1, &t->variables));
+    t->unsymmetric = deck_param(card, "UNSYMM") != NULL;
+    if (t->nodes < 1 || t->nodes > PPCZ_MAX_ELEMENT_NODES)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *USER ELEMENT: NODES=%d (1 to %d here)",
+                         WHERE(card), t->nodes, PPCZ_MAX_ELEMENT_NODES);
+    if (t->coordinates != 2)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *USER ELEMENT: COORDINATES=%d; this is a "
+                         "2D driver", WHERE(card), t->coordinates);
+    /* Active dofs: the first line for node 1; then "position, dofs" lines that
+     * hold from that node on. */
+    int lines_read = 0;
+    for (;;) {
+        int got = deck_lines_next(lines, card);
+        if (got < 0)
+            return got;
+        if (got == 0 || card->is_keyword) {
+            if (got)
+                deck_lines_unread(lines, card);
+            break;
+        }
+        int first = 0, start_node = 1;
+        if (lines_read > 0) {
+            PPCZ_CALL(deck_field_int(card, "USER ELEMENT", 0, &start_node));
+            first = 1;
+            if (start_node < 1 || start_node > t->nodes)
+                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *USER ELEMENT: node position %d "
+                                 "outside 1..%d", WHERE(card), start_node, t->nodes);
+        }
+        int dofs[8], n = 0;
+        for (int i = first; i < card->field_count; i++) {
+            int dof;
+            PPCZ_CALL(deck_field_int(card, "USER ELEMENT", i, &dof));
+            if (dof != 1 && dof != 2 && dof != 8)
+                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *USER ELEMENT: dof %d; this driver "
+                                 "knows 1, 2 (displacement) and 8 (pressure)", WHERE(card),
+                                 dof);
+            if (n == 8)
+                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: too many dofs", WHERE(card));
+            dofs[n++] = dof;
+        }
+        for (int node = start_node - 1; node < t->nodes; node++) {
+            memcpy(t->node_dofs[node], dofs, sizeof dofs);
+            t->node_dof_count[node] = n;
+        }
+        lines_read++;
+    }
+    if (lines_read == 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *USER ELEMENT %s has no active-dof line",
+                         t->where.file, t->where.line, t->type);
+    t->dof_count = 0;
+    for (int node = 0; node < t->nodes; node++)
+        t->dof_count += t->node_dof_count[node];
+    if (t->dof_count > PPCZ_MAX_ELEMENT_DOFS)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *USER ELEMENT %s has %d dofs (at most %d)",
+                         t->where.file, t->where.line, t->type, t->dof_count,
+                         PPCZ_MAX_ELEMENT_DOFS);
+    model->user_type_count++;
+    return 0;
+}
+
+typedef struct property_context {
+    double values[512];
+    int count;
+} property_context;
+
+static int property_data(const deck_card *card, void *context)
+{
+    property_context *c = context;
+    for (int i = 0; i < card->field_count; i++) {
+        if (card->fields[i][0] == '\0' && i == card->field_count - 1)
+            continue;
+        if (c->count == 512)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *UEL PROPERTY: more than 512 values",
+                             WHERE(card));
+        if (deck_field_is_blank(card, i))
+            c->values[c->count++] = 0.0; /* Abaqus reads a blank field as zero */
+        else
+            PPCZ_CALL(deck_field_double(card, "UEL PROPERTY", i, &c->values[c->count++]));
+    }
+    return 0;
+}
+
+static int read_uel_property(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    const char *elset = deck_param(card, "ELSET");
+    if (!elset || !elset[0])
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *UEL PROPERTY needs ELSET=", WHERE(card));
+    PPCZ_CALL(MODEL_GROW(model->user_properties, model->user_property_capacity,
+                         model->user_property_count + 1));
+    ppcz_user_property *p = &model->user_properties[model->user_property_count++];
+    p->where = card->where;
+    PPCZ_CALL(deck_copy_name(p->elset, elset, card, "element set"));
+    property_context *c = calloc(1, sizeof *c);
+    if (!c)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    int status = deck_each_data(lines, card, property_data, c);
+    if (status == 0) {
+        /* The split into reals and integers needs the element type: kept whole
+         * here and split in ppcz_model_resolve. */
+        p->props = malloc(sizeof *p->props * (size_t)(c->count + 1));
+        if (!p->props)
+            status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+        else
+            memcpy(p->props, c->values, sizeof *p->props * (size_t)c->count);
+        p->nprops = c->count;
+    }
+    free(c);
+    return status;
+}
+
+/* --- materials and sections --- */
+
+static ppcz_material *current_material(ppcz_model *model, const deck_card *card, int *status)
+{
+    if (model->material_count == 0) {
+        *status = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s outside a *MATERIAL", WHERE(card),
+                            card->keyword);
+        return NULL;
+    }
+    *status = 0;
+    return &model->materials[model->material_count - 1];
+}
+
+/* Read the single data line of a material keyword into values. */
+static int material_line(deck_lines *lines, deck_card *card, const char *keyword,
+                         double *values, int min_count, int max_count, int *count)
+{
+    ppcz_source where = card->where;
+    int got = deck_lines_next(lines, card);
+    if (got < 0)
+        return got;
+    if (got == 0 || card->is_keyword) {
+        if (got)
+            deck_lines_unread(lines, card);
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s needs a data line", where.file,
+                         where.line, keyword);
+    }
+    int n = 0;
+    while (n < card->field_count && n < max_count) {
+        if (deck_field_is_blank(card, n))
+            values[n] = 0.0;
+        else
+            PPCZ_CALL(deck_field_double(card, keyword, n, &values[n]));
+        n++;
+    }
+    while (n > 0 && deck_field_is_blank(card, n - 1))
+        n--;
+    if (n < min_count || card->field_count > max_count)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s needs %d value%s, got %d", WHERE(card),
+                         keyword, min_count, min_count > 1 ? "s" : "", card->field_count);
+    *count = n;
+    /* Further lines (temperature or void-ratio dependence) are not supported. */
+    got = deck_lines_next(lines, card);
+    if (got < 0)
+        return got;
+    if (got == 1 && !card->is_keyword)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: only one data line (no temperature or "
+                         "void-ratio dependence) is supported", WHERE(card), keyword);
+    if (got == 1)
+        deck_lines_unread(lines, card);
+    return 0;
+}
+
+static int read_material_keyword(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    int status;
+    ppcz_material *mat = current_material(model, card, &status);
+    if (!mat)
+        return status;
+    double values[4];
+    int n;
+    if (strcmp(card->keyword, "ELASTIC") == 0) {
+        const char *type = deck_param(card, "TYPE");
+        if (type && strcmp(type, "ISOTROPIC") != 0 && strcmp(type, "isotropic") != 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *ELASTIC, TYPE=%s: only ISOTROPIC",
+                             WHERE(card), type);
+        PPCZ_CALL(material_line(lines, card, "ELASTIC", values, 2, 2, &n));
+        mat->young = values[0];
+        mat->poisson = values[1];
+        mat->has_elastic = 1;
+    } else if (strcmp(card->keyword, "PERMEABILITY") == 0) {
+        const char *specific = deck_param(card, "SPECIFIC");
+        if (!specific)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *PERMEABILITY needs SPECIFIC= (the "
+                             "specific weight of the pore fluid)", WHERE(card));
+        PPCZ_CALL(deck_param_double(card, "SPECIFIC", &mat->specific_weight));
+        PPCZ_CALL(material_line(lines, card, "PERMEABILITY", values, 1, 2, &n));
+        mat->permeability = values[0];
+        mat->has_permeability = 1;
+    } else { /* POROUS BULK MODULI */
+        PPCZ_CALL(material_line(lines, card, "POROUS BULK MODULI", values, 1, 2, &n));
+        mat->grain_bulk = values[0];
+        mat->fluid_bulk = n > 1 ? values[1] : 0.0;
+    }
+    return 0;
+}
+
+static int read_material(ppcz_model *model, deck_card *card)
+{
+    const char *name = deck_param(card, "NAME");
+    if (!name || !name[0])
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *MATERIAL needs NAME=", WHERE(card));
+    PPCZ_CALL(MODEL_GROW(model->materials, model->material_capacity,
+                         model->material_count + 1));
+    ppcz_material *mat = &model->materials[model->material_count++];
+    memset(mat, 0, sizeof *mat);
+    mat->where = card->where;
+    return deck_copy_name(mat->name, name, card, "material name");
+}
+
+static int read_solid_section(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    const char *elset = deck_param(card, "ELSET");
+    const char *material = deck_param(card, "MATERIAL");
+    if (!elset || !material)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *SOLID SECTION needs ELSET= and MATERIAL=",
+                         WHERE(card));
+    PPCZ_CALL(MODEL_GROW(model->sections, model->section_capacity, model->section_count + 1));
+    ppcz_section *s = &model->sections[model->section_count++];
+    s->where = card->where;
+    s->thickness = 1.0;
+    PPCZ_CALL(deck_copy_name(s->elset, elset, card, "element set"));
+    PPCZ_CALL(deck_copy_name(s->material, material, card, "material"));
+    int got = deck_lines_next(lines, card);
+    if (got < 0)
+        return got;
+    if (got == 1 && card->is_keyword) {
+        deck_lines_unread(lines, card);
+    } else if (got == 1 && !deck_field_is_blank(card, 0)) {
+        PPCZ_CALL(deck_field_double(card, "SOLID SECTION", 0, &s->thickness));
+        if (!(s->thickness > 0))
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *SOLID SECTION thickness %g must be "
+                             "positive", WHERE(card), s->thickness);
+    }
+    return 0;
+}
+
+/* --- initial conditions, amplitudes, equations --- */
+
+typedef struct initial_context {
+    ppcz_model *model;
+    int type;
+} initial_context;
+
+static int initial_data(const deck_card *card, void *context)
+{
+    initial_context *c = context;
+    ppcz_model *m = c->model;
+    PPCZ_CALL(MODEL_GROW(m->initials, m->initial_capacity, m->initial_count + 1));
+    ppcz_initial *ic = &m->initials[m->initial_count++];
+    ic->type = c->type;
+    ic->where = card->where;
+    PPCZ_CALL(deck_copy_name(ic->target, card->fields[0], card, "node or element"));
+    int max = c->type == INITIAL_STRESS_GEOSTATIC ? 6 : c->type == INITIAL_STRESS ? 4 : 4;
+    ic->count = 0;
+    for (int i = 1; i < card->field_count && i <= 8; i++) {
+        if (ic->count == max)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *INITIAL CONDITIONS: more than %d "
+                             "values", WHERE(card), max);
+        if (deck_field_is_blank(card, i))
+            ic->values[ic->count++] = 0.0;
+        else
+            PPCZ_CALL(deck_field_double(card, "INITIAL CONDITIONS", i,
+                                        &ic->values[ic->count++]));
+    }
+    int min = c->type == INITIAL_STRESS_GEOSTATIC ? 5 : 1;
+    if (ic->count < min)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *INITIAL CONDITIONS needs %d values, got %d",
+                         WHERE(card), min, ic->count);
+    return 0;
+}
+
+static int read_initial(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    const char *type = deck_param(card, "TYPE");
+    if (!type)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *INITIAL CONDITIONS needs TYPE=",
+                         WHERE(card));
+    char upper[PPCZ_NAME_MAX];
+    PPCZ_CALL(deck_copy_name(upper, type, card, "type"));
+    initial_context c = {.model = model};
+    if (strcmp(upper, "PORE PRESSURE") == 0)
+        c.type = INITIAL_PORE_PRESSURE;
+    else if (strcmp(upper, "RATIO") == 0)
+        c.type = INITIAL_RATIO;
+    else if (strcmp(upper, "STRESS") == 0)
+        c.type = deck_param(card, "GEOSTATIC") ? INITIAL_STRESS_GEOSTATIC : INITIAL_STRESS;
+    else
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *INITIAL CONDITIONS, TYPE=%s: supported are "
+                         "PORE PRESSURE, RATIO, STRESS", WHERE(card), type);
+    return deck_each_data(lines, card, initial_data, &c);
+}
+
+static int amplitude_data(const deck_card *card, void *context)
+{
+    ppcz_amplitude *a = context;
+    if (card->field_count % 2 != 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE %s needs time, value pairs",
+                         WHERE(card), a->name);
+    for (int i = 0; i < card->field_count; i += 2) {
+        double *t = realloc(a->time, sizeof *t * (size_t)(a->count + 1));
+        if (t)
+            a->time = t;
+        double *v = realloc(a->value, sizeof *v * (size_t)(a->count + 1));
+        if (v)
+            a->value = v;
+        if (!t || !v)
+            return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+        PPCZ_CALL(deck_field_double(card, "AMPLITUDE", i, &a->time[a->count]));
+        PPCZ_CALL(deck_field_double(card, "AMPLITUDE", i + 1, &a->value[a->count]));
+        if (a->count > 0 && a->time[a->count] < a->time[a->count - 1])
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE %s: times must not decrease",
+                             WHERE(card), a->name);
+        a->count++;
+    }
+    return 0;
+}
+
+static int read_amplitude(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    const char *name = deck_param(card, "NAME");
+    if (!name)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE needs NAME=", WHERE(card));
+    const char *definition = deck_param(card, "DEFINITION");
+    if (definition && strcmp(definition, "TABULAR") != 0 && strcmp(definition, "tabular"))
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE, DEFINITION=%s: only TABULAR",
+                         WHERE(card), definition);
+    const char *time = deck_param(card, "TIME");
+    if (time && strcmp(time, "STEP TIME") != 0 && strcmp(time, "step time") != 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE, TIME=%s: only STEP TIME",
+                         WHERE(card), time);
+    PPCZ_CALL(MODEL_GROW(model->amplitudes, model->amplitude_capacity,
+                         model->amplitude_count + 1));
+    ppcz_amplitude *a = &model->amplitudes[model->amplitude_count++];
+    a->where = card->where;
+    PPCZ_CALL(deck_copy_name(a->name, name, card, "amplitude name"));
+    PPCZ_CALL(deck_each_data(lines, card, amplitude_data, a));
+    if (a->count == 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE %s has no points",
+                         a->where.file, a->where.line, a->name);
+    return 0;
+}
+
+/* *EQUATION: only two-term ties u(a) = u(b) (coefficients c, -c) are supported:
+ * the tied dof becomes one unknown. */
+static int read_equation(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    for (;;) {
+        int got = deck_lines_next(lines, card);
+        if (got < 0)
+            return got;
+        if (got == 0)
+            return 0;
+        if (card->is_keyword) {
+            deck_lines_unread(lines, card);
+            return 0;
+        }
+        int terms;
+        PPCZ_CALL(deck_field_int(card, "EQUATION", 0, &terms));
+        if (terms != 2)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *EQUATION with %d terms: only two-term "
+                             "ties are supported", WHERE(card), terms);
+        got = deck_lines_next(lines, card);
+        if (got <= 0 || card->is_keyword)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *EQUATION needs its terms line",
+                             WHERE(card));
+        int node_a, dof_a, node_b, dof_b;
+        double ca, cb;
+        PPCZ_CALL(deck_field_int(card, "EQUATION", 0, &node_a));
+        PPCZ_CALL(deck_field_int(card, "EQUATION", 1, &dof_a));
+        PPCZ_CALL(deck_field_double(card, "EQUATION", 2, &ca));
+        PPCZ_CALL(deck_field_int(card, "EQUATION", 3, &node_b));
+        PPCZ_CALL(deck_field_int(card, "EQUATION", 4, &dof_b));
+        PPCZ_CALL(deck_field_double(card, "EQUATION", 5, &cb));
+        if (dof_a != dof_b || ca == 0 || fabs(ca + cb) > 1e-12 * fabs(ca))
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *EQUATION: only ties of one dof with "
+                             "opposite coefficients are supported", WHERE(card));
+        int n = model->tie_count + 1;
+        int *slave = realloc(model->tie_slave, sizeof *slave * (size_t)n);
+        if (slave)
+            model->tie_slave = slave;
+        int *master = realloc(model->tie_master, sizeof *master * (size_t)n);
+        if (master)
+            model->tie_master = master;
+        int *dof = realloc(model->tie_dof, sizeof *dof * (size_t)n);
+        if (dof)
+            model->tie_dof = dof;
+        if (!slave || !master || !dof)
+            return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory reading *EQUATION");
+        /* node ids for now; ppcz_model_resolve turns them into rows */
+        model->tie_slave[model->tie_count] = node_a;
+        model->tie_master[model->tie_count] = node_b;
+        model->tie_dof[model->tie_count] = dof_a;
+        model->tie_count++;
+    }
+}
+
+int deck_read_model(deck_lines *lines, ppcz_model *model)
+{
+    deck_card *card = malloc(sizeof *card);
+    if (!card)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    int status = 0;
+    while (status == 0) {
+        int got = deck_lines_next(lines, card);
+        if (got <= 0) {
+            status = got;
+            break;
+        }
+        if (!card->is_keyword) {
+            status = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: data line '%.40s' without a keyword "
+                               "that takes it", WHERE(card), card->text);
+            break;
+        }
+        const char *k = card->keyword;
+        if (strcmp(k, "HEADING") == 0)
+            status = deck_each_data(lines, card, skip_data, NULL);
+        else if (strcmp(k, "NODE") == 0)
+            status = read_node(lines, model, card);
+        else if (strcmp(k, "ELEMENT") == 0)
+            status = read_element(lines, model, card);
+        else if (strcmp(k, "NSET") == 0)
+            status = read_set(lines, model, card, 1);
+        else if (strcmp(k, "ELSET") == 0)
+            status = read_set(lines, model, card, 0);
+        else if (strcmp(k, "USER ELEMENT") == 0)
+            status = read_user_element(lines, model, card);
+        else if (strcmp(k, "UEL PROPERTY") == 0)
+            status = read_uel_property(lines, model, card);
+        else if (strcmp(k, "MATERIAL") == 0)
+            status = read_material(model, card);
+        else if (strcmp(k, "ELASTIC") == 0 || strcmp(k, "PERMEABILITY") == 0 ||
+                 strcmp(k, "POROUS BULK MODULI") == 0)
+            status = read_material_keyword(lines, model, card);
+        else if (strcmp(k, "SOLID SECTION") == 0)
+            status = read_solid_section(lines, model, card);
+        else if (strcmp(k, "INITIAL CONDITIONS") == 0)
+            status = read_initial(lines, model, card);
+        else if (strcmp(k, "AMPLITUDE") == 0)
+            status = read_amplitude(lines, model, card);
+        else if (strcmp(k, "EQUATION") == 0)
+            status = read_equation(lines, model, card);
+        else if (strcmp(k, "BOUNDARY") == 0)
+            status = deck_read_loads(lines, model, &model->base, card);
+        else if (strcmp(k, "STEP") == 0)
+            status = deck_read_step(lines, model, card);
+        else if (deck_is_harmless(k)) {
+            ppcz_model_warn(model, &card->where, "*%s has no effect in ppcz-run: skipped", k);
+            status = deck_each_data(lines, card, skip_data, NULL);
+        } else
+            status = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: unknown keyword *%s", WHERE(card), k);
+    }
+    free(card);
+    return status;
+}

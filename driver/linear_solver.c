@@ -1,0 +1,147 @@
+/* linear_solver.c: the unsymmetric sparse solve of each Newton iteration:
+ * UMFPACK with a METIS nested-dissection (or AMD) column ordering.  The
+ * pattern never changes, so the ordering and UMFPACK's symbolic analysis are
+ * done once and kept; each call refactors numerically.  This is the one place
+ * that translates UMFPACK and METIS status codes. */
+#include "analysis.h"
+
+#include <metis.h>
+#include <stdlib.h>
+#include <string.h>
+#include <umfpack.h>
+
+#include "ppcz_error.h"
+
+struct linear_solver {
+    const sparse_pattern *pattern;
+    int ordering;
+    int *column_order;  /* METIS permutation (new -> old), NULL for AMD */
+    void *symbolic, *numeric;
+    double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
+    linear_solver_stats stats;
+};
+
+static int umfpack_failure(int status, const char *what)
+{
+    const char *why = status == UMFPACK_ERROR_out_of_memory ? "out of memory"
+                      : status == UMFPACK_WARNING_singular_matrix ? "the matrix is singular"
+                      : status == UMFPACK_ERROR_invalid_matrix ? "invalid matrix"
+                      : status == UMFPACK_ERROR_different_pattern ? "the pattern changed"
+                                                                    : "UMFPACK error";
+    int code = status == UMFPACK_ERROR_out_of_memory ? PPCZ_ERR_NOMEM
+               : status == UMFPACK_WARNING_singular_matrix ? PPCZ_ERR_NUMERIC
+                                                            : PPCZ_ERR_LIBRARY;
+    return PPCZ_FAIL(code, "UMFPACK %s: %s (status %d)", what, why, status);
+}
+
+/* METIS nested dissection on the graph of the (structurally symmetric)
+ * pattern without its diagonal. */
+static int metis_order(const sparse_pattern *p, int *order)
+{
+    idx_t n = p->n;
+    idx_t *xadj = malloc(sizeof *xadj * ((size_t)n + 1));
+    idx_t *adjncy = malloc(sizeof *adjncy * ((size_t)p->nnz + 1));
+    idx_t *perm = malloc(sizeof *perm * ((size_t)n + 1));
+    idx_t *iperm = malloc(sizeof *iperm * ((size_t)n + 1));
+    int status = 0;
+    if (!xadj || !adjncy || !perm || !iperm) {
+        status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory ordering the matrix");
+        goto done;
+    }
+    idx_t k = 0;
+    for (idx_t j = 0; j < n; j++) {
+        xadj[j] = k;
+        for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++)
+            if (p->row[q] != j)
+                adjncy[k++] = p->row[q];
+    }
+    xadj[n] = k;
+    idx_t options[METIS_NOPTIONS];
+    METIS_SetDefaultOptions(options);
+    options[METIS_OPTION_NUMBERING] = 0;
+    int metis = METIS_NodeND(&n, xadj, adjncy, NULL, options, perm, iperm);
+    if (metis != METIS_OK) { /* METIS_OK is 1 */
+        status = PPCZ_FAIL(metis == METIS_ERROR_MEMORY ? PPCZ_ERR_NOMEM : PPCZ_ERR_LIBRARY,
+                           "METIS_NodeND failed (status %d) on %d dofs", metis, (int)n);
+        goto done;
+    }
+    for (idx_t j = 0; j < n; j++)
+        order[j] = (int)perm[j];
+done:
+    free(xadj);
+    free(adjncy);
+    free(perm);
+    free(iperm);
+    return status;
+}
+
+int linear_solver_create(const sparse_pattern *pattern, int ordering, linear_solver **out)
+{
+    linear_solver *s = calloc(1, sizeof *s);
+    if (!s)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the solver");
+    s->pattern = pattern;
+    s->ordering = ordering;
+    umfpack_di_defaults(s->control);
+    s->stats.ordering = ordering == PPCZ_ORDERING_METIS ? "METIS" : "AMD";
+    if (ordering == PPCZ_ORDERING_METIS) {
+        s->column_order = malloc(sizeof(int) * ((size_t)pattern->n + 1));
+        int status = s->column_order ? metis_order(pattern, s->column_order)
+                                     : PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+        if (status < 0) {
+            linear_solver_destroy(s);
+            return status;
+        }
+    } else {
+        s->control[UMFPACK_ORDERING] = UMFPACK_ORDERING_AMD;
+    }
+    *out = s;
+    return 0;
+}
+
+void linear_solver_destroy(linear_solver *s)
+{
+    if (!s)
+        return;
+    if (s->numeric)
+        umfpack_di_free_numeric(&s->numeric);
+    if (s->symbolic)
+        umfpack_di_free_symbolic(&s->symbolic);
+    free(s->column_order);
+    free(s);
+}
+
+int linear_solver_solve(linear_solver *s, const double *values, const double *b, double *x)
+{
+    const sparse_pattern *p = s->pattern;
+    double t0 = analysis_wall_seconds();
+    if (!s->symbolic) {
+        int status = umfpack_di_qsymbolic(p->n, p->n, p->column_start, p->row, values,
+                                          s->column_order, &s->symbolic, s->control, s->info);
+        if (status != UMFPACK_OK)
+            return umfpack_failure(status, "symbolic analysis");
+        s->stats.symbolic_seconds += analysis_wall_seconds() - t0;
+        t0 = analysis_wall_seconds();
+    }
+    if (s->numeric)
+        umfpack_di_free_numeric(&s->numeric);
+    int status = umfpack_di_numeric(p->column_start, p->row, values, s->symbolic, &s->numeric,
+                                    s->control, s->info);
+    s->stats.factorizations++;
+    s->stats.numeric_seconds += analysis_wall_seconds() - t0;
+    if (status != UMFPACK_OK)
+        return umfpack_failure(status, "numeric factorization");
+    s->stats.lu_nonzeros = s->info[UMFPACK_LNZ] + s->info[UMFPACK_UNZ];
+    t0 = analysis_wall_seconds();
+    status = umfpack_di_solve(UMFPACK_A, p->column_start, p->row, values, x, b, s->numeric,
+                              s->control, s->info);
+    s->stats.solve_seconds += analysis_wall_seconds() - t0;
+    if (status != UMFPACK_OK)
+        return umfpack_failure(status, "solve");
+    return 0;
+}
+
+void linear_solver_statistics(const linear_solver *s, linear_solver_stats *stats)
+{
+    *stats = s->stats;
+}

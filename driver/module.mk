@@ -1,0 +1,41 @@
+# driver/module.mk: ppcz-run, its library, its tests and its benchmark.
+# Included by the root Makefile, which provides BUILD, OBJ, UEL_A, COMMON_A,
+# TEST_REPORT_OBJ and DRIVER_LIBS.
+
+DRIVER_SRC  := $(filter-out driver/main.c,$(wildcard driver/*.c))
+DRIVER_OBJ  := $(DRIVER_SRC:%.c=$(OBJ)/%.o)
+DRIVER_A    := $(BUILD)/lib/libppcz_driver.a
+PPCZ_RUN    := $(BUILD)/bin/ppcz-run
+
+PROGRAMS    += $(PPCZ_RUN)
+
+$(DRIVER_A): $(DRIVER_OBJ)
+	@mkdir -p $(@D)
+	$(Q)ar rcs $@ $^
+
+$(PPCZ_RUN): $(OBJ)/driver/main.o $(DRIVER_A) $(UEL_A) $(COMMON_A)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(LDFLAGS) -rdynamic -o $@ $^ $(DRIVER_LIBS)
+
+# Tests: tests/driver/tNN-*.c, one program each, sharing the deck-writing helper.
+DRIVER_TEST_SRC  := $(wildcard tests/driver/t[0-9][0-9]-*.c)
+DRIVER_TESTS     := $(DRIVER_TEST_SRC:tests/driver/%.c=$(BUILD)/tests/driver/%)
+DRIVER_TEST_HELP := $(OBJ)/tests/driver/test_decks.o
+TESTS            += $(DRIVER_TESTS)
+
+$(BUILD)/tests/driver/%: $(OBJ)/tests/driver/%.o $(DRIVER_TEST_HELP) $(TEST_REPORT_OBJ) \
+                         $(DRIVER_A) $(UEL_A) $(COMMON_A) | $(PPCZ_RUN)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(LDFLAGS) -rdynamic -o $@ $(filter %.o %.a,$^) $(DRIVER_LIBS)
+
+# Benchmark: KGD viscosity-dominated at several meshes (make bench).
+BENCHES += $(BUILD)/bench/kgd-bench
+$(BUILD)/bench/kgd-bench: $(OBJ)/tests/driver/bench_kgd.o $(DRIVER_TEST_HELP) \
+                          $(DRIVER_A) $(UEL_A) $(COMMON_A)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(LDFLAGS) -rdynamic -o $@ $^ $(DRIVER_LIBS)
+
+driver-tests: $(DRIVER_TESTS) $(PPCZ_RUN)
+check-driver: driver-tests
+	$(Q)scripts/run-tests $(DRIVER_TESTS)
+.PHONY: driver-tests check-driver

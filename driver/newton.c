@@ -1,0 +1,198 @@
+/* newton.c: one increment attempt by full Newton-Raphson.  Each iteration
+ * assembles the residual (external - internal) and the Jacobian at the trial
+ * state, refactors and corrects.  Convergence is judged per field, as
+ * Abaqus does: for forces (dofs 1, 2) and for flows (dof 8) the largest
+ * residual must be below R_n times the time-averaged flux of the field, and
+ * the largest correction below C_n times the largest change of the field in
+ * the increment.  A residual below 1e-8 of the flux (a linear problem) is
+ * converged at once.  Dofs whose row or column is empty (nothing stiffens
+ * them) are held at their value and reported once per step. */
+#include "analysis.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ppcz_error.h"
+
+typedef struct field_measure {
+    double residual_max, flux_mean, change_max, correction_max;
+    int present;
+} field_measure;
+
+static int is_fixed(const ppcz_analysis *a, int g)
+{
+    return a->loads.prescribed[g] || a->held[g];
+}
+
+static void measure(const ppcz_analysis *a, field_measure f[2])
+{
+    double flux_sum[2] = {0, 0};
+    int flux_count[2] = {0, 0};
+    for (int i = 0; i < 2; i++) {
+        f[i].residual_max = f[i].change_max = 0;
+        f[i].present = 0;
+    }
+    for (int g = 0; g < a->dof_count; g++) {
+        int k = a->dof_field[g];
+        f[k].present = 1;
+        double flux = fmax(fabs(a->internal[g]), fabs(a->external[g]));
+        if (flux > 0) {
+            flux_sum[k] += flux;
+            flux_count[k]++;
+        }
+        if (!is_fixed(a, g))
+            f[k].residual_max = fmax(f[k].residual_max, fabs(a->residual[g]));
+        f[k].change_max = fmax(f[k].change_max, fabs(a->x[g] - a->x_start[g]));
+    }
+    for (int k = 0; k < 2; k++)
+        f[k].flux_mean = flux_count[k] ? flux_sum[k] / flux_count[k] : 0.0;
+}
+
+static int field_converged(const field_measure *f, double flux_average, double r_tol,
+                           double c_tol, int iteration)
+{
+    if (!f->present)
+        return 1;
+    if (f->residual_max <= 1e-8 * flux_average || f->residual_max == 0)
+        return 1;
+    if (iteration == 1)
+        return 0;
+    return f->residual_max <= r_tol * flux_average &&
+           f->correction_max <= c_tol * f->change_max;
+}
+
+/* Hold dofs with an empty row or column; report each once per step. */
+static void hold_unstiffened(ppcz_analysis *a)
+{
+    const sparse_pattern *p = &a->pattern;
+    double *row_max = calloc((size_t)p->n + 1, sizeof *row_max);
+    if (!row_max)
+        return; /* then a singular factorization reports it */
+    for (int j = 0; j < p->n; j++) {
+        double column_max = 0;
+        for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++) {
+            double v = fabs(a->values[q]);
+            column_max = fmax(column_max, v);
+            row_max[p->row[q]] = fmax(row_max[p->row[q]], v);
+        }
+        if (column_max == 0)
+            row_max[j] = -1; /* mark */
+    }
+    for (int g = 0; g < p->n; g++) {
+        if (is_fixed(a, g) || row_max[g] > 0)
+            continue;
+        a->held[g] = 1;
+        int node = a->dof_node[g], dof = 8;
+        if (a->node_dof[3 * node] == g)
+            dof = 1;
+        else if (a->node_dof[3 * node + 1] == g)
+            dof = 2;
+        ppcz_model_warn(a->model, NULL, "step %d: node %d dof %d: nothing stiffens it; held at "
+                        "%g", a->step, a->model->node_ids[node], dof, a->x[g]);
+    }
+    free(row_max);
+}
+
+/* Rows of fixed dofs become identity rows (scaled by their diagonal). */
+static void fix_rows(ppcz_analysis *a)
+{
+    const sparse_pattern *p = &a->pattern;
+    for (int j = 0; j < p->n; j++)
+        for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++)
+            if (p->row[q] != j && is_fixed(a, p->row[q]))
+                a->values[q] = 0;
+    for (int g = 0; g < p->n; g++) {
+        if (!is_fixed(a, g))
+            continue;
+        double *d = &a->values[p->diagonal[g]];
+        if (*d == 0 || !isfinite(*d))
+            *d = 1.0;
+        a->residual[g] = 0;
+    }
+}
+
+static int lflag_procedure(const ppcz_step *step)
+{
+    switch (step->procedure) {
+    case PPCZ_PROCEDURE_GEOSTATIC: return 61;
+    case PPCZ_PROCEDURE_STEADY: return step->automatic ? 62 : 63;
+    case PPCZ_PROCEDURE_CONSOLIDATION: return step->automatic ? 65 : 64;
+    default: return step->automatic ? 1 : 2;
+    }
+}
+
+int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,
+                     double *factor)
+{
+    int n = a->dof_count;
+    memcpy(a->x, a->x_start, sizeof(double) * (size_t)n);
+    PPCZ_CALL(loads_apply(a, a->step_time + dt, step->period, step->amplitude_step));
+    assembly_context context = {.procedure = step->procedure,
+                                .lflag_procedure = lflag_procedure(step), .dt = dt,
+                                .want_matrix = 1};
+    field_measure f[2];
+    memset(f, 0, sizeof f);
+    double previous[2] = {INFINITY, INFINITY};
+    int growing = 0;
+    *factor = 0.25;
+    for (int it = 1; it <= a->options.max_iterations; it++) {
+        double pnewdt;
+        PPCZ_CALL(assembly_evaluate(a, &context, &pnewdt));
+        *iterations = it - 1;
+        if (pnewdt < 1.0) {
+            *factor = fmax(fmin(pnewdt, 0.9), 0.05);
+            return 1;
+        }
+        for (int g = 0; g < n; g++)
+            a->residual[g] = is_fixed(a, g) ? 0.0 : a->external[g] - a->internal[g];
+        double corrections[2] = {f[0].correction_max, f[1].correction_max};
+        measure(a, f);
+        f[0].correction_max = corrections[0];
+        f[1].correction_max = corrections[1];
+        double force_flux = (a->force_scale_sum + f[0].flux_mean) / (a->scale_count + 1);
+        double flow_flux = (a->flow_scale_sum + f[1].flux_mean) / (a->scale_count + 1);
+        for (int k = 0; k < 2; k++)
+            if (!isfinite(f[k].residual_max))
+                return 1;
+        if (field_converged(&f[0], force_flux, step->force_tolerance,
+                            step->correction_tolerance, it) &&
+            field_converged(&f[1], flow_flux, step->flow_tolerance,
+                            step->flow_correction_tolerance, it)) {
+            a->force_scale_sum += f[0].flux_mean;
+            a->flow_scale_sum += f[1].flux_mean;
+            a->scale_count++;
+            return 0;
+        }
+        /* diverging: the residual grew in two consecutive iterations */
+        double worst = fmax(f[0].residual_max / fmax(force_flux, 1e-300),
+                            f[1].residual_max / fmax(flow_flux, 1e-300));
+        double last = fmax(previous[0], previous[1]);
+        growing = it > 2 && worst > last ? growing + 1 : 0;
+        if (growing >= 2 && it >= 4)
+            return 1;
+        previous[0] = f[0].residual_max / fmax(force_flux, 1e-300);
+        previous[1] = f[1].residual_max / fmax(flow_flux, 1e-300);
+        hold_unstiffened(a);
+        fix_rows(a);
+        int status = linear_solver_solve(a->solver, a->values, a->residual, a->correction);
+        if (status == PPCZ_ERR_NUMERIC) {
+            if (!a->options.quiet)
+                fprintf(stderr, "ppcz-run: %s; cutting back\n", ppcz_error_message());
+            ppcz_error_clear();
+            return 1;
+        }
+        PPCZ_CALL(status);
+        f[0].correction_max = f[1].correction_max = 0;
+        for (int g = 0; g < n; g++) {
+            if (is_fixed(a, g))
+                continue;
+            a->x[g] += a->correction[g];
+            int k = a->dof_field[g];
+            f[k].correction_max = fmax(f[k].correction_max, fabs(a->correction[g]));
+        }
+    }
+    *iterations = a->options.max_iterations;
+    return 1;
+}

@@ -1,0 +1,388 @@
+/* stepping.c: the analysis from start to end: set-up (dofs, pattern, solver,
+ * state), then steps and their increments.  A failed increment, or a user
+ * element's PNEWDT < 1, cuts the increment back; two easy increments in a row
+ * (at most 4 iterations) let it grow by 1.5 up to the step's maximum; with
+ * UTOL the pore-pressure change per increment is kept below UTOL.  More than
+ * max_cutbacks cutbacks of one increment, or an increment below the minimum,
+ * end the run as not converged with the last good frame written. */
+#include "analysis.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "ppcz_error.h"
+
+double analysis_wall_seconds(void)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
+}
+
+void ppcz_run_options_default(ppcz_run_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->ordering = PPCZ_ORDERING_METIS;
+    o->max_cutbacks = 5;
+    o->max_iterations = 16;
+}
+
+static int build_materials(ppcz_analysis *a)
+{
+    const ppcz_model *m = a->model;
+    a->materials = calloc((size_t)m->material_count + 1, sizeof *a->materials);
+    a->porosity = calloc((size_t)m->node_count + 1, sizeof *a->porosity);
+    if (!a->materials || !a->porosity)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    for (int i = 0; i < m->material_count; i++) {
+        const ppcz_material *mat = &m->materials[i];
+        bulk_material *b = &a->materials[i];
+        double e = mat->young, nu = mat->poisson;
+        b->lambda = e * nu / ((1 + nu) * (1 - 2 * nu));
+        b->shear = e / (2 * (1 + nu));
+        double bulk = e / (3 * (1 - 2 * nu));
+        b->biot = mat->grain_bulk > 0 ? 1 - bulk / mat->grain_bulk : 1.0;
+        b->inverse_grain_bulk = mat->grain_bulk > 0 ? 1 / mat->grain_bulk : 0.0;
+        b->inverse_fluid_bulk = mat->fluid_bulk > 0 ? 1 / mat->fluid_bulk : 0.0;
+        b->mobility = mat->has_permeability ? mat->permeability / mat->specific_weight : 0.0;
+    }
+    for (int n = 0; n < m->node_count; n++)
+        a->porosity[n] = m->void_ratio[n] / (1 + m->void_ratio[n]);
+    return 0;
+}
+
+static int check_procedures(const ppcz_analysis *a)
+{
+    const ppcz_model *m = a->model;
+    int has_cpe4p = 0, has_user = 0;
+    for (int i = 0; i < m->element_count; i++) {
+        has_cpe4p |= m->elements[i].kind == PPCZ_CPE4P;
+        has_user |= m->elements[i].kind == PPCZ_USER;
+    }
+    for (int s = 0; s < m->step_count; s++) {
+        const ppcz_step *step = &m->steps[s];
+        if (has_cpe4p && step->procedure == PPCZ_PROCEDURE_STATIC)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: step %s: *STATIC with CPE4P elements; "
+                             "use *SOILS (steady or CONSOLIDATION) or *GEOSTATIC",
+                             step->where.file, step->where.line, step->name);
+    }
+    if (has_user && !a->library.uel)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "the deck has user elements but no uel_ is linked; "
+                         "give --uel PLUGIN.so");
+    return 0;
+}
+
+static int allocate_state(ppcz_analysis *a)
+{
+    const ppcz_model *m = a->model;
+    size_t n = (size_t)a->dof_count + 1;
+    a->x = calloc(n, sizeof(double));
+    a->x_start = calloc(n, sizeof(double));
+    a->x_initial = calloc(n, sizeof(double));
+    a->internal = calloc(n, sizeof(double));
+    a->external = calloc(n, sizeof(double));
+    a->residual = calloc(n, sizeof(double));
+    a->correction = calloc(n, sizeof(double));
+    a->held = calloc(n, 1);
+    a->values = calloc((size_t)a->pattern.nnz + 1, sizeof(double));
+    a->svars_start_index = malloc(sizeof(int) * ((size_t)m->element_count + 1));
+    a->energy = calloc(8 * (size_t)m->element_count + 1, sizeof(double));
+    a->energy_start = calloc(8 * (size_t)m->element_count + 1, sizeof(double));
+    if (!a->x || !a->x_start || !a->x_initial || !a->internal || !a->external ||
+        !a->residual || !a->correction || !a->held || !a->values || !a->svars_start_index ||
+        !a->energy || !a->energy_start)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for %d dofs", a->dof_count);
+    int total = 0;
+    for (int e = 0; e < m->element_count; e++) {
+        a->svars_start_index[e] = total;
+        if (m->elements[e].kind == PPCZ_USER)
+            total += m->user_types[m->elements[e].user_type].variables;
+    }
+    a->svars_start_index[m->element_count] = total;
+    a->svars = calloc((size_t)total + 1, sizeof(double));
+    a->svars_start = calloc((size_t)total + 1, sizeof(double));
+    if (!a->svars || !a->svars_start)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for the state variables");
+    for (int node = 0; node < m->node_count; node++) {
+        int g = a->node_dof[3 * node + 2];
+        if (g >= 0)
+            a->x_initial[g] = m->initial_pore_pressure[node];
+    }
+    memcpy(a->x, a->x_initial, sizeof(double) * n);
+    memcpy(a->x_start, a->x_initial, sizeof(double) * n);
+    return 0;
+}
+
+int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
+                         ppcz_analysis **out)
+{
+    *out = NULL;
+    ppcz_analysis *a = calloc(1, sizeof *a);
+    if (!a)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the analysis");
+    a->model = model;
+    a->options = *options;
+    a->wall_start = analysis_wall_seconds();
+    model->quiet = options->quiet;
+    int status = user_element_library_open(options->uel_plugin, &a->library);
+    if (status == 0) status = check_procedures(a);
+    if (status == 0) status = build_materials(a);
+    if (status == 0) status = dof_map_build(a);
+    if (status == 0) status = sparse_pattern_build(a);
+    if (status == 0) status = allocate_state(a);
+    if (status == 0)
+        status = linear_solver_create(&a->pattern, options->ordering, &a->solver);
+    if (status == 0) {
+        a->fracture_volume_initial = volumes_fracture(a, a->x_initial);
+        a->bulk_storage_initial = volumes_bulk_storage(a, a->x_initial);
+    }
+    if (status == 0 && options->output_path)
+        status = results_open(a, options->output_path);
+    if (status < 0) {
+        ppcz_analysis_destroy(a);
+        return status;
+    }
+    *out = a;
+    return 0;
+}
+
+void ppcz_analysis_destroy(ppcz_analysis *a)
+{
+    if (!a)
+        return;
+    if (a->results)
+        results_close(a, NULL);
+    linear_solver_destroy(a->solver);
+    user_element_library_close(&a->library);
+    sparse_pattern_free(&a->pattern);
+    loads_free(&a->loads);
+    free(a->node_dof); free(a->dof_field); free(a->dof_node); free(a->fracture_node);
+    free(a->element_dof_start); free(a->element_dofs);
+    free(a->element_scatter_start); free(a->element_scatter);
+    free(a->materials); free(a->porosity);
+    free(a->x); free(a->x_start); free(a->x_initial);
+    free(a->svars_start_index); free(a->svars); free(a->svars_start);
+    free(a->energy); free(a->energy_start);
+    free(a->values); free(a->internal); free(a->external); free(a->residual);
+    free(a->correction); free(a->held);
+    free(a);
+}
+
+static double total_period(const ppcz_model *m)
+{
+    double total = 0;
+    for (int s = 0; s < m->step_count; s++)
+        total += m->steps[s].period;
+    return total;
+}
+
+static void report_progress(const ppcz_analysis *a, const ppcz_step *step, int iterations,
+                            double dt)
+{
+    if (a->options.quiet)
+        return;
+    double total = total_period(a->model), done = a->time / total;
+    double elapsed = analysis_wall_seconds() - a->wall_start;
+    double remaining = done > 0 ? elapsed * (1 - done) / done : 0;
+    fprintf(stderr, "step %d/%d %-12.12s t %.4e/%.4e (%5.1f%%) inc %4d iter %2d dt %.3e "
+            "elapsed %.1fs remaining ~%.1fs\n", a->step, a->model->step_count, step->name,
+            a->time, total, 100 * done, a->increment, iterations, dt, elapsed, remaining);
+}
+
+/* Book-keeping of a converged increment: volumes, state, output. */
+static int accept_increment(ppcz_analysis *a, const ppcz_step *step, double dt,
+                            int iterations, int cutbacks, int last)
+{
+    double injected = 0, drained = 0;
+    for (int g = 0; g < a->dof_count; g++) {
+        if (!a->dof_field[g])
+            continue;
+        injected += a->external[g];
+        if (a->loads.prescribed[g] || a->held[g])
+            drained += a->internal[g] - a->external[g];
+    }
+    double leakoff, far_field;
+    volumes_leakoff_rates(a, a->x, &leakoff, &far_field);
+    /* steady and geostatic steps store nothing: their rates are not volumes */
+    if (step->procedure == PPCZ_PROCEDURE_CONSOLIDATION) {
+        a->injected_volume += injected * dt;
+        a->drained_volume += drained * dt;
+        a->leakoff_volume += leakoff * dt;
+        a->far_field_volume += far_field * dt;
+    }
+    memcpy(a->x_start, a->x, sizeof(double) * (size_t)a->dof_count);
+    int nsv = a->svars_start_index[a->model->element_count];
+    memcpy(a->svars_start, a->svars, sizeof(double) * (size_t)nsv);
+    memcpy(a->energy_start, a->energy, sizeof(double) * 8 * (size_t)a->model->element_count);
+    a->step_time += dt;
+    a->time += dt;
+    a->newton_iterations += iterations;
+    a->total_increments++;
+    if (a->results) {
+        PPCZ_CALL(results_write_history(a, iterations, cutbacks));
+        int frequency = step->output_frequency;
+        if (last || (frequency > 0 && a->increment % frequency == 0))
+            PPCZ_CALL(results_write_frame(a));
+    }
+    report_progress(a, step, iterations, dt);
+    if (a->options.on_increment)
+        a->options.on_increment(a, a->options.user);
+    return 0;
+}
+
+static double largest_pressure_change(const ppcz_analysis *a)
+{
+    double change = 0;
+    for (int g = 0; g < a->dof_count; g++)
+        if (a->dof_field[g])
+            change = fmax(change, fabs(a->x[g] - a->x_start[g]));
+    return change;
+}
+
+static int run_step(ppcz_analysis *a, int s)
+{
+    const ppcz_step *step = &a->model->steps[s];
+    a->step = s + 1;
+    a->step_time = 0;
+    a->increment = 0;
+    a->force_scale_sum = a->flow_scale_sum = 0;
+    a->scale_count = 0;
+    memset(a->held, 0, (size_t)a->dof_count);
+    PPCZ_CALL(loads_begin_step(a, s));
+    double dt = step->initial_increment;
+    int easy = 0;
+    const double eps = 1e-12 * step->period;
+    while (a->step_time < step->period - eps) {
+        if (a->increment >= step->max_increments)
+            return PPCZ_FAIL(PPCZ_ERR_NUMERIC, "step %s: %d increments (INC=) used at step "
+                             "time %g of %g", step->name, step->max_increments, a->step_time,
+                             step->period);
+        a->increment++;
+        int cutbacks = 0, iterations = 0;
+        for (;;) {
+            double remaining = step->period - a->step_time;
+            if (dt > remaining || remaining - dt < 1e-6 * dt)
+                dt = remaining;
+            double factor;
+            int status = newton_increment(a, step, dt, &iterations, &factor);
+            if (status < 0)
+                return status;
+            if (status == 0 && step->utol > 0) {
+                double change = largest_pressure_change(a);
+                if (change > step->utol && dt > step->min_increment * (1 + 1e-9)) {
+                    dt = fmax(dt * fmax(0.25, 0.85 * step->utol / change), step->min_increment);
+                    continue;
+                }
+            }
+            if (status == 0)
+                break;
+            cutbacks++;
+            a->cutbacks++;
+            dt *= factor;
+            if (cutbacks > a->options.max_cutbacks || dt < step->min_increment * (1 - 1e-9))
+                return PPCZ_FAIL(PPCZ_ERR_NUMERIC, "step %s increment %d: not converged after "
+                                 "%d cutbacks (dt %g, minimum %g) at time %g", step->name,
+                                 a->increment, cutbacks, dt, step->min_increment, a->time);
+            if (!a->options.quiet)
+                fprintf(stderr, "ppcz-run: step %d increment %d: cutback %d, dt %.3e\n",
+                        a->step, a->increment, cutbacks, dt);
+        }
+        double used = dt;
+        double change = step->utol > 0 ? largest_pressure_change(a) : 0;
+        int last = a->step_time + used >= step->period - eps;
+        PPCZ_CALL(accept_increment(a, step, used, iterations, cutbacks, last));
+        /* next increment */
+        easy = cutbacks == 0 && iterations <= 4 ? easy + 1 : 0;
+        if (step->automatic) {
+            double grow = easy >= 2 ? 1.5 : 1.0;
+            if (step->utol > 0 && change > 0) /* aim at 0.85 UTOL per increment */
+                grow = fmin(1.5, 0.85 * step->utol / change);
+            dt = fmin(used * fmax(grow, 0.25), step->max_increment);
+            dt = fmax(dt, step->min_increment);
+        } else {
+            dt = fmin(used * (easy >= 2 ? 1.5 : 1.0), step->initial_increment);
+        }
+    }
+    return 0;
+}
+
+int ppcz_analysis_run(ppcz_analysis *a)
+{
+    if (a->results)
+        PPCZ_CALL(results_write_frame(a)); /* frame 0: the initial state */
+    for (int s = 0; s < a->model->step_count; s++) {
+        int status = run_step(a, s);
+        if (status < 0) {
+            if (a->results) {
+                if (status == PPCZ_ERR_NUMERIC) {
+                    results_write_frame(a); /* the last good state */
+                    results_close(a, "not converged");
+                } else {
+                    results_close(a, NULL);
+                }
+            }
+            return status;
+        }
+    }
+    if (a->results)
+        PPCZ_CALL(results_close(a, "complete"));
+    return 0;
+}
+
+double ppcz_analysis_time(const ppcz_analysis *a) { return a->time; }
+double ppcz_analysis_step_time(const ppcz_analysis *a) { return a->step_time; }
+int ppcz_analysis_step(const ppcz_analysis *a) { return a->step; }
+int ppcz_analysis_increment(const ppcz_analysis *a) { return a->increment; }
+int ppcz_analysis_newton_iterations(const ppcz_analysis *a) { return a->newton_iterations; }
+int ppcz_analysis_cutbacks(const ppcz_analysis *a) { return a->cutbacks; }
+
+double ppcz_analysis_node_value(const ppcz_analysis *a, int node, int dof)
+{
+    if (node < 0 || node >= a->model->node_count || (dof != 1 && dof != 2 && dof != 8))
+        return NAN;
+    int g = a->node_dof[3 * node + (dof == 8 ? 2 : dof - 1)];
+    return g >= 0 ? a->x_start[g] : NAN;
+}
+
+int ppcz_analysis_bulk_stress(const ppcz_analysis *a, int row, int point, double stress[4])
+{
+    const ppcz_model *m = a->model;
+    if (row < 0 || row >= m->element_count || point < 0 || point > 3 ||
+        m->elements[row].kind == PPCZ_USER)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "no bulk element row %d point %d", row, point);
+    const ppcz_element *e = &m->elements[row];
+    double xy[8], u[12];
+    int stride = e->kind == PPCZ_CPE4P ? 3 : 2;
+    int start = a->element_dof_start[row];
+    for (int k = 0; k < 4; k++) {
+        xy[2 * k] = m->coords[2 * e->nodes[k]];
+        xy[2 * k + 1] = m->coords[2 * e->nodes[k] + 1];
+    }
+    for (int k = 0; k < 4 * stride; k++)
+        u[k] = a->x_start[a->element_dofs[start + k]];
+    quad4_point points[4];
+    if (quad4_points(xy, points) < 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "element %d: degenerate", e->id);
+    bulk_effective_stress(&a->materials[e->material], e->initial_stress, &points[point], u,
+                          stride, stress);
+    return 0;
+}
+
+int ppcz_analysis_cohesive_state(const ppcz_analysis *a, int row, double *opening,
+                                 double *damage)
+{
+    const ppcz_model *m = a->model;
+    if (row < 0 || row >= m->element_count || m->elements[row].kind != PPCZ_USER)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "no user element row %d", row);
+    const double *sv = &a->svars_start[a->svars_start_index[row]];
+    int count = a->svars_start_index[row + 1] - a->svars_start_index[row];
+    if (count < 8)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "user element %d has %d state variables (8 needed)",
+                         m->elements[row].id, count);
+    *damage = 0.5 * (sv[0] + sv[4]);
+    *opening = 0.5 * (sv[3] + sv[7]);
+    return 0;
+}

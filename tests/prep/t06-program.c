@@ -1,0 +1,154 @@
+/* t06-program: ppcz-prep end to end.  Same seed, byte-identical deck; another
+ * seed, another deck; the deck has the element definition of the contract,
+ * counts that agree with its header, only keywords of the driver's subset;
+ * the 10-dof form writes CPE4; bad scenes exit non-zero naming the line and
+ * leave no deck behind. */
+#include "prep_test_util.h"
+
+#include <ctype.h>
+#include <unistd.h>
+
+#define BIN "build/bin/ppcz-prep"
+#define DIR "build/tests/prep/"
+
+static const char *scene =
+    "[domain]\nwidth_m = 0.1\nheight_m = 0.1\n"
+    "[wellbore]\ndiameter_m = 0.01\n"
+    "[mesh]\nmethod = structured\nsize_m = 0.002\n"
+    "[packing]\nclasses_mm = 10-20, 5-10\nfraction = 0.4\nseed = 3\nmin_gap_mm = 1\n"
+    "[stress]\nsigma_H_mpa = 15\nsigma_h_mpa = 5\npore_pressure_mpa = 1\n";
+
+static int run(const char *args)
+{
+    char command[1024];
+    snprintf(command, sizeof command, BIN " %s > " DIR "t06.out 2> " DIR "t06.err", args);
+    return system(command);
+}
+
+static int stderr_has(const char *needle)
+{
+    char *err = read_text(DIR "t06.err", NULL);
+    int ok = err && strstr(err, needle);
+    if (!ok)
+        printf("  stderr was: %s  expected: %s\n", err ? err : "(none)", needle);
+    free(err);
+    return ok;
+}
+
+/* The number after label in the header, e.g. "** quads: 123". */
+static long header_number(const char *deck, const char *label)
+{
+    const char *at = strstr(deck, label);
+    return at ? strtol(at + strlen(label), NULL, 10) : -1;
+}
+
+/* Count data lines of each *ELEMENT block of the given TYPE. */
+static long element_lines(const char *deck, const char *type)
+{
+    long n = 0;
+    char key[64];
+    snprintf(key, sizeof key, "*ELEMENT, TYPE=%s,", type);
+    for (const char *at = strstr(deck, key); at; at = strstr(at + 1, key)) {
+        const char *line = strchr(at, '\n') + 1;
+        while (*line && *line != '*') {
+            n++;
+            line = strchr(line, '\n') + 1;
+        }
+    }
+    return n;
+}
+
+static int only_known_keywords(const char *deck)
+{
+    static const char *known[] = {"NODE", "ELEMENT", "NSET", "ELSET", "USER ELEMENT", "UEL PROPERTY",
+                                  "SOLID SECTION", "MATERIAL", "ELASTIC", "PERMEABILITY",
+                                  "POROUS BULK MODULI", "INITIAL CONDITIONS", "AMPLITUDE", "STEP",
+                                  "STATIC", "GEOSTATIC", "SOILS", "BOUNDARY", "CFLOW", "DLOAD",
+                                  "OUTPUT", "NODE OUTPUT", "ELEMENT OUTPUT", "INCLUDE", "END STEP"};
+    int ok = 1;
+    for (const char *line = deck; *line; line = strchr(line, '\n') + 1) {
+        if (line[0] == '*' && line[1] != '*') {
+            size_t len = strcspn(line + 1, ",\n");
+            int found = 0;
+            for (size_t k = 0; k < sizeof known / sizeof *known; k++)
+                found |= strlen(known[k]) == len && strncmp(known[k], line + 1, len) == 0;
+            if (!found) {
+                printf("  unexpected keyword: %.*s\n", (int)len + 1, line);
+                ok = 0;
+            }
+        }
+        if (!strchr(line, '\n'))
+            break;
+    }
+    return ok;
+}
+
+int main(void)
+{
+    CHECK(write_text(DIR "t06.ini", scene) == 0);
+    CHECK(run(DIR "t06.ini -o " DIR "t06-a.inp") == 0);
+    CHECK(run(DIR "t06.ini -o " DIR "t06-b.inp") == 0);
+    CHECK(run(DIR "t06.ini -o " DIR "t06-c.inp --set packing.seed=4") == 0);
+    size_t na = 0, nb = 0, nc = 0;
+    char *a = read_text(DIR "t06-a.inp", &na), *b = read_text(DIR "t06-b.inp", &nb),
+         *c = read_text(DIR "t06-c.inp", &nc);
+    CHECK(a && b && c);
+    if (!a || !b || !c)
+        return test_summary();
+    CHECK_MSG(na == nb && memcmp(a, b, na) == 0, "same seed: byte-identical decks");
+    CHECK_MSG(na != nc || memcmp(a, c, na) != 0, "another seed: another deck");
+    CHECK(strstr(a, "** scene: " DIR "t06.ini") && strstr(a, "seed 3"));
+    CHECK(strstr(c, "seed 4"));
+    CHECK(strstr(a, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, UNSYMM\n"
+                    "1, 2, 8\n5, 8\n*"));
+    /* The *USER ELEMENT precedes the *ELEMENT that uses it. */
+    CHECK(strstr(a, "*USER ELEMENT") < strstr(a, "*ELEMENT, TYPE=U1"));
+    for (int k = 0; k < 3; k++) {
+        const char *set[3] = {"COH_MATRIX", "COH_GRAVEL", "COH_INTERFACE"};
+        char key[64];
+        snprintf(key, sizeof key, "*UEL PROPERTY, ELSET=%s\n", set[k]);
+        CHECK_MSG(strstr(a, key), key);
+    }
+    long quads = header_number(a, "** quads: "), cohesive = header_number(a, "** cohesive elements: ");
+    long edges = header_number(a, "interior edges ");
+    printf("     deck: %ld quads, %ld cohesive elements, %ld interior edges\n", quads, cohesive, edges);
+    CHECK(quads > 1000 && quads == element_lines(a, "CPE4P"));
+    CHECK(cohesive == element_lines(a, "U1") && cohesive == edges);
+    CHECK(only_known_keywords(a));
+    CHECK(strstr(a, "*STEP, NAME=GEOSTATIC\n*GEOSTATIC\n") && strstr(a, "*SOILS, CONSOLIDATION"));
+    CHECK(strstr(a, "*CFLOW\n") && strstr(a, "*INITIAL CONDITIONS, TYPE=STRESS\n"));
+    CHECK(strstr(a, "*PERMEABILITY, SPECIFIC=9800\n"));
+    /* Matrix 0.57e-3 um^2 (default, Table 1) = 5.586e-9 m/s with water. */
+    CHECK(strstr(a, "*PERMEABILITY, SPECIFIC=9800\n5.586e-09\n"));
+    /* Void ratio of porosity 0.1: 0.1111111111 */
+    CHECK(strstr(a, "MATRIX_NODES, 0.1111111111\n"));
+    free(a);
+    free(b);
+    free(c);
+
+    /* The 10-dof form: CPE4 bulk, corners 1, 2. */
+    CHECK(run(DIR "t06.ini -o " DIR "t06-d.inp --set cohesive.element_form=10") == 0);
+    char *d = read_text(DIR "t06-d.inp", NULL);
+    CHECK(d && strstr(d, "*ELEMENT, TYPE=CPE4, ELSET=MATRIX") && strstr(d, "UNSYMM\n1, 2\n5, 8\n"));
+    CHECK(d && !strstr(d, "CPE4P") && !strstr(d, "*PERMEABILITY"));
+    free(d);
+
+    /* Bad scenes: non-zero exit, the line named, no deck left behind. */
+    CHECK(write_text(DIR "t06-bad.ini", "[domain]\nwidth_m = 0.1\nhieght_m = 0.1\n") == 0);
+    unlink(DIR "t06-bad.inp");
+    CHECK(run(DIR "t06-bad.ini -o " DIR "t06-bad.inp") != 0);
+    CHECK(stderr_has("t06-bad.ini:3: unknown key 'domain.hieght_m'"));
+    CHECK(access(DIR "t06-bad.inp", F_OK) != 0);
+    CHECK(run(DIR "t06.ini -o " DIR "t06-bad.inp --set packing.fraction=0.9") != 0);
+    CHECK(stderr_has("packing.fraction = 0.9 cannot be packed"));
+    CHECK(access(DIR "t06-bad.inp", F_OK) != 0);
+    CHECK(run(DIR "t06.ini -o " DIR "t06-bad.inp --set packing.fractoin=0.3") != 0);
+    CHECK(stderr_has("unknown key 'packing.fractoin'"));
+    CHECK(run(DIR "t06.ini -o " DIR "t06-bad.inp --geometry " DIR "no-such.geo") != 0);
+    CHECK(stderr_has("no-such.geo: cannot open"));
+    CHECK(run(DIR "t06.ini") != 0); /* nothing to write */
+    /* A deck path that cannot be written: refused, nothing half-written. */
+    CHECK(run(DIR "t06.ini -o " DIR "no-such-dir/x.inp") != 0);
+    CHECK(stderr_has("cannot create the deck"));
+    return test_summary();
+}

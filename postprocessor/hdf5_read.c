@@ -23,7 +23,12 @@ int post_h5_open(const char *path, post_h5 *file)
     fclose(probe);
     htri_t is_hdf5 = H5Fis_hdf5(path);
     PPCZ_CHECK(is_hdf5 > 0, PPCZ_ERR_INPUT, "%s: not an HDF5 file", path);
-    hid_t id = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    /* Without file locking, a result that ppcz-run is still writing (it flushes
+     * every frame) can be read while it runs. */
+    hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+    if (access >= 0) H5Pset_file_locking(access, 0, 1);
+    hid_t id = H5Fopen(path, H5F_ACC_RDONLY, access >= 0 ? access : H5P_DEFAULT);
+    if (access >= 0) H5Pclose(access);
     PPCZ_CHECK(id >= 0, PPCZ_ERR_IO, "%s: HDF5 could not open the file", path);
     file->id = id;
     return 0;
@@ -211,4 +216,39 @@ int post_h5_list_groups(const post_h5 *file, const char *path, long *count, char
     *names = out;
     *count = found;
     return 0;
+}
+
+int post_h5_read_text_attribute(const post_h5 *file, const char *object, const char *name,
+                                char *text, size_t size)
+{
+    text[0] = '\0';
+    if (!post_h5_exists(file, object) && strcmp(object, "/") != 0) return 0;
+    if (H5Aexists_by_name((hid_t)file->id, object, name, H5P_DEFAULT) <= 0) return 0;
+    hid_t attribute = H5Aopen_by_name((hid_t)file->id, object, name, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t type = attribute >= 0 ? H5Aget_type(attribute) : -1;
+    herr_t status = -1;
+    if (type >= 0 && H5Tget_class(type) == H5T_STRING) {
+        hid_t memory = H5Tcopy(H5T_C_S1);
+        if (H5Tis_variable_str(type) > 0) {
+            char *value = NULL;
+            H5Tset_size(memory, H5T_VARIABLE);
+            status = H5Aread(attribute, memory, &value);
+            if (status >= 0 && value) snprintf(text, size, "%s", value);
+            if (value) H5free_memory(value);
+        } else {
+            size_t length = H5Tget_size(type);
+            char *value = calloc(length + 1, 1);
+            H5Tset_size(memory, length + 1);
+            status = value ? H5Aread(attribute, memory, value) : -1;
+            if (status >= 0) snprintf(text, size, "%s", value);
+            free(value);
+        }
+        H5Tclose(memory);
+    }
+    if (type >= 0) H5Tclose(type);
+    if (attribute >= 0) H5Aclose(attribute);
+    PPCZ_CHECK(status >= 0, PPCZ_ERR_INPUT, "%s: attribute %s of %s is not text", file->name, name,
+               object);
+    for (size_t end = strlen(text); end > 0 && text[end - 1] == ' '; end--) text[end - 1] = '\0';
+    return 1;
 }

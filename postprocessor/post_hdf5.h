@@ -6,6 +6,7 @@
 #ifndef POST_HDF5_H
 #define POST_HDF5_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 typedef struct {
@@ -31,6 +32,9 @@ int post_h5_read_strings(const post_h5 *file, const char *path, long *count, cha
  * 0 if the object or attribute is absent, negative on a malformed attribute. */
 int post_h5_read_attribute(const post_h5 *file, const char *object, const char *name,
                            int count, double *values);
+/* A text attribute (fixed or variable length) into text: 1 if read, 0 if absent. */
+int post_h5_read_text_attribute(const post_h5 *file, const char *object, const char *name,
+                                char *text, size_t size);
 /* Names of the groups directly under path; caller frees each and the array. */
 int post_h5_list_groups(const post_h5 *file, const char *path, long *count, char ***names);
 

@@ -41,6 +41,7 @@ typedef struct {
 typedef struct {
     int64_t file;            /* the open HDF5 file (hid_t) */
     char *path;
+    char run_status[32];     /* root attribute "status" ("complete", ...), "" if absent */
     ppcz_mesh mesh;
     long frame_count;
     ppcz_frame_info *frames; /* sorted by number */

@@ -146,11 +146,13 @@ static int make_directory(const char *path)
     return 0;
 }
 
-static void write_summary(FILE *out, const command_line *cl, const ppcz_frame_info *frame,
-                          const ppcz_fracture_metrics *m, const char *wellbore_source)
+static void write_summary(FILE *out, const command_line *cl, const ppcz_result *result,
+                          const ppcz_frame_info *frame, const ppcz_fracture_metrics *m,
+                          const char *wellbore_source)
 {
-    fprintf(out, "%s, frame %ld (time %g s): %ld fractured cohesive elements (damage >= %g)\n",
-            cl->results, frame->number, frame->time, m->n_fractured, cl->post.damage_threshold);
+    fprintf(out, "%s (run %s), frame %ld (time %g s): %ld fractured cohesive elements (damage >= %g)\n",
+            cl->results, result->run_status[0] ? result->run_status : "status not recorded",
+            frame->number, frame->time, m->n_fractured, cl->post.damage_threshold);
     fprintf(out, "wellbore (%g, %g) m, from the %s; fracture direction (%.4f, %.4f)\n", m->wellbore[0],
             m->wellbore[1], wellbore_source, m->direction[0], m->direction[1]);
     for (int w = 0; w < 2; w++)
@@ -214,7 +216,7 @@ static int write_frame_tables(const ppcz_result *result, const command_line *cl,
         FILE *out = fopen(path, "w");
         PPCZ_CHECK(out, PPCZ_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
         if (k == 0) ppcz_metrics_write_json(out, m);
-        else write_summary(out, cl, frame, m, wellbore_source);
+        else write_summary(out, cl, result, frame, m, wellbore_source);
         int failed = ferror(out);
         failed |= fclose(out) != 0;
         PPCZ_CHECK(!failed, PPCZ_ERR_IO, "%s: write failed", path);
@@ -262,7 +264,7 @@ static int run(const command_line *cl)
     if (status == 0 && m.n_fractured == 0) warn_if_damage_capped(&result->mesh, &fields, &cl->post);
     if (status == 0) {
         if (cl->json) ppcz_metrics_write_json(stdout, &m);
-        else write_summary(stdout, cl, &result->frames[index], &m, source);
+        else write_summary(stdout, cl, result, &result->frames[index], &m, source);
     }
     ppcz_fracture_set_free(&set);
     ppcz_fracture_set_free(&trace);

@@ -127,6 +127,10 @@ int ppcz_result_open(const char *path, ppcz_result **out)
     result->path = strdup(path);
     if (status == 0 && !result->path) status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "%s: no memory", path);
     if (status == 0) status = read_mesh(&file, &result->mesh);
+    if (status == 0)
+        status = post_h5_read_text_attribute(&file, "/", "status", result->run_status,
+                                             sizeof result->run_status);
+    if (status > 0) status = 0;
     if (status == 0) status = read_frame_list(&file, result);
     if (status < 0) {
         ppcz_result_close(result);

@@ -237,11 +237,26 @@ static int write_history(hid_t file, const fixture_options *o)
     return status;
 }
 
+/* The driver's root attribute "status", a fixed-length string. */
+static int write_status(hid_t file, const char *text)
+{
+    hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, strlen(text));
+    hid_t space = H5Screate(H5S_SCALAR);
+    hid_t attribute = H5Acreate2(file, "status", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t status = attribute >= 0 ? H5Awrite(attribute, type, text) : -1;
+    if (attribute >= 0) H5Aclose(attribute);
+    H5Sclose(space);
+    H5Tclose(type);
+    return status < 0 ? -1 : 0;
+}
+
 int fixture_write(const char *path, const fixture_grid *g, const fixture_options *o)
 {
     hid_t file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (file < 0) return -1;
-    int status = write_mesh(file, g, o);
+    int status = write_status(file, "complete");
+    if (status == 0) status = write_mesh(file, g, o);
     if (status == 0 && o->write_frames) status = write_frames(file, g, o);
     if (status == 0) status = write_history(file, o);
     H5Fclose(file);

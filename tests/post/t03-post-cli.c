@@ -178,6 +178,7 @@ int main(int argc, char **argv)
     snprintf(arguments, sizeof arguments, "%s -o %s", with_wellbore, directory);
     CHECK(post(arguments, out, sizeof out) == 0);
     CHECK(strstr(out, "L = 1.2 m, SRS = 0.19 m^2") != NULL);
+    CHECK(strstr(out, "(run complete), frame 1") != NULL);
     const char *tables[6] = {"metrics.csv", "metrics.json", "summary.txt", "fractures.csv",
                              "wings.csv", "box_counts.csv"};
     long expected_lines[6] = {3, 1, 6, 1 + 30, 3, -1};

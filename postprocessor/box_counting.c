@@ -122,6 +122,12 @@ static int walk_segment(cell_set *set, const box_grid *grid, const double u0_in[
 
 int ppcz_box_count(const ppcz_segment *segments, long count, double box_size, long *boxes)
 {
+    return ppcz_box_count_anchored(segments, count, box_size, NULL, boxes);
+}
+
+int ppcz_box_count_anchored(const ppcz_segment *segments, long count, double box_size,
+                            const double *anchor, long *boxes)
+{
     *boxes = 0;
     PPCZ_CHECK(box_size > 0 && isfinite(box_size), PPCZ_ERR_INPUT,
                "box counting: box size %g is not positive", box_size);
@@ -130,6 +136,13 @@ int ppcz_box_count(const ppcz_segment *segments, long count, double box_size, lo
     bounding_box(segments, count, lo, hi);
     PPCZ_CHECK(isfinite(lo[0]) && isfinite(lo[1]) && isfinite(hi[0]) && isfinite(hi[1]),
                PPCZ_ERR_INPUT, "box counting: a segment end point is not finite");
+    if (anchor) {
+        PPCZ_CHECK(anchor[0] <= lo[0] && anchor[1] <= lo[1], PPCZ_ERR_INPUT,
+                   "box counting: grid corner (%g, %g) is not below and left of the trace",
+                   anchor[0], anchor[1]);
+        lo[0] = anchor[0];
+        lo[1] = anchor[1];
+    }
     double cells = fmax(hi[0] - lo[0], hi[1] - lo[1]) / box_size;
     PPCZ_CHECK(cells < 2.0e9, PPCZ_ERR_INPUT,
                "box counting: box size %g is too small for an extent of %g m", box_size,
@@ -162,6 +175,7 @@ int ppcz_box_range_default(const ppcz_segment *segments, long count, ppcz_box_ra
 {
     range->min_box = range->max_box = NAN;
     range->box_sizes = 0;
+    range->anchored = 0;
     if (count <= 0) return 0;
     double lo[2], hi[2];
     bounding_box(segments, count, lo, hi);
@@ -206,6 +220,9 @@ int ppcz_box_counting_dimension(const ppcz_segment *segments, long count,
 {
     memset(result, 0, sizeof *result);
     result->dimension = result->intercept = result->r_squared = NAN;
+    result->anchored = range->anchored;
+    result->anchor[0] = range->anchor[0];
+    result->anchor[1] = range->anchor[1];
     if (count <= 0 || range->box_sizes < 2) return 0;
     PPCZ_CHECK(range->min_box > 0 && range->max_box > range->min_box, PPCZ_ERR_INPUT,
                "box counting: box range %g..%g m is not an interval", range->min_box, range->max_box);
@@ -213,7 +230,9 @@ int ppcz_box_counting_dimension(const ppcz_segment *segments, long count,
     double ratio = range->min_box / range->max_box, x[PPCZ_MAX_BOX_SIZES], y[PPCZ_MAX_BOX_SIZES];
     for (int k = 0; k < n; k++) {
         double size = range->max_box * pow(ratio, (double)k / (n - 1));
-        PPCZ_CALL(ppcz_box_count(segments, count, size, &result->box_count[k]));
+        PPCZ_CALL(ppcz_box_count_anchored(segments, count, size,
+                                          range->anchored ? range->anchor : NULL,
+                                          &result->box_count[k]));
         result->box_size[k] = size;
         x[k] = log(size);
         y[k] = log((double)result->box_count[k]);

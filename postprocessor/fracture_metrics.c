@@ -7,6 +7,23 @@
 #include <math.h>
 #include <string.h>
 
+void ppcz_box_range_specimen(const ppcz_mesh *mesh, ppcz_box_range *range)
+{
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (long n = 0; n < mesh->node_count; n++)
+        for (int d = 0; d < 2; d++) {
+            lo[d] = fmin(lo[d], mesh->nodes[2 * n + d]);
+            hi[d] = fmax(hi[d], mesh->nodes[2 * n + d]);
+        }
+    double side = fmax(hi[0] - lo[0], hi[1] - lo[1]);
+    range->max_box = side / 2;
+    range->min_box = side / 64;
+    range->box_sizes = 6;
+    range->anchored = 1;
+    range->anchor[0] = lo[0];
+    range->anchor[1] = lo[1];
+}
+
 void ppcz_post_options_default(ppcz_post_options *options)
 {
     memset(options, 0, sizeof *options);
@@ -21,7 +38,16 @@ static int measure(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
                                     &metrics->n_fractured));
     /* The dimension of the trace as extracted, before the wing split cuts segments. */
     ppcz_box_range range = options->box_range;
-    if (!options->has_box_range) PPCZ_CALL(ppcz_box_range_default(set->segments, set->count, &range));
+    if (options->specimen_grid) {
+        ppcz_box_range specimen;
+        ppcz_box_range_specimen(mesh, &specimen);
+        if (!options->has_box_range) range = specimen;
+        range.anchored = 1; /* --box-range with --box-grid specimen: sizes given, corner the specimen's */
+        range.anchor[0] = specimen.anchor[0];
+        range.anchor[1] = specimen.anchor[1];
+    } else if (!options->has_box_range) {
+        PPCZ_CALL(ppcz_box_range_default(set->segments, set->count, &range));
+    }
     PPCZ_CALL(ppcz_box_counting_dimension(set->segments, set->count, &range, &metrics->box));
     metrics->D = metrics->box.dimension;
     metrics->D_R2 = metrics->box.r_squared;

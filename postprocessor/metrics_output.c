@@ -115,7 +115,8 @@ int ppcz_box_counts_write_csv(const char *path, const ppcz_segment *segments, lo
         double smallest = box->box_size[box->count - 1] / 4;
         for (double size = 2 * extent; size >= smallest && status == 0; size /= pow(2, 0.25)) {
             long boxes;
-            status = ppcz_box_count(segments, count, size, &boxes);
+            status = ppcz_box_count_anchored(segments, count, size,
+                                             box->anchored ? box->anchor : NULL, &boxes);
             if (status == 0) fprintf(out, "%.10g,%ld,0\n", size, boxes);
         }
     }

@@ -118,6 +118,8 @@ void ppcz_wing_extent_compute(const ppcz_fracture_set *set, int wing, const doub
 typedef struct {
     double min_box, max_box; /* smallest and largest box side of the fit, m */
     int box_sizes;           /* sizes, log-spaced from max_box down to min_box */
+    int anchored;            /* grid corner given (else the trace's lower-left corner) */
+    double anchor[2];        /* grid corner, m */
 } ppcz_box_range;
 
 #define PPCZ_MAX_BOX_SIZES 64
@@ -129,11 +131,19 @@ typedef struct {
     double dimension;        /* D = -slope of ln N against ln lambda (NaN if undefined) */
     double intercept;        /* ln A */
     double r_squared;        /* of that fit (NaN if undefined) */
+    int anchored;            /* the grid corner of the range used */
+    double anchor[2];
 } ppcz_box_counting;
 
 /* Number of square boxes of side box_size, on a grid anchored at the lower-left
  * corner of the segments' bounding box, that a segment meets (exact traversal). */
 int ppcz_box_count(const ppcz_segment *segments, long count, double box_size, long *boxes);
+/* The same on a grid whose lower-left corner is anchor (below and left of the trace). */
+int ppcz_box_count_anchored(const ppcz_segment *segments, long count, double box_size,
+                            const double *anchor, long *boxes);
+/* The paper's reading (Figure 7(b)): a grid over the whole specimen, anchored at
+ * its lower-left corner, boxes of specimen side / 2^k for k = 1..6. */
+void ppcz_box_range_specimen(const ppcz_mesh *mesh, ppcz_box_range *range);
 /* The default range: max_box = extent / 4, min_box = 2 x the median segment
  * length (at least two octaves below max_box), steps of 2^(1/2). */
 int ppcz_box_range_default(const ppcz_segment *segments, long count, ppcz_box_range *range);
@@ -151,6 +161,7 @@ typedef struct {
     int has_wellbore;        /* wellbore given on the command line */
     double wellbore[2];
     int has_box_range;       /* box range given on the command line */
+    int specimen_grid;       /* --box-grid specimen: the paper's grid over the specimen */
     ppcz_box_range box_range;
 } ppcz_post_options;
 

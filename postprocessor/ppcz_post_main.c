@@ -2,7 +2,7 @@
  *
  *   ppcz-post RESULTS.h5 [--frame K | --last] [--json] [-o DIR]
  *             [--damage-threshold X] [--deformed] [--wellbore X,Y]
- *             [--box-range MIN,MAX[,COUNT]]
+ *             [--box-range MIN,MAX[,COUNT]] [--box-grid trace|specimen]
  *
  * Measures the fracture morphology of one frame (the last by default) and
  * prints it, as a summary or, with --json, as one JSON object.  With -o DIR it
@@ -29,7 +29,7 @@ static void usage(FILE *out)
 {
     fputs("usage: ppcz-post RESULTS.h5 [--frame K | --last] [--json] [-o DIR]\n"
           "                 [--damage-threshold X] [--deformed] [--wellbore X,Y]\n"
-          "                 [--box-range MIN,MAX[,COUNT]]\n"
+          "                 [--box-range MIN,MAX[,COUNT]] [--box-grid trace|specimen]\n"
           "Fracture morphology of a ppcz-run result: wing lengths L1, L2 and widths H1, H2,\n"
           "L = L1 + L2, SRS = L1 H1 + L2 H2 and the box-counting dimension D (docs/postprocessor.md).\n"
           "  --frame K            frame number K of /frames (default: the last frame)\n"
@@ -38,7 +38,9 @@ static void usage(FILE *out)
           "  --damage-threshold X damage from which a cohesive element is fractured (default 0.99)\n"
           "  --deformed           measure the deformed midplane instead of the reference one\n"
           "  --wellbore X,Y       wellbore position, m (default: from the file, else the highest PF)\n"
-          "  --box-range MIN,MAX[,COUNT]  box sizes of the D fit, m (default: docs/postprocessor.md)\n",
+          "  --box-range MIN,MAX[,COUNT]  box sizes of the D fit, m (default: docs/postprocessor.md)\n"
+          "  --box-grid specimen  the paper's grid over the whole specimen: boxes of side/2..side/64\n"
+          "                       from its lower-left corner (default: trace, the trace's own box)\n",
           out);
 }
 
@@ -62,8 +64,9 @@ static int parse_numbers(const char *text, double *values, int most)
 
 static int takes_value(const char *option)
 {
-    const char *options[5] = {"--frame", "-o", "--damage-threshold", "--wellbore", "--box-range"};
-    for (int k = 0; k < 5; k++)
+    const char *options[6] = {"--frame", "-o", "--damage-threshold", "--wellbore", "--box-range",
+                              "--box-grid"};
+    for (int k = 0; k < 6; k++)
         if (!strcmp(option, options[k])) return 1;
     return 0;
 }
@@ -115,6 +118,11 @@ static int parse_command_line(int argc, char **argv, command_line *cl)
             if (cl->post.box_range.box_sizes < 2) cl->post.box_range.box_sizes = 2;
             if (cl->post.box_range.box_sizes > PPCZ_MAX_BOX_SIZES)
                 cl->post.box_range.box_sizes = PPCZ_MAX_BOX_SIZES;
+            k++;
+        } else if (!strcmp(a, "--box-grid")) {
+            PPCZ_CHECK(!strcmp(value, "specimen") || !strcmp(value, "trace"), PPCZ_ERR_INPUT,
+                       "--box-grid %s: need trace or specimen", value);
+            cl->post.specimen_grid = !strcmp(value, "specimen");
             k++;
         } else if (a[0] == '-' && a[1] != '\0') {
             return PPCZ_FAIL(PPCZ_ERR_INPUT, "unknown option %s (see --help)", a);

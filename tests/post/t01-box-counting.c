@@ -84,6 +84,15 @@ int main(void)
     CHECK(ppcz_box_count(segments, count, 0.25, &boxes) == 0 && boxes == 12);
     CHECK(ppcz_box_count(segments, count, 0.0, &boxes) < 0);
     CHECK(ppcz_box_count(segments, 0, 0.1, &boxes) == 0 && boxes == 0);
+    /* Anchored at (0, 0), a segment from x = 0.1 to 1.1 meets columns 0..4. */
+    count = 0;
+    add(0.1, 0, 1.1, 0);
+    double corner[2] = {0, 0}, inside[2] = {0.5, 0};
+    CHECK(ppcz_box_count_anchored(segments, count, 0.25, corner, &boxes) == 0 && boxes == 5);
+    CHECK(ppcz_box_count(segments, count, 0.25, &boxes) == 0 && boxes == 4);
+    CHECK(ppcz_box_count_anchored(segments, count, 0.25, inside, &boxes) < 0);
+    count = 0;
+    add(0, 0, 1, 0); add(1, 0, 1, 1); add(1, 1, 0, 1); add(0, 1, 0, 0);
     /* 0.3 does not divide 1: ceil(1/0.3) = 4 columns, so 4 + 4 + 2 + 2 = 12. */
     CHECK(ppcz_box_count(segments, count, 0.3, &boxes) == 0 && boxes == 12);
 

@@ -172,6 +172,13 @@ int main(int argc, char **argv)
     CHECK(post(arguments, out, sizeof out) == 0);
     CHECK(json_value(out, "n_fractured") == 31);
 
+    /* The paper's grid over the 2 m specimen: boxes of 1 m down to 1/32 m. */
+    snprintf(arguments, sizeof arguments, "%s --box-grid specimen", with_wellbore);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    CHECK(strstr(out, "over boxes 0.03125..1 m (6 sizes)") != NULL);
+    snprintf(arguments, sizeof arguments, "%s --box-grid paper", with_wellbore);
+    CHECK(post(arguments, out, sizeof out) == 1 && strstr(out, "need trace or specimen"));
+
     /* -o DIR: a row per frame in metrics.csv, and the frame's tables. */
     char directory[600];
     path_in_data(directory, sizeof directory, "out/nested");

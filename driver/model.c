@@ -86,9 +86,7 @@ int model_grow(void **array, int *capacity, int needed, size_t item_size)
 
 void ppcz_model_warn(ppcz_model *model, const ppcz_source *where, const char *format, ...)
 {
-    model->warnings++;
-    if (model->quiet)
-        return;
+    model->warnings++; /* printed even with --quiet: they change what was solved */
     if (where)
         fprintf(stderr, "ppcz-run: warning: %s:%d: ", where->file, where->line);
     else

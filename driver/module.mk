@@ -39,3 +39,6 @@ driver-tests: $(DRIVER_TESTS) $(PPCZ_RUN)
 check-driver: driver-tests
 	$(Q)scripts/run-tests $(DRIVER_TESTS)
 .PHONY: driver-tests check-driver
+
+# Tests find the program and their scratch folder of this build (plain or ASAN).
+$(OBJ)/tests/driver/%.o: CPPFLAGS += -DPPCZ_RUN_PATH=\"$(PPCZ_RUN)\" -DPPCZ_TEST_TMP=\"$(BUILD)/tmp/driver\"

@@ -18,6 +18,7 @@
 
 typedef struct field_measure {
     double residual_max, flux_mean, change_max, correction_max;
+    double stiffness_mean; /* mean |diagonal| of the field's free rows */
     int present;
 } field_measure;
 
@@ -28,8 +29,8 @@ static int is_fixed(const ppcz_analysis *a, int g)
 
 static void measure(const ppcz_analysis *a, field_measure f[2])
 {
-    double flux_sum[2] = {0, 0};
-    int flux_count[2] = {0, 0};
+    double flux_sum[2] = {0, 0}, diagonal_sum[2] = {0, 0};
+    int flux_count[2] = {0, 0}, free_count[2] = {0, 0};
     for (int i = 0; i < 2; i++) {
         f[i].residual_max = f[i].change_max = 0;
         f[i].present = 0;
@@ -42,12 +43,17 @@ static void measure(const ppcz_analysis *a, field_measure f[2])
             flux_sum[k] += flux;
             flux_count[k]++;
         }
-        if (!is_fixed(a, g))
+        if (!is_fixed(a, g)) {
             f[k].residual_max = fmax(f[k].residual_max, fabs(a->residual[g]));
+            diagonal_sum[k] += fabs(a->values[a->pattern.diagonal[g]]);
+            free_count[k]++;
+        }
         f[k].change_max = fmax(f[k].change_max, fabs(a->x[g] - a->x_start[g]));
     }
-    for (int k = 0; k < 2; k++)
+    for (int k = 0; k < 2; k++) {
         f[k].flux_mean = flux_count[k] ? flux_sum[k] / flux_count[k] : 0.0;
+        f[k].stiffness_mean = free_count[k] ? diagonal_sum[k] / free_count[k] : 0.0;
+    }
 }
 
 static int field_converged(const field_measure *f, double flux_average, double r_tol,
@@ -55,6 +61,11 @@ static int field_converged(const field_measure *f, double flux_average, double r
 {
     if (!f->present)
         return 1;
+    /* A field with (almost) no flux, e.g. a uniform pressure without flow, is
+     * judged against the flux its own change would cause: a floor of 1e-8
+     * times its stiffness times its change. */
+    double floor = 1e-8 * f->stiffness_mean * fmax(f->change_max, f->correction_max);
+    flux_average = fmax(flux_average, floor);
     if (f->residual_max <= 1e-8 * flux_average || f->residual_max == 0)
         return 1;
     if (iteration == 1)

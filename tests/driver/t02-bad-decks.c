@@ -1,0 +1,49 @@
+/* t02-bad-decks: every kind of bad deck ends ppcz-run with exit status 1, a
+ * message naming the file and line or the entity, and no result file. */
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "test_decks.h"
+#include "test_report.h"
+
+static void expect_bad(const char *deck, const char *where, const char *what)
+{
+    char message[4096], arguments[1024];
+    const char *output = test_path("bad.h5");
+    remove(output);
+    snprintf(arguments, sizeof arguments, "tests/driver/decks/%s -o %s --quiet", deck, output);
+    int code = test_run_program(arguments, message, sizeof message);
+    int named = strstr(message, where) != NULL && strstr(message, what) != NULL;
+    if (code != 1 || !named)
+        printf("%s: exit %d, message: %s", deck, code, message);
+    CHECK_MSG(code == 1, deck);
+    CHECK_MSG(named, deck);
+    CHECK_MSG(access(output, F_OK) != 0, "no result file after bad input");
+}
+
+int main(void)
+{
+    expect_bad("bad-unknown-keyword.inp", "bad-unknown-keyword.inp:4:", "unknown keyword *FRICTION");
+    expect_bad("bad-missing-set.inp", "bad-missing-set.inp:7:", "BOTTOM_NODES does not exist");
+    expect_bad("bad-missing-node.inp", "bad-missing-node.inp:4:", "element 2: node 99");
+    expect_bad("bad-value-count.inp", "bad-value-count.inp:6:", "*ELASTIC needs 2 values, got 1");
+    expect_bad("bad-poisson.inp", "bad-poisson.inp:4:", "Poisson's ratio 0.6");
+    expect_bad("bad-inverted.inp", "bad-inverted.inp:8:", "element 7: inverted");
+    expect_bad("bad-uel-property-count.inp", "bad-uel-property-count.inp:13:", "needs 14 values");
+    expect_bad("bad-continuation.inp", "bad-continuation.inp:4:", "'three' is not a number");
+    /* a missing deck and a missing include */
+    char message[4096];
+    CHECK(test_run_program("tests/driver/decks/no-such-deck.inp --quiet", message,
+                           sizeof message) == 1);
+    CHECK(strstr(message, "no-such-deck.inp") != NULL);
+    /* the base of the fixtures runs, and warns about the harmless *PREPRINT */
+    const char *output = test_path("good.h5");
+    char arguments[1024];
+    snprintf(arguments, sizeof arguments, "tests/driver/decks/good-square.inp -o %s --quiet",
+             output);
+    CHECK(test_run_program(arguments, message, sizeof message) == 0);
+    CHECK(strstr(message, "good-square.inp:4: *PREPRINT has no effect") != NULL);
+    CHECK(access(output, F_OK) == 0);
+    return test_summary();
+}

@@ -36,6 +36,10 @@ static int measure(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
 {
     PPCZ_CALL(ppcz_fracture_extract(mesh, fields, options->damage_threshold, options->deformed, set,
                                     &metrics->n_fractured));
+    if (options->wellbore_network) {
+        PPCZ_CALL(ppcz_fracture_keep_wellbore_network(set, wellbore, &metrics->n_dropped));
+        metrics->n_fractured -= metrics->n_dropped;
+    }
     /* The dimension of the trace as extracted, before the wing split cuts segments. */
     ppcz_box_range range = options->box_range;
     if (options->specimen_grid) {

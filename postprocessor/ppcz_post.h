@@ -90,6 +90,12 @@ int ppcz_fracture_extract(const ppcz_mesh *mesh, const ppcz_frame_fields *fields
                           double damage_threshold, int deformed, ppcz_fracture_set *set,
                           long *fractured_count);
 
+/* Keeps only the components of connected segments that reach as close to the
+ * wellbore as the closest segment does (within two mean segment lengths);
+ * dropped receives how many segments went (fracture_network.c). */
+int ppcz_fracture_keep_wellbore_network(ppcz_fracture_set *set, const double wellbore[2],
+                                        long *dropped);
+
 /* ---- wellbore and wing split (fracture_wings.c) ---- */
 
 /* Principal direction through the wellbore of the length-weighted second moment
@@ -162,12 +168,14 @@ typedef struct {
     double wellbore[2];
     int has_box_range;       /* box range given on the command line */
     int specimen_grid;       /* --box-grid specimen: the paper's grid over the specimen */
+    int wellbore_network;    /* --network wellbore: only fractures connected to the wellbore */
     ppcz_box_range box_range;
 } ppcz_post_options;
 
 typedef struct {
     double L1, L2, H1, H2, L, SRS, D, D_R2;
-    long n_fractured;
+    long n_fractured;        /* fractured elements in the measured trace */
+    long n_dropped;          /* fractured elements left out by --network wellbore */
     double wellbore[2];
     double direction[2];     /* the fracture set's main direction (wing split) */
     ppcz_wing_extent wing[2];

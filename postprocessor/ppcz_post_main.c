@@ -3,6 +3,7 @@
  *   ppcz-post RESULTS.h5 [--frame K | --last] [--json] [-o DIR]
  *             [--damage-threshold X] [--deformed] [--wellbore X,Y]
  *             [--box-range MIN,MAX[,COUNT]] [--box-grid trace|specimen]
+ *             [--network all|wellbore]
  *
  * Measures the fracture morphology of one frame (the last by default) and
  * prints it, as a summary or, with --json, as one JSON object.  With -o DIR it
@@ -30,6 +31,7 @@ static void usage(FILE *out)
     fputs("usage: ppcz-post RESULTS.h5 [--frame K | --last] [--json] [-o DIR]\n"
           "                 [--damage-threshold X] [--deformed] [--wellbore X,Y]\n"
           "                 [--box-range MIN,MAX[,COUNT]] [--box-grid trace|specimen]\n"
+          "                 [--network all|wellbore]\n"
           "Fracture morphology of a ppcz-run result: wing lengths L1, L2 and widths H1, H2,\n"
           "L = L1 + L2, SRS = L1 H1 + L2 H2 and the box-counting dimension D (docs/postprocessor.md).\n"
           "  --frame K            frame number K of /frames (default: the last frame)\n"
@@ -40,7 +42,8 @@ static void usage(FILE *out)
           "  --wellbore X,Y       wellbore position, m (default: from the file, else the highest PF)\n"
           "  --box-range MIN,MAX[,COUNT]  box sizes of the D fit, m (default: docs/postprocessor.md)\n"
           "  --box-grid specimen  the paper's grid over the whole specimen: boxes of side/2..side/64\n"
-          "                       from its lower-left corner (default: trace, the trace's own box)\n",
+          "                       from its lower-left corner (default: trace, the trace's own box)\n"
+          "  --network wellbore   measure only the fractures connected to the wellbore (default: all)\n",
           out);
 }
 
@@ -64,9 +67,9 @@ static int parse_numbers(const char *text, double *values, int most)
 
 static int takes_value(const char *option)
 {
-    const char *options[6] = {"--frame", "-o", "--damage-threshold", "--wellbore", "--box-range",
-                              "--box-grid"};
-    for (int k = 0; k < 6; k++)
+    const char *options[7] = {"--frame", "-o", "--damage-threshold", "--wellbore", "--box-range",
+                              "--box-grid", "--network"};
+    for (int k = 0; k < 7; k++)
         if (!strcmp(option, options[k])) return 1;
     return 0;
 }
@@ -124,6 +127,11 @@ static int parse_command_line(int argc, char **argv, command_line *cl)
                        "--box-grid %s: need trace or specimen", value);
             cl->post.specimen_grid = !strcmp(value, "specimen");
             k++;
+        } else if (!strcmp(a, "--network")) {
+            PPCZ_CHECK(!strcmp(value, "all") || !strcmp(value, "wellbore"), PPCZ_ERR_INPUT,
+                       "--network %s: need all or wellbore", value);
+            cl->post.wellbore_network = !strcmp(value, "wellbore");
+            k++;
         } else if (a[0] == '-' && a[1] != '\0') {
             return PPCZ_FAIL(PPCZ_ERR_INPUT, "unknown option %s (see --help)", a);
         } else {
@@ -161,6 +169,8 @@ static void write_summary(FILE *out, const command_line *cl, const ppcz_result *
     fprintf(out, "%s (run %s), frame %ld (time %g s): %ld fractured cohesive elements (damage >= %g)\n",
             cl->results, result->run_status[0] ? result->run_status : "status not recorded",
             frame->number, frame->time, m->n_fractured, cl->post.damage_threshold);
+    if (cl->post.wellbore_network)
+        fprintf(out, "%ld fractured elements not connected to the wellbore left out\n", m->n_dropped);
     fprintf(out, "wellbore (%g, %g) m, from the %s; fracture direction (%.4f, %.4f)\n", m->wellbore[0],
             m->wellbore[1], wellbore_source, m->direction[0], m->direction[1]);
     for (int w = 0; w < 2; w++)
@@ -208,7 +218,7 @@ static int write_time_series(const ppcz_result *result, const command_line *cl, 
 
 static int write_frame_tables(const ppcz_result *result, const command_line *cl,
                               const ppcz_frame_info *frame, const ppcz_fracture_metrics *m,
-                              const ppcz_fracture_set *set, const ppcz_fracture_set *trace,
+                              const ppcz_fracture_set *set,
                               const char *wellbore_source)
 {
     char path[4200];
@@ -217,7 +227,8 @@ static int write_frame_tables(const ppcz_result *result, const command_line *cl,
     PPCZ_CALL(write_file_with(cl->directory, "wings.csv", path, sizeof path));
     PPCZ_CALL(ppcz_wings_write_csv(path, m));
     PPCZ_CALL(write_file_with(cl->directory, "box_counts.csv", path, sizeof path));
-    PPCZ_CALL(ppcz_box_counts_write_csv(path, trace->segments, trace->count, m));
+    /* the split set covers the same trace: cutting a segment adds no box */
+    PPCZ_CALL(ppcz_box_counts_write_csv(path, set->segments, set->count, m));
     const char *names[2] = {"metrics.json", "summary.txt"};
     for (int k = 0; k < 2; k++) {
         PPCZ_CALL(write_file_with(cl->directory, names[k], path, sizeof path));
@@ -253,29 +264,23 @@ static int run(const command_line *cl)
     double wellbore[2];
     const char *source = "";
     ppcz_frame_fields fields = {0};
-    ppcz_fracture_set set = {0}, trace = {0};
+    ppcz_fracture_set set = {0};
     ppcz_fracture_metrics m;
-    long unused;
     int status = cl->frame >= 0 ? ppcz_result_find_frame(result, cl->frame, &index) : 0;
     if (status == 0) status = ppcz_wellbore_locate(result, &cl->post, wellbore, &source);
     if (status == 0) status = ppcz_result_read_frame(result, index, &fields);
     if (status == 0) status = ppcz_fracture_metrics_compute(&result->mesh, &fields, &cl->post, wellbore,
                                                             &m, &set);
-    /* the unsplit trace, for the box counts table */
-    if (status == 0 && cl->directory)
-        status = ppcz_fracture_extract(&result->mesh, &fields, cl->post.damage_threshold,
-                                       cl->post.deformed, &trace, &unused);
     if (status == 0 && cl->directory) status = make_directory(cl->directory);
     if (status == 0 && cl->directory) status = write_time_series(result, cl, wellbore);
     if (status == 0 && cl->directory)
-        status = write_frame_tables(result, cl, &result->frames[index], &m, &set, &trace, source);
+        status = write_frame_tables(result, cl, &result->frames[index], &m, &set, source);
     if (status == 0 && m.n_fractured == 0) warn_if_damage_capped(&result->mesh, &fields, &cl->post);
     if (status == 0) {
         if (cl->json) ppcz_metrics_write_json(stdout, &m);
         else write_summary(stdout, cl, result, &result->frames[index], &m, source);
     }
     ppcz_fracture_set_free(&set);
-    ppcz_fracture_set_free(&trace);
     ppcz_frame_fields_free(&fields);
     ppcz_result_close(result);
     return status;

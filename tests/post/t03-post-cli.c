@@ -172,6 +172,23 @@ int main(int argc, char **argv)
     CHECK(post(arguments, out, sizeof out) == 0);
     CHECK(json_value(out, "n_fractured") == 31);
 
+    /* An isolated failure far from the wellbore (x 0.75..0.85 at y = -0.75): counted
+     * by default, left out by --network wellbore, which restores the answers. */
+    char isolated[600];
+    path_in_data(isolated, sizeof isolated, "isolated.h5");
+    CHECK(fixture_frame_fracture(&frames[1], &grid, 35, 5, 37, 5, 1e-5, 20e6) == 0);
+    CHECK(fixture_write(isolated, &grid, &options) == 0);
+    snprintf(arguments, sizeof arguments, "%s --json --wellbore 0,0", isolated);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    CHECK(json_value(out, "n_fractured") == 32);
+    /* the right wing now reaches (0.85, -0.75): L2 runs from the wellbore to there */
+    test_error_bound("isolated failure: L2 - |(0.85, -0.75)|", json_value(out, "L2") - hypot(0.85, 0.75), 1e-9);
+    snprintf(arguments, sizeof arguments, "%s --json --wellbore 0,0 --network wellbore", isolated);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    check_known_answers("--network wellbore", out, 1e-9);
+    snprintf(arguments, sizeof arguments, "%s --network wellbore --wellbore 0,0", isolated);
+    CHECK(post(arguments, out, sizeof out) == 0 && strstr(out, "2 fractured elements not connected"));
+
     /* The paper's grid over the 2 m specimen: boxes of 1 m down to 1/32 m. */
     snprintf(arguments, sizeof arguments, "%s --box-grid specimen", with_wellbore);
     CHECK(post(arguments, out, sizeof out) == 0);

@@ -121,17 +121,23 @@ all: $(PROGRAMS)
 deps:
 	$(Q)scripts/install-deps
 
+test-programs: all $(TESTS) $(TEST_HELPERS)
+
 check: deps
-	$(Q)$(MAKE) --no-print-directory all $(TESTS) $(TEST_HELPERS)
+	$(Q)$(MAKE) --no-print-directory test-programs
 	$(Q)scripts/run-tests $(TESTS)
+
+uel-test-programs: $(UEL_A) $(UEL_TESTS) $(FORTRAN_HOST) $(ABAQUS_ERROR_HOST)
 
 # The element's unit tests alone: what CI also runs under ASAN=1.
 check-uel: deps
-	$(Q)$(MAKE) --no-print-directory $(UEL_A) $(UEL_TESTS) $(FORTRAN_HOST) $(ABAQUS_ERROR_HOST)
+	$(Q)$(MAKE) --no-print-directory uel-test-programs
 	$(Q)scripts/run-tests $(UEL_TESTS)
 
+bench-programs: all $(BENCHES)
+
 bench: deps
-	$(Q)$(MAKE) --no-print-directory all $(BENCHES)
+	$(Q)$(MAKE) --no-print-directory bench-programs
 	$(Q)scripts/run-benches $(BENCHES)
 
 demo: deps
@@ -141,7 +147,7 @@ demo: deps
 clean:
 	rm -rf build
 
-.PHONY: abaqus-object all check check-uel bench demo clean deps
+.PHONY: abaqus-object all check check-uel test-programs uel-test-programs bench-programs bench demo clean deps
 .SECONDARY:
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

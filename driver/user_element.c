@@ -1,7 +1,6 @@
 /* user_element.c: where the driver's uel_ comes from: the PPCZ library linked
  * into ppcz-run, or a user's shared object loaded with --uel PLUGIN.so (as
- * Abaqus loads a user subroutine).  The linked symbols are weak so that the
- * driver also links, and says so, without an element library. */
+ * Abaqus loads a user subroutine). */
 #include "analysis.h"
 
 #include <dlfcn.h>
@@ -9,9 +8,6 @@
 
 #include "ppcz_error.h"
 #include "ppcz_uel.h"
-
-#pragma weak uel_
-#pragma weak ppcz_uel_last_error
 
 int user_element_library_open(const char *plugin, user_element_library *library)
 {

@@ -1,6 +1,6 @@
 /* volumes.c: fluid volumes for the history and the mass balance, computed from
  * the nodal state independently of the elements' own bookkeeping:
- *   fracture volume   sum over PPCZ elements of the normal opening times length
+ *   fracture volume   sum over PPCZ elements of the (positive) normal opening
  *   leak-off rate     ct (p_f - p_top) + cb (p_f - p_bottom) along each element
  *   bulk storage      integral of alpha eps_v + S p over the CPE4P elements
  * All with the out-of-plane thickness.  Linear fields along an element are
@@ -32,16 +32,22 @@ static double value(const ppcz_analysis *a, const double *x, int node, int slot)
     return g >= 0 ? x[g] : 0.0;
 }
 
-/* Unit normal (tangent 1 -> 2 turned +90 degrees) and length of the bottom face. */
+/* Unit normal of the midplane (from the midpoints of 1-4 to those of 2-3,
+ * turned +90 degrees) and its length, as the element defines them. */
 static double face_normal(const ppcz_model *m, const ppcz_element *e, double n[2])
 {
     const double *p1 = &m->coords[2 * e->nodes[0]], *p2 = &m->coords[2 * e->nodes[1]];
-    double tx = p2[0] - p1[0], ty = p2[1] - p1[1], length = hypot(tx, ty);
+    const double *p3 = &m->coords[2 * e->nodes[2]], *p4 = &m->coords[2 * e->nodes[3]];
+    double tx = 0.5 * (p2[0] + p3[0] - p1[0] - p4[0]), ty = 0.5 * (p2[1] + p3[1] - p1[1] - p4[1]);
+    double length = hypot(tx, ty);
     n[0] = length > 0 ? -ty / length : 0;
     n[1] = length > 0 ? tx / length : 0;
     return length;
 }
 
+/* Fracture volume: the stored width is the positive part of the normal
+ * opening at the element's two integration points (nodal by default, Gauss
+ * with JPROPS(1) = 1), as in the element's storage term. */
 double volumes_fracture(const ppcz_analysis *a, const double *x)
 {
     const ppcz_model *m = a->model;
@@ -50,14 +56,20 @@ double volumes_fracture(const ppcz_analysis *a, const double *x)
         const ppcz_element *e = &m->elements[i];
         if (!is_ppcz(a, e))
             continue;
+        const ppcz_user_property *p = &m->user_properties[e->property];
+        int gauss = p->njprops > 0 && p->jprops[0] == PPCZ_INTEGRATION_GAUSS;
         double n[2], length = face_normal(m, e, n);
-        /* node pairs across the element: (1, 4) and (2, 3) */
+        double jump[2][2]; /* at the node pairs (1, 4) and (2, 3) */
         static const int bottom[2] = {0, 1}, top[2] = {3, 2};
-        double sum = 0;
-        for (int k = 0; k < 2; k++) {
-            int b = e->nodes[bottom[k]], t = e->nodes[top[k]];
-            sum += (value(a, x, t, 0) - value(a, x, b, 0)) * n[0] +
-                   (value(a, x, t, 1) - value(a, x, b, 1)) * n[1];
+        for (int k = 0; k < 2; k++)
+            for (int d = 0; d < 2; d++)
+                jump[k][d] = value(a, x, e->nodes[top[k]], d) - value(a, x, e->nodes[bottom[k]], d);
+        double xi = gauss ? 1 / sqrt(3.0) : 1.0, sum = 0;
+        for (int q = 0; q < 2; q++) {
+            double s = q ? xi : -xi, n1 = 0.5 * (1 - s), n2 = 0.5 * (1 + s);
+            double opening = (n1 * jump[0][0] + n2 * jump[1][0]) * n[0] +
+                             (n1 * jump[0][1] + n2 * jump[1][1]) * n[1];
+            sum += opening > 0 ? opening : 0.0;
         }
         volume += 0.5 * length * sum * prop(a, e, PPCZ_PROP_THICK, 1.0);
     }

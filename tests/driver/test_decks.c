@@ -120,3 +120,107 @@ int test_run_program(const char *arguments, char *message, size_t size)
         return -1;
     return WEXITSTATUS(status);
 }
+
+int test_graded_lines(double h, int n_uniform, double ratio, double xmax, double *lines, int max)
+{
+    int n = 0;
+    lines[n++] = 0;
+    for (int i = 1; i <= n_uniform && n < max; i++)
+        lines[n++] = i * h;
+    double size = h;
+    while (lines[n - 1] < xmax - 1e-9 && n < max) {
+        size *= ratio;
+        double next = lines[n - 1] + size;
+        if (next > xmax || xmax - next < 0.5 * size)
+            next = xmax;
+        lines[n++] = next;
+    }
+    return n - 1; /* cells */
+}
+
+int test_crack_upper(const test_crack *c, int i, int j) { return 1 + i + (c->nx + 1) * j; }
+
+int test_crack_lower(const test_crack *c, int i, int j)
+{
+    if (j == 0 && i >= c->path_cells)
+        return test_crack_upper(c, i, 0);
+    return TEST_LOWER_BASE + i + (c->nx + 1) * j;
+}
+
+static void list_line(FILE *f, int *count, int id)
+{
+    fprintf(f, "%d%s", id, ++*count % 8 == 0 ? "\n" : ", ");
+}
+
+static void end_list(FILE *f, int count)
+{
+    if (count % 8 != 0)
+        fprintf(f, "\n");
+}
+
+void test_write_crack_mesh(FILE *f, const test_crack *c)
+{
+    fprintf(f, "*NODE\n");
+    for (int j = 0; j <= c->ny; j++)
+        for (int i = 0; i <= c->nx; i++) {
+            fprintf(f, "%d, %.17g, %.17g\n", test_crack_upper(c, i, j), c->xs[i], c->ys[j]);
+            if (test_crack_lower(c, i, j) != test_crack_upper(c, i, j))
+                fprintf(f, "%d, %.17g, %.17g\n", test_crack_lower(c, i, j), c->xs[i], -c->ys[j]);
+        }
+    for (int i = 0; i <= c->path_cells; i++)
+        fprintf(f, "%d, %.17g, 0.0\n", TEST_FLUID_BASE + i, c->xs[i]);
+    fprintf(f, "*ELEMENT, TYPE=CPE4, ELSET=BULK\n");
+    int id = 1;
+    for (int j = 0; j < c->ny; j++)
+        for (int i = 0; i < c->nx; i++) {
+            fprintf(f, "%d, %d, %d, %d, %d\n", id++, test_crack_upper(c, i, j),
+                    test_crack_upper(c, i + 1, j), test_crack_upper(c, i + 1, j + 1),
+                    test_crack_upper(c, i, j + 1));
+            fprintf(f, "%d, %d, %d, %d, %d\n", id++, test_crack_lower(c, i, j + 1),
+                    test_crack_lower(c, i + 1, j + 1), test_crack_lower(c, i + 1, j),
+                    test_crack_lower(c, i, j));
+        }
+    fprintf(f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, "
+               "UNSYMM\n1, 2\n5, 8\n*ELEMENT, TYPE=U1, ELSET=CRACK\n");
+    for (int i = 0; i < c->path_cells; i++)
+        fprintf(f, "%d, %d, %d, %d, %d, %d, %d\n", TEST_CRACK_BASE + i,
+                test_crack_lower(c, i, 0), test_crack_lower(c, i + 1, 0),
+                test_crack_upper(c, i + 1, 0), test_crack_upper(c, i, 0), TEST_FLUID_BASE + i,
+                TEST_FLUID_BASE + i + 1);
+    int count = 0;
+    fprintf(f, "*NSET, NSET=XSYMM\n");
+    for (int j = 0; j <= c->ny; j++) {
+        list_line(f, &count, test_crack_upper(c, 0, j));
+        if (test_crack_lower(c, 0, j) != test_crack_upper(c, 0, j))
+            list_line(f, &count, test_crack_lower(c, 0, j));
+    }
+    end_list(f, count);
+    count = 0;
+    fprintf(f, "*NSET, NSET=FAR_X\n");
+    for (int j = 0; j <= c->ny; j++) {
+        list_line(f, &count, test_crack_upper(c, c->nx, j));
+        if (j > 0)
+            list_line(f, &count, test_crack_lower(c, c->nx, j));
+    }
+    end_list(f, count);
+    count = 0;
+    fprintf(f, "*NSET, NSET=FAR_Y\n");
+    for (int i = 0; i <= c->nx; i++) {
+        list_line(f, &count, test_crack_upper(c, i, c->ny));
+        list_line(f, &count, test_crack_lower(c, i, c->ny));
+    }
+    end_list(f, count);
+    fprintf(f, "*NSET, NSET=FLUID, GENERATE\n%d, %d, 1\n", TEST_FLUID_BASE,
+            TEST_FLUID_BASE + c->path_cells);
+    fprintf(f, "*NSET, NSET=INJECT\n%d\n", TEST_FLUID_BASE);
+    count = 0;
+    fprintf(f, "*NSET, NSET=CRACK_TOP\n");
+    for (int i = 0; i <= c->path_cells; i++)
+        list_line(f, &count, test_crack_upper(c, i, 0));
+    end_list(f, count);
+    count = 0;
+    fprintf(f, "*NSET, NSET=CRACK_BOTTOM\n");
+    for (int i = 0; i <= c->path_cells; i++)
+        list_line(f, &count, test_crack_lower(c, i, 0));
+    end_list(f, count);
+}

@@ -44,3 +44,25 @@ int test_run(const char *deck, ppcz_run_options *options, ppcz_model **model,
 int test_run_program(const char *arguments, char *message, size_t size);
 
 #endif
+
+/* A plane with a line of PPCZ elements (10-dof form, type U1) on y = 0 from
+ * x = 0 to x = xs[path_cells], mirrored about y = 0, for Sneddon and KGD:
+ *   bulk nodes U(i, j) above (id 1 + i + (nx+1) j), L(i, j) below (id
+ *   lower_base + i + (nx+1) j; on y = 0 beyond the path the same as U), fluid
+ *   nodes F(i) = fluid_base + i on the path; bulk elements ELSET=BULK (CPE4),
+ *   cohesive elements ELSET=CRACK, ids crack_base + i, nodes
+ *   L(i,0) L(i+1,0) U(i+1,0) U(i,0) F(i) F(i+1).
+ * Node sets: XSYMM (x = 0), FAR_X (x = xmax), FAR_Y (y = +-ymax), FLUID,
+ * INJECT (F(0)), CRACK_TOP, CRACK_BOTTOM. */
+typedef struct test_crack {
+    const double *xs; int nx;   /* x lines, xs[0] = 0 */
+    const double *ys; int ny;   /* y lines of the upper half, ys[0] = 0 */
+    int path_cells;             /* cohesive elements along x */
+} test_crack;
+
+enum { TEST_LOWER_BASE = 1000000, TEST_FLUID_BASE = 2000000, TEST_CRACK_BASE = 3000000 };
+int test_crack_upper(const test_crack *c, int i, int j);
+int test_crack_lower(const test_crack *c, int i, int j);
+void test_write_crack_mesh(FILE *f, const test_crack *c);
+/* Lines 0 = x_0 < ... : n_uniform cells of size h, then cells growing by ratio up to xmax. */
+int test_graded_lines(double h, int n_uniform, double ratio, double xmax, double *lines, int max);

@@ -18,6 +18,8 @@ PREP_TESTS    := $(PREP_TEST_SRC:tests/prep/%.c=$(BUILD)/tests/prep/%)
 TESTS         += $(PREP_TESTS)
 # Tests that run the program need it built first.
 TEST_HELPERS  += $(PREP_BIN)
+# The tests that run the program run the one of this build (ASAN=1 or not).
+$(OBJ)/tests/prep/%.o: CPPFLAGS += -DPPCZ_PREP_BIN='"$(PREP_BIN)"' -DPPCZ_TEST_DIR='"$(BUILD)/tests/prep/"'
 $(BUILD)/tests/prep/%: $(OBJ)/tests/prep/%.o $(TEST_REPORT_OBJ) $(PREP_A) $(COMMON_A)
 	@mkdir -p $(@D)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(PREP_LIBS)

@@ -8,6 +8,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* gmsh 4.8.4 leaks a little inside its mesher and parser; LeakSanitizer
+ * (make ASAN=1) reads this hook, so those leaks, not ours, are suppressed. */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void) { return "leak:libgmsh.so\n"; }
+
 static void usage(FILE *f)
 {
     fputs("usage: ppcz-prep SCENE.ini -o DECK.inp [--set section.key=value ...]\n"

@@ -10,6 +10,21 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The program under test: the one of this build (ASAN=1 or not). */
+#ifndef PPCZ_PREP_BIN
+#define PPCZ_PREP_BIN "build/bin/ppcz-prep"
+#endif
+
+/* Where the tests write their scratch files (this build's test folder). */
+#ifndef PPCZ_TEST_DIR
+#define PPCZ_TEST_DIR "build/tests/prep/"
+#endif
+
+/* gmsh 4.8.4 leaks a little inside its mesher and parser; LeakSanitizer
+ * (ASAN=1) reads this hook, so those leaks, not ours, are suppressed. */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void) { return "leak:libgmsh.so\n"; }
+
 /* Write text to path; returns 0 on success. */
 static inline int write_text(const char *path, const char *text)
 {

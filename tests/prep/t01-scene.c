@@ -4,7 +4,7 @@
 
 #include <math.h>
 
-static const char *scene_path = "build/tests/prep/t01.ini";
+static const char *scene_path = PPCZ_TEST_DIR "t01.ini";
 
 /* Read text as a scene; return the status, message in ppcz_error_message(). */
 static int read_scene(const char *text, struct ppcz_scene *s)
@@ -77,7 +77,7 @@ int main(void)
     /* A missing file. */
     ppcz_error_clear();
     ppcz_scene_defaults(&s);
-    CHECK(ppcz_scene_read(&s, "build/tests/prep/no-such-scene.ini") == PPCZ_ERR_IO);
+    CHECK(ppcz_scene_read(&s, PPCZ_TEST_DIR "no-such-scene.ini") == PPCZ_ERR_IO);
 
     /* --set overrides any key, and rejects what the file would reject. */
     CHECK(read_scene("[matrix]\nyoung_modulus_gpa = 18\n[injection]\nlocation = point\n", &s) == 0);

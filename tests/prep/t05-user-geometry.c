@@ -7,7 +7,7 @@
 #include <gmshc.h>
 #include <math.h>
 
-static const char *dir = "build/tests/prep";
+static const char *dir = PPCZ_TEST_DIR;
 
 static const char *geo_body =
     "SetFactory(\"OpenCASCADE\");\n"
@@ -21,7 +21,7 @@ static double user_size = 0.004;
 static int user_mesh(const char *name, const char *text, struct ppcz_mesh **mesh)
 {
     char path[256];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
+    snprintf(path, sizeof path, "%s%s", dir, name);
     if (text && write_text(path, text) != 0)
         return -99;
     struct ppcz_scene s;
@@ -99,8 +99,8 @@ int main(void)
     CHECK(user_mesh("stray.geo", text, &mesh) == PPCZ_ERR_INPUT);
     CHECK(message_has("surface 10 is in neither"));
     /* A .msh of triangles: refused, the mesh must be all quads. */
-    snprintf(geo, sizeof geo, "%s/groups.geo", dir);
-    snprintf(msh, sizeof msh, "%s/triangles.msh", dir);
+    snprintf(geo, sizeof geo, "%sgroups.geo", dir);
+    snprintf(msh, sizeof msh, "%striangles.msh", dir);
     CHECK(write_triangle_msh(geo, msh) == 0);
     CHECK(user_mesh("triangles.msh", NULL, &mesh) == PPCZ_ERR_INPUT);
     CHECK(message_has("triangles"));
@@ -119,7 +119,7 @@ int main(void)
     s.seed = 5;
     struct ppcz_packing *p = NULL;
     CHECK(ppcz_packing_create(&s, &p) == 0);
-    snprintf(geo, sizeof geo, "%s/specimen.geo", dir);
+    snprintf(geo, sizeof geo, "%sspecimen.geo", dir);
     CHECK(p && ppcz_write_geo(&s, p, geo) == 0);
     user_size = s.mesh_size;
     CHECK(user_mesh("specimen.geo", NULL, &mesh) == 0);

@@ -8,8 +8,8 @@
 #include <ctype.h>
 #include <unistd.h>
 
-#define BIN "build/bin/ppcz-prep"
-#define DIR "build/tests/prep/"
+#define BIN PPCZ_PREP_BIN
+#define DIR PPCZ_TEST_DIR
 
 static const char *scene =
     "[domain]\nwidth_m = 0.1\nheight_m = 0.1\n"

@@ -21,8 +21,8 @@ static long header_number(const char *deck, const char *label)
 static void paper_deck(const char *name, long paper_quads, long paper_cohesive)
 {
     char command[512], deck_path[256];
-    snprintf(deck_path, sizeof deck_path, "build/tests/prep/%s.inp", name);
-    snprintf(command, sizeof command, "build/bin/ppcz-prep decks/%s.ini -o %s > build/tests/prep/%s.out",
+    snprintf(deck_path, sizeof deck_path, PPCZ_TEST_DIR "%s.inp", name);
+    snprintf(command, sizeof command, PPCZ_PREP_BIN " decks/%s.ini -o %s > " PPCZ_TEST_DIR "%s.out",
              name, deck_path, name);
     double t0 = now();
     int rc = system(command);

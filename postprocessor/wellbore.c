@@ -1,13 +1,71 @@
 /* wellbore.c: where the wellbore is, the centre of the wing split.  In order:
  * the --wellbore option; the attribute "wellbore" of /mesh or / in the result;
- * the node of highest fracture-fluid pressure PF in the last frame (the fluid
- * flows away from the injection, so PF peaks there); the length-weighted centre
- * of the last frame's fractured trace; the origin.  One position serves every
- * frame, so the wings of a time series are comparable. */
+ * the centre of the wellbore wall joined to the injection node (ppcz-prep joins
+ * the fluid nodes of the wall's vertices into one injection node, shared by
+ * many more cohesive elements than any other middle node); the node of highest
+ * fracture-fluid pressure PF in the last frame (the fluid flows away from the
+ * injection, so PF peaks there); the length-weighted centre of the last
+ * frame's fractured trace; the origin.  One position serves every frame, so
+ * the wings of a time series are comparable. */
 #include "ppcz_post.h"
 #include "ppcz_error.h"
 
 #include <math.h>
+#include <stdlib.h>
+
+static int compare_points(const void *a, const void *b)
+{
+    const double *p = a, *q = b;
+    if (p[0] != q[0]) return (p[0] > q[0]) - (p[0] < q[0]);
+    return (p[1] > q[1]) - (p[1] < q[1]);
+}
+
+/* 1 and the centre of the distinct face-node positions of the joined injection
+ * node's elements, when one middle node is shared by at least 8 elements and
+ * twice as many as the next; 0 if there is no such node; negative on no memory. */
+static int injection_wall_centre(const ppcz_mesh *mesh, double wellbore[2])
+{
+    long nodes = mesh->node_count, elements = mesh->cohesive_count;
+    if (elements == 0) return 0;
+    long *shared = calloc((size_t)nodes, sizeof *shared);
+    PPCZ_CHECK(shared, PPCZ_ERR_NOMEM, "wellbore: no memory for %ld nodes", nodes);
+    for (long e = 0; e < elements; e++) {
+        shared[mesh->cohesive[6 * e + 4]]++;
+        if (mesh->cohesive[6 * e + 5] != mesh->cohesive[6 * e + 4]) shared[mesh->cohesive[6 * e + 5]]++;
+    }
+    long best = 0, next = 0;
+    for (long n = 1; n < nodes; n++) {
+        if (shared[n] > shared[best]) { next = shared[best] > next ? shared[best] : next; best = n; }
+        else if (shared[n] > next) next = shared[n];
+    }
+    long count = shared[best];
+    free(shared);
+    if (count < 8 || count < 2 * next) return 0;
+    double *wall = malloc((size_t)(2 * count) * 2 * sizeof *wall);
+    PPCZ_CHECK(wall, PPCZ_ERR_NOMEM, "wellbore: no memory for %ld wall points", count);
+    long points = 0;
+    for (long e = 0; e < elements; e++)
+        for (int end = 0; end < 2; end++) /* middle node 5 sits at node 1, 6 at node 2 */
+            if (mesh->cohesive[6 * e + 4 + end] == best) {
+                long face = mesh->cohesive[6 * e + end];
+                wall[2 * points] = mesh->nodes[2 * face];
+                wall[2 * points + 1] = mesh->nodes[2 * face + 1];
+                points++;
+            }
+    qsort(wall, (size_t)points, 2 * sizeof *wall, compare_points);
+    double sum[2] = {0, 0};
+    long distinct = 0;
+    for (long k = 0; k < points; k++) {
+        if (k > 0 && wall[2 * k] == wall[2 * k - 2] && wall[2 * k + 1] == wall[2 * k - 1]) continue;
+        sum[0] += wall[2 * k];
+        sum[1] += wall[2 * k + 1];
+        distinct++;
+    }
+    free(wall);
+    wellbore[0] = sum[0] / distinct;
+    wellbore[1] = sum[1] / distinct;
+    return 1;
+}
 
 /* 1 and the position if some node carries a finite PF, else 0. */
 static int highest_fluid_pressure(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
@@ -53,6 +111,12 @@ int ppcz_wellbore_locate(const ppcz_result *result, const ppcz_post_options *opt
         wellbore[0] = result->mesh.wellbore[0];
         wellbore[1] = result->mesh.wellbore[1];
         *source = "result file";
+        return 0;
+    }
+    int joined = injection_wall_centre(&result->mesh, wellbore);
+    PPCZ_CALL(joined);
+    if (joined) {
+        *source = "wall joined to the injection node";
         return 0;
     }
     ppcz_frame_fields fields;

@@ -7,6 +7,10 @@ import os
 import subprocess
 import sys
 
+# Read results that ppcz-run is still writing (it flushes every frame): HDF5's
+# file locking would refuse them.  Must be set before h5py opens a file.
+os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 

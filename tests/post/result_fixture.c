@@ -34,7 +34,7 @@ int fixture_grid_create(fixture_grid *g, int nx, int ny, double x0, double y0, d
     g->nx = nx, g->ny = ny, g->x0 = x0, g->y0 = y0, g->spacing = spacing;
     g->bulk_count = (long)nx * ny;
     long points = (long)(nx + 1) * (ny + 1), edges = 2L * nx * ny + nx + ny;
-    g->nodes = malloc((size_t)(points + 2 * edges) * 2 * sizeof(double));
+    g->nodes = malloc((size_t)(points + 2 * edges + 1) * 2 * sizeof(double)); /* + an injection node */
     g->bulk = malloc((size_t)nx * ny * 4 * sizeof(long));
     g->bulk_elset = malloc((size_t)nx * ny * sizeof(long));
     g->cohesive = malloc((size_t)edges * 6 * sizeof(long));
@@ -118,6 +118,24 @@ int fixture_frame_fracture(fixture_frame *f, const fixture_grid *g, int i0, int 
         f->fluid_pressure[g->cohesive[6 * e + 5]] = pressure;
     }
     return 0;
+}
+
+int fixture_join_injection(fixture_grid *g, int i0, int j0, int i1, int j1)
+{
+    long injection = g->node_count++;
+    g->nodes[2 * injection] = g->x0 + 0.5 * (i0 + i1) * g->spacing;
+    g->nodes[2 * injection + 1] = g->y0 + 0.5 * (j0 + j1) * g->spacing;
+    long joined = 0;
+    for (long e = 0; e < g->cohesive_count; e++)
+        for (int end = 0; end < 2; end++) {
+            long p = g->cohesive[6 * e + end];
+            if (p >= (long)(g->nx + 1) * (g->ny + 1)) continue;
+            int i = (int)(p % (g->nx + 1)), j = (int)(p / (g->nx + 1));
+            int on_ring = i >= i0 && i <= i1 && j >= j0 && j <= j1 &&
+                          (i == i0 || i == i1 || j == j0 || j == j1);
+            if (on_ring) { g->cohesive[6 * e + 4 + end] = injection; joined++; }
+        }
+    return joined > 0 ? 0 : -1;
 }
 
 static int write_dataset(hid_t location, const char *name, hid_t type, int rank, hsize_t rows,

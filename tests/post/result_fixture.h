@@ -42,6 +42,10 @@ void fixture_frame_free(fixture_frame *frame);
  * at their middle nodes. */
 int fixture_frame_fracture(fixture_frame *frame, const fixture_grid *grid, int i0, int j0, int i1,
                            int j1, double opening, double pressure);
+/* As ppcz-prep joins a wellbore wall: the middle nodes of every cohesive end on
+ * the ring of grid points around the rectangle (i0,j0)-(i1,j1) become one new
+ * injection node at its centre.  Call before creating frames. */
+int fixture_join_injection(fixture_grid *grid, int i0, int j0, int i1, int j1);
 /* Writes the file; 0 on success. */
 int fixture_write(const char *path, const fixture_grid *grid, const fixture_options *options);
 

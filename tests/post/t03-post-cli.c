@@ -247,5 +247,27 @@ int main(int argc, char **argv)
 
     for (int k = 0; k < 2; k++) fixture_frame_free(&frames[k]);
     fixture_grid_free(&grid);
+
+    /* A wellbore wall joined to one injection node, as ppcz-prep writes it, on a
+     * grid whose ring of points around (-0.1..0.1)^2 is the wall, centred on the
+     * origin; no attribute and no PF: the wall gives the wellbore. */
+    CHECK(fixture_grid_create(&grid, 40, 40, -1, -1, 0.05) == 0);
+    CHECK(fixture_join_injection(&grid, 18, 18, 22, 22) == 0);
+    CHECK(fixture_frame_create(&frames[0], &grid, 1.0) == 0);
+    CHECK(fixture_frame_fracture(&frames[0], &grid, 22, 20, 30, 20, 1e-4, NAN) == 0);
+    CHECK(fixture_frame_fracture(&frames[0], &grid, 18, 20, 12, 20, 1e-4, NAN) == 0);
+    fixture_options joined = {.write_frames = 1, .frame_count = 1, .frames = frames};
+    path_in_data(path, sizeof path, "joined.h5");
+    CHECK(fixture_write(path, &grid, &joined) == 0);
+    snprintf(arguments, sizeof arguments, "%s", path);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    CHECK(strstr(out, "m, from the wall joined to the injection node") != NULL);
+    snprintf(arguments, sizeof arguments, "%s --json", path);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    /* wings from the wall at x = -0.1 and 0.1 out to -0.4 and 0.5 */
+    test_error_bound("joined wall: L1 - 0.3", json_value(out, "L1") - 0.3, 1e-9);
+    test_error_bound("joined wall: L2 - 0.4", json_value(out, "L2") - 0.4, 1e-9);
+    fixture_frame_free(&frames[0]);
+    fixture_grid_free(&grid);
     return test_summary();
 }

@@ -153,6 +153,9 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
 {
     const int nb = m->bulk_node_count, n = m->node_count;
     const int poro = s->element_form == 14;
+    int phase_count[2] = {0, 0};
+    for (int q = 0; q < m->quad_count; q++)
+        phase_count[m->phase[q]]++;
     write_header(f, s, m, info);
     fputs("*NODE\n", f);
     for (int v = 0; v < n; v++)
@@ -160,6 +163,8 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
     int id = 0;
     const char *phase_name[2] = {"MATRIX", "GRAVEL"};
     for (int ph = 0; ph < 2; ph++) {
+        if (phase_count[ph] == 0)
+            continue; /* an empty set would be an error in Abaqus */
         fprintf(f, "*ELEMENT, TYPE=%s, ELSET=%s\n", poro ? "CPE4P" : "CPE4", phase_name[ph]);
         for (int q = 0; q < m->quad_count; q++)
             if (m->phase[q] == ph) {
@@ -171,6 +176,8 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
     fprintf(f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, UNSYMM\n"
                "%s\n5, 8\n", poro ? "1, 2, 8" : "1, 2");
     for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
+        if (m->class_count[cls] == 0)
+            continue;
         fprintf(f, "** %s cohesive elements: %d\n*ELEMENT, TYPE=U1, ELSET=%s\n", class_title[cls],
                 m->class_count[cls], class_elset[cls]);
         for (int e = 0; e < m->cohesive_count; e++)
@@ -182,6 +189,8 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
     }
     for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
         double p[16];
+        if (m->class_count[cls] == 0)
+            continue;
         ppcz_cohesive_properties(s, cls, m->mesh_size, p);
         fprintf(f, "** Kn Ks tn0 ts0 GIc GIIc eta mu / n' ct cb g0 zeta thick p_far Dmax\n"
                    "*UEL PROPERTY, ELSET=%s\n", class_elset[cls]);
@@ -210,6 +219,8 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
             }
         for (int ph = 0; ph < 2; ph++) {
             struct writer w = {f, 0};
+            if (phase_count[ph] == 0)
+                continue;
             fprintf(f, "*NSET, NSET=%s_NODES\n", phase_name[ph]);
             for (int v = 0; v < nb; v++)
                 if (gravel_only[v] == ph)
@@ -218,22 +229,31 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
         }
     }
     free(gravel_only);
-    write_material(f, s, "MATRIX", &s->matrix);
-    write_material(f, s, "GRAVEL", &s->gravel);
+    if (phase_count[0])
+        write_material(f, s, "MATRIX", &s->matrix);
+    if (phase_count[1])
+        write_material(f, s, "GRAVEL", &s->gravel);
 
     if (poro)
         fprintf(f, "*INITIAL CONDITIONS, TYPE=PORE PRESSURE\nBULK_NODES, %.10g\n", s->pore_pressure);
     if (n > nb)
         fprintf(f, "*INITIAL CONDITIONS, TYPE=PORE PRESSURE\nFRACTURE_FLUID, %.10g\n", s->pore_pressure);
-    if (poro)
-        fprintf(f, "*INITIAL CONDITIONS, TYPE=RATIO\nMATRIX_NODES, %.10g\nGRAVEL_NODES, %.10g\n",
-                void_ratio(s->matrix.porosity), void_ratio(s->gravel.porosity));
-    double sm[4], sg[4];
-    initial_stress(s, s->matrix.poisson_ratio, sm);
-    initial_stress(s, s->gravel.poisson_ratio, sg);
-    fprintf(f, "** %s stress, tension positive\n*INITIAL CONDITIONS, TYPE=STRESS\n"
-               "MATRIX, %.10g, %.10g, %.10g, %.10g\nGRAVEL, %.10g, %.10g, %.10g, %.10g\n",
-            poro ? "effective" : "total", sm[0], sm[1], sm[2], sm[3], sg[0], sg[1], sg[2], sg[3]);
+    if (poro) {
+        fputs("*INITIAL CONDITIONS, TYPE=RATIO\n", f);
+        if (phase_count[0])
+            fprintf(f, "MATRIX_NODES, %.10g\n", void_ratio(s->matrix.porosity));
+        if (phase_count[1])
+            fprintf(f, "GRAVEL_NODES, %.10g\n", void_ratio(s->gravel.porosity));
+    }
+    fprintf(f, "** %s stress, tension positive\n*INITIAL CONDITIONS, TYPE=STRESS\n",
+            poro ? "effective" : "total");
+    for (int ph = 0; ph < 2; ph++) {
+        double st[4];
+        if (phase_count[ph] == 0)
+            continue;
+        initial_stress(s, ph ? s->gravel.poisson_ratio : s->matrix.poisson_ratio, st);
+        fprintf(f, "%s, %.10g, %.10g, %.10g, %.10g\n", phase_name[ph], st[0], st[1], st[2], st[3]);
+    }
 
     fputs("*STEP, NAME=GEOSTATIC\n*GEOSTATIC\n*BOUNDARY\nLEFT, 1, 1\nRIGHT, 1, 1\n"
           "BOTTOM, 2, 2\nTOP, 2, 2\n", f);

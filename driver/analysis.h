@@ -107,8 +107,10 @@ struct ppcz_analysis {
     /* output */
     struct results_file *results;
     int frame_count;
+    int frame_increment;         /* total_increments when the last frame was written */
     double wall_start;
     double force_scale_sum, flow_scale_sum; int scale_count; /* time-averaged fluxes */
+    double pending_force_flux, pending_flow_flux; /* of the increment being accepted */
 };
 
 /* dof_map.c */

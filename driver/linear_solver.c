@@ -12,6 +12,12 @@
 
 #include "ppcz_error.h"
 
+/* OpenBLAS (linked through DRIVER_LIBS).  Its worker threads spin in
+ * sched_yield between the small dense updates of UMFPACK's fronts, which
+ * costs more than they give on meshes of this size: one thread unless the
+ * user sets OPENBLAS_NUM_THREADS. */
+void openblas_set_num_threads(int threads);
+
 struct linear_solver {
     const sparse_pattern *pattern;
     int ordering;
@@ -82,7 +88,12 @@ int linear_solver_create(const sparse_pattern *pattern, int ordering, linear_sol
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the solver");
     s->pattern = pattern;
     s->ordering = ordering;
+    if (!getenv("OPENBLAS_NUM_THREADS"))
+        openblas_set_num_threads(1);
     umfpack_di_defaults(s->control);
+    /* The pattern is structurally symmetric (element blocks): the symmetric
+     * strategy keeps the fill-reducing ordering for rows and columns alike. */
+    s->control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
     s->stats.ordering = ordering == PPCZ_ORDERING_METIS ? "METIS" : "AMD";
     if (ordering == PPCZ_ORDERING_METIS) {
         s->column_order = malloc(sizeof(int) * ((size_t)pattern->n + 1));

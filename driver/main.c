@@ -41,6 +41,9 @@ static void print_mass_balance(const ppcz_analysis *analysis)
             v.far_field, v.leakoff, ppcz_volumes_balance_error(&v));
     fprintf(stderr, "newton iterations %d, cutbacks %d\n",
             ppcz_analysis_newton_iterations(analysis), ppcz_analysis_cutbacks(analysis));
+    char line[512];
+    ppcz_analysis_solver_report(analysis, line, sizeof line);
+    fprintf(stderr, "%s\n", line);
 }
 
 int main(int argc, char **argv)

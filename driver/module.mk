@@ -15,25 +15,25 @@ $(DRIVER_A): $(DRIVER_OBJ)
 
 $(PPCZ_RUN): $(OBJ)/driver/main.o $(DRIVER_A) $(UEL_A) $(COMMON_A)
 	@mkdir -p $(@D)
-	$(Q)$(CC) $(LDFLAGS) -rdynamic -o $@ $^ $(DRIVER_LIBS)
+	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(DRIVER_LIBS)
 
 # Tests: tests/driver/tNN-*.c, one program each, sharing the deck-writing helper.
 DRIVER_TEST_SRC  := $(wildcard tests/driver/t[0-9][0-9]-*.c)
 DRIVER_TESTS     := $(DRIVER_TEST_SRC:tests/driver/%.c=$(BUILD)/tests/driver/%)
-DRIVER_TEST_HELP := $(OBJ)/tests/driver/test_decks.o
+DRIVER_TEST_HELP := $(OBJ)/tests/driver/test_decks.o $(OBJ)/tests/driver/kgd_case.o
 TESTS            += $(DRIVER_TESTS)
 
 $(BUILD)/tests/driver/%: $(OBJ)/tests/driver/%.o $(DRIVER_TEST_HELP) $(TEST_REPORT_OBJ) \
                          $(DRIVER_A) $(UEL_A) $(COMMON_A) | $(PPCZ_RUN)
 	@mkdir -p $(@D)
-	$(Q)$(CC) $(LDFLAGS) -rdynamic -o $@ $(filter %.o %.a,$^) $(DRIVER_LIBS)
+	$(Q)$(CC) $(LDFLAGS) -o $@ $(filter %.o %.a,$^) $(DRIVER_LIBS)
 
 # Benchmark: KGD viscosity-dominated at several meshes (make bench).
 BENCHES += $(BUILD)/bench/kgd-bench
 $(BUILD)/bench/kgd-bench: $(OBJ)/tests/driver/bench_kgd.o $(DRIVER_TEST_HELP) \
                           $(DRIVER_A) $(UEL_A) $(COMMON_A)
 	@mkdir -p $(@D)
-	$(Q)$(CC) $(LDFLAGS) -rdynamic -o $@ $^ $(DRIVER_LIBS)
+	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(DRIVER_LIBS)
 
 driver-tests: $(DRIVER_TESTS) $(PPCZ_RUN)
 check-driver: driver-tests

@@ -19,6 +19,7 @@
 typedef struct field_measure {
     double residual_max, flux_mean, change_max, correction_max;
     double stiffness_mean; /* mean |diagonal| of the field's free rows */
+    double size_max;       /* largest |value| of the field */
     int present;
 } field_measure;
 
@@ -32,7 +33,7 @@ static void measure(const ppcz_analysis *a, field_measure f[2])
     double flux_sum[2] = {0, 0}, diagonal_sum[2] = {0, 0};
     int flux_count[2] = {0, 0}, free_count[2] = {0, 0};
     for (int i = 0; i < 2; i++) {
-        f[i].residual_max = f[i].change_max = 0;
+        f[i].residual_max = f[i].change_max = f[i].size_max = 0;
         f[i].present = 0;
     }
     for (int g = 0; g < a->dof_count; g++) {
@@ -49,6 +50,7 @@ static void measure(const ppcz_analysis *a, field_measure f[2])
             free_count[k]++;
         }
         f[k].change_max = fmax(f[k].change_max, fabs(a->x[g] - a->x_start[g]));
+        f[k].size_max = fmax(f[k].size_max, fabs(a->x[g]));
     }
     for (int k = 0; k < 2; k++) {
         f[k].flux_mean = flux_count[k] ? flux_sum[k] / flux_count[k] : 0.0;
@@ -61,12 +63,11 @@ static int field_converged(const field_measure *f, double flux_average, double r
 {
     if (!f->present)
         return 1;
-    /* A field with (almost) no flux, e.g. a uniform pressure without flow, is
-     * judged against the flux its own change would cause: a floor of 1e-8
-     * times its stiffness times its change. */
-    double floor = 1e-8 * f->stiffness_mean * fmax(f->change_max, f->correction_max);
-    flux_average = fmax(flux_average, floor);
-    if (f->residual_max <= 1e-8 * flux_average || f->residual_max == 0)
+    /* Round-off level: a field with (almost) no flux, e.g. a uniform pressure
+     * without flow, is converged when its residual is at the round-off of its
+     * own stiffness times its size. */
+    double round_off = 1e-8 * f->stiffness_mean * f->size_max;
+    if (f->residual_max <= 1e-8 * flux_average || f->residual_max <= round_off)
         return 1;
     if (iteration == 1)
         return 0;
@@ -124,6 +125,25 @@ static void fix_rows(ppcz_analysis *a)
     }
 }
 
+/* PPCZ_DUMP_MATRIX=file: the first Jacobian in Matrix Market form, for
+ * studying orderings and conditioning outside the driver. */
+static void dump_matrix(const ppcz_analysis *a)
+{
+    static int dumped;
+    const char *path = getenv("PPCZ_DUMP_MATRIX");
+    if (!path || dumped++)
+        return;
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return;
+    const sparse_pattern *p = &a->pattern;
+    fprintf(f, "%%%%MatrixMarket matrix coordinate real general\n%d %d %d\n", p->n, p->n, p->nnz);
+    for (int j = 0; j < p->n; j++)
+        for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++)
+            fprintf(f, "%d %d %.17g\n", p->row[q] + 1, j + 1, a->values[q]);
+    fclose(f);
+}
+
 static int lflag_procedure(const ppcz_step *step)
 {
     switch (step->procedure) {
@@ -164,6 +184,11 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
         f[1].correction_max = corrections[1];
         double force_flux = (a->force_scale_sum + f[0].flux_mean) / (a->scale_count + 1);
         double flow_flux = (a->flow_scale_sum + f[1].flux_mean) / (a->scale_count + 1);
+        if (a->options.trace_newton)
+            fprintf(stderr, "  newton %d: force r %.3e q %.3e c %.3e du %.3e | flow r %.3e q %.3e "
+                    "c %.3e dp %.3e | pnewdt %.3g\n", it, f[0].residual_max, force_flux,
+                    f[0].correction_max, f[0].change_max, f[1].residual_max, flow_flux,
+                    f[1].correction_max, f[1].change_max, pnewdt);
         for (int k = 0; k < 2; k++)
             if (!isfinite(f[k].residual_max))
                 return 1;
@@ -171,9 +196,9 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
                             step->correction_tolerance, it) &&
             field_converged(&f[1], flow_flux, step->flow_tolerance,
                             step->flow_correction_tolerance, it)) {
-            a->force_scale_sum += f[0].flux_mean;
-            a->flow_scale_sum += f[1].flux_mean;
-            a->scale_count++;
+            /* counted into the time average once the increment is accepted */
+            a->pending_force_flux = f[0].flux_mean;
+            a->pending_flow_flux = f[1].flux_mean;
             return 0;
         }
         /* diverging: the residual grew in two consecutive iterations */
@@ -187,6 +212,7 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
         previous[1] = f[1].residual_max / fmax(flow_flux, 1e-300);
         hold_unstiffened(a);
         fix_rows(a);
+        dump_matrix(a);
         int status = linear_solver_solve(a->solver, a->values, a->residual, a->correction);
         if (status == PPCZ_ERR_NUMERIC) {
             if (!a->options.quiet)

@@ -211,6 +211,7 @@ typedef struct ppcz_run_options {
     int ordering;              /* enum ppcz_ordering */
     int max_cutbacks;          /* per increment; default 5 */
     int max_iterations;        /* per attempt; default 16 */
+    int trace_newton;          /* print every iteration's measures (PPCZ_TRACE_NEWTON=1) */
     /* Called after each converged increment (tests); may be NULL. */
     void (*on_increment)(const ppcz_analysis *analysis, void *user);
     void *user;
@@ -252,6 +253,8 @@ void ppcz_analysis_volumes(const ppcz_analysis *analysis, ppcz_volumes *volumes)
 double ppcz_volumes_balance_error(const ppcz_volumes *volumes);
 int ppcz_analysis_newton_iterations(const ppcz_analysis *analysis); /* total */
 int ppcz_analysis_cutbacks(const ppcz_analysis *analysis);          /* total */
+/* One line on the linear solver: dofs, ordering, factorizations, fill, seconds. */
+void ppcz_analysis_solver_report(const ppcz_analysis *analysis, char *line, int size);
 /* Opening (m) and damage of a cohesive element row at its end nodes. */
 int ppcz_analysis_cohesive_state(const ppcz_analysis *analysis, int element_row,
                                  double *opening, double *damage);

@@ -347,6 +347,7 @@ int results_write_frame(ppcz_analysis *a)
         (status = write_dataset(group, "OPENING", H5T_NATIVE_DOUBLE, 1, c1, opening, r->h5_path)))
         goto done;
     r->frame_times[a->frame_count++] = a->time;
+    a->frame_increment = a->total_increments;
     if (H5Fflush(r->file, H5F_SCOPE_GLOBAL) < 0) {
         status = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot flush", r->h5_path);
         goto done;

@@ -28,6 +28,7 @@ void ppcz_run_options_default(ppcz_run_options *o)
     o->ordering = PPCZ_ORDERING_METIS;
     o->max_cutbacks = 5;
     o->max_iterations = 16;
+    o->trace_newton = getenv("PPCZ_TRACE_NEWTON") != NULL;
 }
 
 static int build_materials(ppcz_analysis *a)
@@ -219,6 +220,9 @@ static int accept_increment(ppcz_analysis *a, const ppcz_step *step, double dt,
     memcpy(a->energy_start, a->energy, sizeof(double) * 8 * (size_t)a->model->element_count);
     a->step_time += dt;
     a->time += dt;
+    a->force_scale_sum += a->pending_force_flux;
+    a->flow_scale_sum += a->pending_flow_flux;
+    a->scale_count++;
     a->newton_iterations += iterations;
     a->total_increments++;
     if (a->results) {
@@ -318,7 +322,8 @@ int ppcz_analysis_run(ppcz_analysis *a)
         if (status < 0) {
             if (a->results) {
                 if (status == PPCZ_ERR_NUMERIC) {
-                    results_write_frame(a); /* the last good state */
+                    if (a->frame_increment != a->total_increments)
+                        results_write_frame(a); /* the last good state */
                     results_close(a, "not converged");
                 } else {
                     results_close(a, NULL);
@@ -385,4 +390,15 @@ int ppcz_analysis_cohesive_state(const ppcz_analysis *a, int row, double *openin
     *damage = 0.5 * (sv[0] + sv[4]);
     *opening = 0.5 * (sv[3] + sv[7]);
     return 0;
+}
+
+void ppcz_analysis_solver_report(const ppcz_analysis *a, char *line, int size)
+{
+    linear_solver_stats st;
+    linear_solver_statistics(a->solver, &st);
+    snprintf(line, (size_t)size, "linear solver: %d dofs, %d nonzeros, %s ordering, %d "
+             "factorizations, LU nonzeros %.3g (fill %.1f), symbolic %.2f s, numeric %.2f s, "
+             "solve %.2f s", a->dof_count, a->pattern.nnz, st.ordering, st.factorizations,
+             st.lu_nonzeros, st.lu_nonzeros / (a->pattern.nnz > 0 ? a->pattern.nnz : 1),
+             st.symbolic_seconds, st.numeric_seconds, st.solve_seconds);
 }

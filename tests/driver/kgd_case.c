@@ -1,0 +1,147 @@
+/* kgd_case.c: the KGD deck, its closed forms and the measurements. */
+#include "kgd_case.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "test_decks.h"
+
+kgd_case kgd_viscosity_case(double cell)
+{
+    /* docs/verification: E = 30 GPa, nu = 0.25, Q0 = 1e-4 m^2/s, mu = 1e-3 Pa s, t = 100 s.
+     * G_c = 0.05 J/m^2 gives K_m = 0.05; the strength makes the cohesive zone
+     * E' G_c / tn0^2 about two cells long. */
+    kgd_case c = {.regime = KGD_VISCOSITY, .young = 30e9, .poisson = 0.25, .injection = 1e-4,
+                  .viscosity = 1e-3, .fracture_energy = 0.05, .penalty = 1e12, .gap = 1e-6,
+                  .duration = 100, .cell = cell, .path_length = 24, .domain = 200,
+                  .tolerance = 1e-9};
+    double e_plane = c.young / (1 - c.poisson * c.poisson);
+    c.strength = sqrt(e_plane * c.fracture_energy / (2 * cell));
+    return c;
+}
+
+kgd_case kgd_toughness_case(double cell)
+{
+    /* same rock and rate, mu = 1e-6 Pa s, K_Ic = 1 MPa m^0.5 (G_c = K_Ic^2 / E') */
+    kgd_case c = kgd_viscosity_case(cell);
+    c.regime = KGD_TOUGHNESS;
+    c.viscosity = 1e-6;
+    double e_plane = c.young / (1 - c.poisson * c.poisson);
+    c.fracture_energy = 1e12 / e_plane;
+    c.strength = sqrt(e_plane * c.fracture_energy / (4 * cell)); /* zone about 4 cells */
+    c.path_length = 30;
+    return c;
+}
+
+static void references(const kgd_case *c, kgd_result *r)
+{
+    double e = c->young / (1 - c->poisson * c->poisson), mu = 12 * c->viscosity;
+    double q = c->injection, t = c->duration;
+    double k_ic = sqrt(e * c->fracture_energy), k = 4 * sqrt(2 / M_PI) * k_ic;
+    r->toughness_number = k * pow(e * e * e * mu * q, -0.25);
+    if (c->regime == KGD_VISCOSITY) {
+        r->length_ref = 0.6152 * pow(e * q * q * q * pow(t, 4) / mu, 1.0 / 6);
+        r->opening_ref = 1.1265 * pow(mu * q * q * q * t * t / e, 1.0 / 6);
+        r->pressure_ref = 0.544 * pow(mu * e * e / t, 1.0 / 3);
+    } else {
+        r->length_ref = 0.9324 * pow(e * q * t / k, 2.0 / 3);
+        r->opening_ref = 0.6828 * pow(k * k * q * t / (e * e), 1.0 / 3);
+        r->pressure_ref = 0.1831 * pow(pow(k, 4) / (e * q * t), 1.0 / 3);
+    }
+}
+
+static int write_deck(const kgd_case *c, const char *path, test_crack *crack, double *xs,
+                      double *ys)
+{
+    int path_cells = (int)lround(c->path_length / c->cell);
+    crack->xs = xs;
+    crack->nx = test_graded_lines(c->cell, path_cells, 1.25, c->domain, xs, 1024);
+    crack->ys = ys;
+    crack->ny = test_graded_lines(0.5 * c->cell, 0, 1.25, c->domain, ys, 1024);
+    crack->path_cells = path_cells;
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    fprintf(f, "*HEADING\nKGD %s-dominated, cell %g m\n",
+            c->regime == KGD_VISCOSITY ? "viscosity" : "toughness", c->cell);
+    test_write_crack_mesh(f, crack);
+    fprintf(f, "*SOLID SECTION, ELSET=BULK, MATERIAL=ROCK\n1.0\n*MATERIAL, NAME=ROCK\n"
+               "*ELASTIC\n%.9g, %.9g\n", c->young, c->poisson);
+    /* Kn, Ks, tn0, ts0, GIc, GIIc, eta, mu, n', ct, cb, g0, zeta, thick, p_far, Dmax */
+    fprintf(f, "*UEL PROPERTY, ELSET=CRACK\n%.9g, %.9g, %.9g, %.9g, %.9g, %.9g, 2.0, %.9g,\n"
+               "1.0, 0.0, 0.0, %.9g, 0.0, 1.0, 0.0, 1.0\n",
+            c->penalty, c->penalty, c->strength, c->strength, c->fracture_energy,
+            c->fracture_energy, c->viscosity, c->gap);
+    fprintf(f, "*BOUNDARY\nXSYMM, 1, 1\nFAR_X, 1, 2\nFAR_Y, 1, 2\n");
+    fprintf(f, "*STEP, NAME=inject, INC=100000, AMPLITUDE=STEP\n*SOILS, CONSOLIDATION, UTOL=1e9\n"
+               "%.9g, %.9g, %.9g, %.9g\n", 1e-3, c->duration, 1e-9, 0.02 * c->duration);
+    fprintf(f, "*CONTROLS, PARAMETERS=FIELD, FIELD=PORE FLUID\n%.3g, 1e-3\n", c->tolerance);
+    fprintf(f, "*CFLOW\nINJECT, , %.9g\n*OUTPUT, FIELD, FREQUENCY=0\n*END STEP\n",
+            0.5 * c->injection);
+    return fclose(f);
+}
+
+/* Tip: where the opening profile reaches zero, from the two last open nodes
+ * and the vertex asymptote w ~ (l - x)^beta (2/3 viscous, 1/2 toughness). */
+static double tip_of(const kgd_case *c, const double *x, const double *w, int n)
+{
+    double threshold = 2 * c->fracture_energy / c->strength; /* fully broken opening */
+    int last = -1;
+    for (int i = 0; i < n; i++)
+        if (w[i] > threshold)
+            last = i;
+    if (last < 1)
+        return last == 0 ? x[0] : 0.0;
+    double beta = c->regime == KGD_VISCOSITY ? 2.0 / 3 : 0.5;
+    double ratio = pow(w[last] / w[last - 1], 1 / beta);
+    double tip = (x[last] - ratio * x[last - 1]) / (1 - ratio);
+    /* never beyond the first closed node */
+    return last + 1 < n ? fmin(tip, x[last + 1]) : tip;
+}
+
+int kgd_run(const kgd_case *c, const char *deck_path, kgd_result *r)
+{
+    static double xs[1025], ys[1025];
+    test_crack crack;
+    references(c, r);
+    if (write_deck(c, deck_path, &crack, xs, ys) != 0)
+        return -1;
+    ppcz_run_options options;
+    ppcz_run_options_default(&options);
+    options.quiet = 1;
+    options.max_cutbacks = 8;
+    options.uel_plugin = getenv("PPCZ_TEST_UEL"); /* diagnosis: another element build */
+    ppcz_model *model;
+    ppcz_analysis *analysis;
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    r->status = test_run(deck_path, &options, &model, &analysis);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    r->seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    if (analysis) {
+        double w[1025] = {0}, x[1025] = {0};
+        int n = crack.path_cells + 1;
+        for (int i = 0; i < n; i++) {
+            int top = ppcz_model_node_row(model, test_crack_upper(&crack, i, 0));
+            int bottom = ppcz_model_node_row(model, test_crack_lower(&crack, i, 0));
+            w[i] = ppcz_analysis_node_value(analysis, top, 2) -
+                   ppcz_analysis_node_value(analysis, bottom, 2);
+            x[i] = xs[i];
+        }
+        r->opening = w[0];
+        r->pressure = ppcz_analysis_node_value(
+            analysis, ppcz_model_node_row(model, TEST_FLUID_BASE), 8);
+        r->length = tip_of(c, x, w, n);
+        ppcz_volumes v;
+        ppcz_analysis_volumes(analysis, &v);
+        r->balance_error = ppcz_volumes_balance_error(&v);
+        r->iterations = ppcz_analysis_newton_iterations(analysis);
+        r->cutbacks = ppcz_analysis_cutbacks(analysis);
+        r->increments = ppcz_analysis_increment(analysis);
+    }
+    ppcz_analysis_destroy(analysis);
+    ppcz_model_destroy(model);
+    return r->status;
+}

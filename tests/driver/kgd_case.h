@@ -1,0 +1,37 @@
+/* kgd_case.h: the plane-strain KGD hydraulic fracture as a deck (half model in
+ * x, both halves in y, a line of 10-dof PPCZ elements on y = 0 in an elastic
+ * CPE4 plate), its closed forms (docs/verification sections 1 and 2), and
+ * what is measured from a run: half-length, wellbore opening, net pressure,
+ * mass balance.  Shared by t10-kgd and the kgd-bench benchmark. */
+#ifndef PPCZ_KGD_CASE_H
+#define PPCZ_KGD_CASE_H
+
+#include "ppcz_driver.h"
+
+enum kgd_regime { KGD_VISCOSITY = 0, KGD_TOUGHNESS = 1 };
+
+typedef struct kgd_case {
+    int regime;
+    double young, poisson, injection; /* Q0: both wings, per unit thickness (m^2/s) */
+    double viscosity, fracture_energy, strength, penalty, gap, duration;
+    double cell;                      /* cell size along the fracture path */
+    double path_length;               /* cohesive elements from 0 to here */
+    double domain;                    /* plate half-size */
+    double tolerance;                 /* flow R_n */
+} kgd_case;
+
+typedef struct kgd_result {
+    double length, opening, pressure;       /* measured at the end */
+    double length_ref, opening_ref, pressure_ref;
+    double balance_error, toughness_number; /* K_m */
+    double seconds;
+    int increments, iterations, cutbacks, status;
+} kgd_result;
+
+/* The documented M-vertex (K_m < 0.1) and K-vertex (K_m > 5) cases at a cell size. */
+kgd_case kgd_viscosity_case(double cell);
+kgd_case kgd_toughness_case(double cell);
+/* Write the deck, run it in process, measure. */
+int kgd_run(const kgd_case *c, const char *deck_path, kgd_result *result);
+
+#endif

@@ -1,0 +1,65 @@
+/* t01-deck-reader: the keyword subset: case, comments, blank lines, continued
+ * keyword and data lines, *INCLUDE relative to the including file, GENERATE,
+ * sets made of sets, Fortran D exponents, user elements with their active
+ * dofs and properties, materials, sections, initial conditions, amplitudes,
+ * steps with their procedures, loads, controls and output frequency. */
+#include <math.h>
+#include <string.h>
+
+#include "test_decks.h"
+#include "test_report.h"
+
+int main(void)
+{
+    ppcz_model *m = NULL;
+    int status = ppcz_model_read("tests/driver/decks/reader.inp", &m);
+    CHECK(status == 0);
+    if (status != 0)
+        return test_summary();
+    CHECK(m->node_count == 10);
+    CHECK(m->element_count == 3);
+    CHECK(m->coords[2 * ppcz_model_node_row(m, 2)] == 1.0); /* 1.0D0 */
+    const ppcz_element *e1 = &m->elements[ppcz_model_element_row(m, 1)];
+    CHECK(e1->kind == PPCZ_CPE4P && e1->node_count == 4 && e1->node_ids[3] == 4);
+    const ppcz_element *e2 = &m->elements[ppcz_model_element_row(m, 2)];
+    CHECK(e2->kind == PPCZ_CPE4 && e2->thickness == 2.5);
+    CHECK(strcmp(m->materials[e2->material].name, "ROCK") == 0);
+    CHECK(m->materials[e2->material].young == 2e10); /* 2.0D10 */
+    const ppcz_material *sand = &m->materials[e1->material];
+    CHECK(sand->young == 1e8 && sand->poisson == 0.3);
+    CHECK(sand->permeability == 1e-6 && sand->specific_weight == 9.81e3);
+    CHECK(sand->grain_bulk == 4e10 && sand->fluid_bulk == 2.2e9);
+    CHECK(e1->initial_stress[1] == -2e6 && e2->initial_stress[2] == -1.5e6);
+    const ppcz_element *glue = &m->elements[ppcz_model_element_row(m, 3)];
+    CHECK(glue->kind == PPCZ_USER && glue->node_count == 6);
+    const ppcz_user_type *t = &m->user_types[glue->user_type];
+    CHECK(t->dof_count == 14 && t->unsymmetric && t->variables == 8);
+    CHECK(t->node_dof_count[0] == 3 && t->node_dof_count[3] == 3);
+    CHECK(t->node_dof_count[4] == 1 && t->node_dofs[5][0] == 8);
+    const ppcz_user_property *p = &m->user_properties[glue->property];
+    CHECK(p->nprops == 14 && p->props[7] == 1e-3 && p->props[9] == 1e-14 && p->props[13] == 1.0);
+    CHECK(ppcz_model_nset(m, "bottom")->count == 3);
+    CHECK(ppcz_model_nset(m, "EDGES")->count == 6);
+    CHECK(ppcz_model_elset(m, "BULK")->count == 2);
+    CHECK(m->initial_pore_pressure[ppcz_model_node_row(m, 9)] == 1e5);
+    CHECK(m->void_ratio[ppcz_model_node_row(m, 4)] == 0.5);
+    CHECK(m->amplitude_count == 1 && m->amplitudes[0].count == 3);
+    CHECK(m->step_count == 2);
+    const ppcz_step *geo = &m->steps[0], *flow = &m->steps[1];
+    CHECK(geo->procedure == PPCZ_PROCEDURE_GEOSTATIC && geo->max_increments == 10);
+    CHECK(geo->load_count == 2); /* Bottom 1 and 2 */
+    CHECK(flow->procedure == PPCZ_PROCEDURE_CONSOLIDATION && flow->automatic);
+    CHECK(flow->utol == 1e5 && flow->initial_increment == 0.1 && flow->period == 2.0);
+    CHECK(flow->min_increment == 1e-6 && flow->max_increment == 0.5);
+    CHECK(flow->amplitude_step == 1 && flow->output_frequency == 2);
+    CHECK(flow->flow_tolerance == 1e-4 && flow->force_tolerance == 5e-3);
+    /* OP=NEW marker, ENCASTRE (2 dofs), CFLOW, DLOAD */
+    CHECK(flow->load_count == 5);
+    CHECK(flow->loads[0].kind == PPCZ_LOAD_BOUNDARY && flow->loads[0].target[0] == '\0');
+    CHECK(flow->loads[3].kind == PPCZ_LOAD_CFLOW && strcmp(flow->loads[3].amplitude, "RAMP-UP") == 0);
+    CHECK(flow->loads[4].kind == PPCZ_LOAD_DLOAD && flow->loads[4].dof == 3);
+    CHECK(m->warnings == 1); /* *MONITOR */
+    ppcz_model_destroy(m);
+    /* a keyword line that continues: parameters on the next line were read */
+    return test_summary();
+}

@@ -1,0 +1,42 @@
+/* t10-kgd: KGD hydraulic fracture, viscosity dominated (K_m < 0.1) and
+ * toughness dominated (K_m > 5), against the vertex solutions: half-length,
+ * wellbore opening and net pressure within 3 %, mass balance within 1e-6. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "kgd_case.h"
+#include "test_decks.h"
+#include "test_report.h"
+
+static void check(const char *label, const kgd_case *c, const char *deck)
+{
+    kgd_result r;
+    CHECK(kgd_run(c, deck, &r) == 0);
+    printf("%s: K_m = %.3g, cell %.3g m, %d increments, %d iterations, %d cutbacks, %.1f s\n",
+           label, r.toughness_number, c->cell, r.increments, r.iterations, r.cutbacks, r.seconds);
+    printf("  half-length %.4f m (ref %.4f), wellbore opening %.4e m (ref %.4e), net "
+           "pressure %.4e Pa (ref %.4e)\n", r.length, r.length_ref, r.opening, r.opening_ref,
+           r.pressure, r.pressure_ref);
+    char name[128];
+    CHECK_MSG(c->regime == KGD_VISCOSITY ? r.toughness_number < 0.1 : r.toughness_number > 5,
+              "regime: K_m");
+    snprintf(name, sizeof name, "%s: half-length (relative)", label);
+    test_error_bound(name, r.length / r.length_ref - 1, 0.03);
+    snprintf(name, sizeof name, "%s: wellbore opening (relative)", label);
+    test_error_bound(name, r.opening / r.opening_ref - 1, 0.03);
+    snprintf(name, sizeof name, "%s: net pressure (relative)", label);
+    test_error_bound(name, r.pressure / r.pressure_ref - 1, 0.03);
+    snprintf(name, sizeof name, "%s: mass balance (relative)", label);
+    test_error_bound(name, r.balance_error, 1e-6);
+}
+
+int main(void)
+{
+    double cell = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 0.5;
+    kgd_case m = kgd_viscosity_case(cell);
+    check("KGD M-vertex", &m, test_path("kgd-viscosity.inp"));
+    kgd_case k = kgd_toughness_case(cell);
+    check("KGD K-vertex", &k, test_path("kgd-toughness.inp"));
+    return test_summary();
+}

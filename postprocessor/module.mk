@@ -25,7 +25,9 @@ POST_TESTS    := $(POST_TEST_SRC:tests/post/%.c=$(BUILD)/tests/post/%)
 POST_FIXTURE  := $(OBJ)/tests/post/result_fixture.o
 TESTS         += $(POST_TESTS)
 
-# The command-line tests run the program next to them: build it first.
-$(BUILD)/tests/post/%: $(OBJ)/tests/post/%.o $(POST_FIXTURE) $(TEST_REPORT_OBJ) $(POST_A) $(COMMON_A) | $(POST_BIN)
+# The command-line tests run the programs next to them: build them first
+# (t05 runs ppcz-prep and ppcz-run with the user element plugin).
+$(BUILD)/tests/post/%: $(OBJ)/tests/post/%.o $(POST_FIXTURE) $(TEST_REPORT_OBJ) $(POST_A) $(COMMON_A) \
+                       | $(POST_BIN) $(PPCZ_RUN) $(PREP_BIN) $(UEL_SO)
 	@mkdir -p $(@D)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $(filter %.o %.a,$^) $(POST_LIBS)

@@ -118,6 +118,7 @@ static long count_lines(const char *path)
 int main(int argc, char **argv)
 {
     (void)argc;
+    setvbuf(stdout, NULL, _IOLBF, 0); /* keep our lines in order with the children's */
     /* build/.../tests/post/t03-post-cli -> build/.../bin/ppcz-post */
     snprintf(program, sizeof program, "%s", argv[0]);
     char *tests = strstr(program, "tests/post/");

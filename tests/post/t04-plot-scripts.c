@@ -36,6 +36,7 @@ static int is_picture(const char *name)
 int main(int argc, char **argv)
 {
     (void)argc;
+    setvbuf(stdout, NULL, _IOLBF, 0); /* keep our lines in order with the children's */
     snprintf(program, sizeof program, "%s", argv[0]);
     char *tests = strstr(program, "tests/post/");
     if (!tests) { puts("run me as BUILD/tests/post/t04-plot-scripts"); return 1; }

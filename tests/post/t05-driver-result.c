@@ -1,0 +1,127 @@
+/* t05-driver-result: ppcz-post on a real ppcz-run result.  The demo scene
+ * (decks/demo.ini) cut down to run in seconds: a 40 mm specimen, 4 mm mesh,
+ * 4-8 mm gravel, 0.2 s of injection.  ppcz-prep writes the deck, ppcz-run
+ * solves it, and ppcz-post must give the nine JSON keys with finite values, a
+ * fracture, a wellbore found from the deck's joined wall, and a CSV row per
+ * frame; the picture scripts must draw it. */
+#include "test_report.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+
+static int shell(const char *command)
+{
+    int status = system(command);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+static int capture(const char *command, char *out, size_t size)
+{
+    FILE *pipe = popen(command, "r");
+    if (!pipe) return -1;
+    size_t n = fread(out, 1, size - 1, pipe);
+    out[n] = '\0';
+    int status = pclose(pipe);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+static double json_value(const char *json, const char *key, int *found)
+{
+    char pattern[64];
+    snprintf(pattern, sizeof pattern, "\"%s\": ", key);
+    const char *p = strstr(json, pattern);
+    *found = p != NULL;
+    return p ? strtod(p + strlen(pattern), NULL) : NAN;
+}
+
+static long count_lines(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return -1;
+    long lines = 0;
+    for (int c; (c = fgetc(f)) != EOF;) lines += c == '\n';
+    fclose(f);
+    return lines;
+}
+
+int main(int argc, char **argv)
+{
+    (void)argc;
+    setvbuf(stdout, NULL, _IOLBF, 0); /* keep our lines in order with the children's */
+    char build[512], data[600], command[4096], out[8192], path[800];
+    snprintf(build, sizeof build, "%s", argv[0]);
+    char *tests = strstr(build, "tests/post/");
+    if (!tests) { puts("run me as BUILD/tests/post/t05-driver-result"); return 1; }
+    *tests = '\0'; /* build/ or build/asan/ */
+    snprintf(data, sizeof data, "%stests/post/t05-data", build);
+    snprintf(command, sizeof command, "rm -rf %s && mkdir -p %s", data, data);
+    CHECK(shell(command) == 0);
+
+    snprintf(command, sizeof command,
+             "%sbin/ppcz-prep decks/demo.ini -o %s/demo.inp --quiet --set domain.width_m=0.04 "
+             "--set domain.height_m=0.04 --set mesh.size_m=0.004 --set packing.classes_mm=4-8 "
+             "--set packing.fraction=0.3 --set injection.duration_s=0.2", build, data);
+    CHECK_MSG(shell(command) == 0, "ppcz-prep the cut-down demo");
+    snprintf(command, sizeof command, "%sbin/ppcz-run %s/demo.inp -o %s/demo.h5 --quiet --uel %slib/libppcz_uel.so",
+             build, data, data, build);
+    int solved = shell(command);
+    printf("ppcz-run exit %d\n", solved);
+    CHECK_MSG(solved == 0 || solved == 2, "ppcz-run leaves a result (done or not converged)");
+
+    snprintf(command, sizeof command, "%sbin/ppcz-post %s/demo.h5 --json -o %s", build, data, data);
+    CHECK(capture(command, out, sizeof out) == 0);
+    printf("ppcz-post --json: %s", out);
+    const char *keys[9] = {"L1", "L2", "H1", "H2", "L", "SRS", "D", "D_R2", "n_fractured"};
+    double value[9];
+    for (int k = 0; k < 9; k++) {
+        int found;
+        value[k] = json_value(out, keys[k], &found);
+        CHECK_MSG(found && isfinite(value[k]), keys[k]);
+    }
+    CHECK(value[8] > 0);                             /* something fractured */
+    CHECK(value[4] > 0 && value[4] <= 2 * 0.04 * sqrt(2)); /* L within the specimen's reach */
+    CHECK(fabs(value[4] - value[0] - value[1]) < 1e-9 * value[4]);
+    CHECK(fabs(value[5] - value[0] * value[2] - value[1] * value[3]) < 1e-9 * value[5] + 1e-15);
+    CHECK(value[6] >= 0.5 && value[6] <= 2.0 && value[7] > 0 && value[7] <= 1);
+
+    /* the wellbore from the joined wall: the scene's (0, 0) */
+    snprintf(path, sizeof path, "%s/summary.txt", data);
+    FILE *summary = fopen(path, "r");
+    char text[2048] = "";
+    if (summary) { text[fread(text, 1, sizeof text - 1, summary)] = '\0'; fclose(summary); }
+    printf("%s", text);
+    CHECK(strstr(text, "from the wall joined to the injection node") != NULL);
+    const char *at = strstr(text, "wellbore (");
+    double x = NAN, y = NAN;
+    CHECK(at && sscanf(at, "wellbore (%lf, %lf)", &x, &y) == 2 && hypot(x, y) < 1e-9);
+
+    /* one CSV row per frame of the result */
+    snprintf(command, sizeof command, "%sbin/ppcz-post %s/demo.h5 --frame 0 --json > /dev/null", build, data);
+    CHECK(shell(command) == 0);
+    snprintf(path, sizeof path, "%s/metrics.csv", data);
+    long rows = count_lines(path) - 1;
+    snprintf(command, sizeof command, "HDF5_USE_FILE_LOCKING=FALSE /usr/bin/python3 -c \"import h5py; "
+             "print(len(h5py.File('%s/demo.h5', 'r')['frames']))\"", data);
+    CHECK(capture(command, out, sizeof out) == 0);
+    printf("metrics.csv: %ld rows, the result: %s", rows, out);
+    CHECK(rows > 1 && rows == atol(out));
+
+    /* the pictures of a real result */
+    const char *scripts[3] = {"plot-morphology", "plot-boxcount", "plot-history"};
+    for (int k = 0; k < 3; k++) {
+        snprintf(command, sizeof command, "PPCZ_POST=%sbin/ppcz-post /usr/bin/python3 scripts/%s %s/demo.h5 -o %s",
+                 build, scripts[k], data, data);
+        CHECK_MSG(shell(command) == 0, scripts[k]);
+    }
+    const char *pictures[4] = {"morphology.png", "morphology-deformed.png", "boxcount.png", "history.png"};
+    for (int k = 0; k < 4; k++) {
+        snprintf(path, sizeof path, "%s/%s", data, pictures[k]);
+        FILE *f = fopen(path, "rb");
+        CHECK_MSG(f != NULL, pictures[k]);
+        if (f) fclose(f);
+    }
+    return test_summary();
+}

@@ -1,8 +1,8 @@
 /* gmsh_mesh.c: meshes through the gmsh C API (the only file that talks to gmsh;
  * gmsh's ierr is translated here, and arrays it returns go back to gmshFree).
  *
- * Conforming mesh: OpenCASCADE rectangle, minus the wellbore, fragmented by
- * the gravel disks.  gmsh 4.8.4 measured here: the quad algorithm 8 segfaults
+ * Conforming mesh: built-in kernel, the domain a plane surface with the
+ * wellbore and every gravel circle as holes, each gravel a surface.  gmsh 4.8.4 measured here: the quad algorithm 8 segfaults
  * on dense packings and blossom recombination leaves triangles, so we mesh
  * with Frontal-Delaunay (6), recombine, and split every element once
  * (Mesh.SubdivisionAlgorithm = 1): all quads, sizes doubled beforehand.
@@ -47,7 +47,7 @@ static void start_gmsh(void)
 {
     int ierr = 0;
     gmshInitialize(0, NULL, 0, &ierr);
-    set_option("General.Verbosity", getenv("PPCZ_GMSH_VERBOSE") ? 5 : 1);
+    set_option("General.Verbosity", getenv("PPCZ_GMSH_VERBOSE") ? 5 : 0);
 }
 
 static void all_quad_options(void)
@@ -151,125 +151,83 @@ done:
     return 0;
 }
 
-/* Size at the boundary points of an entity list. */
-static void set_boundary_size(int *dim_tags, size_t n, double size)
+/* A circle of the built-in kernel: centre point and four quarter arcs (arcs
+ * must be below pi); returns the curve loop tag, or a negative gmsh error. */
+static int add_circle(double x, double y, double r, double size, int *ierr)
 {
-    int ierr = 0, *points = NULL;
-    size_t points_n = 0;
-    if (n == 0)
-        return;
-    gmshModelGetBoundary(dim_tags, n, &points, &points_n, 0, 0, 1, &ierr);
-    if (ierr == 0)
-        gmshModelMeshSetSize(points, points_n, size, &ierr);
-    gmshFree(points);
+    int c = gmshModelGeoAddPoint(x, y, 0, size, -1, ierr), p[4], arc[4];
+    for (int k = 0; k < 4 && !*ierr; k++)
+        p[k] = gmshModelGeoAddPoint(x + r * cos(0.5 * PPCZ_PI * k), y + r * sin(0.5 * PPCZ_PI * k), 0,
+                                    size, -1, ierr);
+    for (int k = 0; k < 4 && !*ierr; k++)
+        arc[k] = gmshModelGeoAddCircleArc(p[k], c, p[(k + 1) % 4], -1, 0, 0, 0, ierr);
+    return *ierr ? -1 : gmshModelGeoAddCurveLoop(arc, 4, -1, 0, ierr);
 }
 
+/* Why the built-in kernel and not OpenCASCADE fragments: the gravels do not
+ * overlap and stay inside the domain, so no boolean operation is needed; the
+ * matrix is one plane surface whose holes are the gravel circles, and each
+ * gravel a plane surface on the same circle.  Fragmenting 7,000 disks with OCC
+ * took over 10 minutes here; this takes seconds. */
 int ppcz_conforming_mesh(const struct ppcz_scene *s, const struct ppcz_packing *packing,
                          struct ppcz_mesh **result)
 {
     double t0 = prep_seconds();
-    int rc = 0, matrix_tag = 0;
-    int *tools = NULL, *out = NULL, **map = NULL;
-    size_t out_n = 0, *map_n = NULL, map_nn = 0;
-    struct surface *surfaces = NULL;
+    int rc = 0, count = 0;
     int gravel_count = packing ? packing->count : 0;
+    int *loops = malloc((size_t)(gravel_count + 2) * sizeof(int));
+    struct surface *surfaces = malloc((size_t)(gravel_count + 1) * sizeof *surfaces);
     struct ppcz_mesh *m = NULL;
     *result = NULL;
+    if (!loops || !surfaces) {
+        free(loops);
+        free(surfaces);
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "conforming mesh: no memory for %d gravels", gravel_count);
+    }
     /* Subdivision splits each element in two along each direction. */
     const double h = 2 * s->mesh_size;
     const double h_gravel = 2 * (s->gravel_mesh_size > 0 ? s->gravel_mesh_size : s->mesh_size);
     const double h_well = 2 * (s->wellbore_mesh_size > 0 ? s->wellbore_mesh_size : s->mesh_size);
+    const double x0 = -0.5 * s->width, y0 = -0.5 * s->height;
     start_gmsh();
     GMSH_TRY(gmshModelAdd("specimen", &ierr), "creating the model");
-    GMSH_TRY(matrix_tag = gmshModelOccAddRectangle(-0.5 * s->width, -0.5 * s->height, 0, s->width,
-                                                   s->height, -1, 0, &ierr), "adding the domain");
-    if (s->wellbore_diameter > 0) {
-        int object[2] = {2, matrix_tag}, tool[2] = {2, 0}, *cut = NULL, **cut_map = NULL;
-        size_t cut_n = 0, *cut_map_n = NULL, cut_map_nn = 0;
-        double r = 0.5 * s->wellbore_diameter;
-        GMSH_TRY(tool[1] = gmshModelOccAddDisk(s->wellbore_x, s->wellbore_y, 0, r, r, -1, &ierr),
+    {
+        int ierr = 0, p[4], line[4];
+        const double corner[4][2] = {{x0, y0}, {-x0, y0}, {-x0, -y0}, {x0, -y0}};
+        for (int k = 0; k < 4 && !ierr; k++)
+            p[k] = gmshModelGeoAddPoint(corner[k][0], corner[k][1], 0, h, -1, &ierr);
+        for (int k = 0; k < 4 && !ierr; k++)
+            line[k] = gmshModelGeoAddLine(p[k], p[(k + 1) % 4], -1, &ierr);
+        if (!ierr)
+            loops[0] = gmshModelGeoAddCurveLoop(line, 4, -1, 0, &ierr);
+        GMSH_TRY((void)0, "adding the domain");
+    }
+    int loop_count = 1;
+    if (s->wellbore_diameter > 0)
+        GMSH_TRY(loops[loop_count++] = add_circle(s->wellbore_x, s->wellbore_y,
+                                                  0.5 * s->wellbore_diameter, h_well, &ierr),
                  "adding the wellbore");
-        int ierr = 0;
-        gmshModelOccCut(object, 2, tool, 2, &cut, &cut_n, &cut_map, &cut_map_n, &cut_map_nn, -1, 1, 1,
-                        &ierr);
-        if (ierr == 0 && cut_n >= 2)
-            matrix_tag = cut[1];
-        for (size_t i = 0; i < cut_map_nn; i++)
-            gmshFree(cut_map[i]);
-        gmshFree(cut_map);
-        gmshFree(cut_map_n);
-        gmshFree(cut);
-        GMSH_TRY(ierr = ierr ? ierr : (cut_n < 2 ? -1 : 0), "cutting the wellbore out");
-    }
-    tools = malloc((size_t)(2 * gravel_count + 2) * sizeof(int));
-    surfaces = malloc((size_t)(2 * gravel_count + 16) * sizeof *surfaces);
-    if (!tools || !surfaces) {
-        rc = PPCZ_FAIL(PPCZ_ERR_NOMEM, "conforming mesh: no memory");
-        goto done;
-    }
     for (int k = 0; k < gravel_count; k++) {
         const struct ppcz_gravel *g = &packing->gravels[k];
-        tools[2 * k] = 2;
-        GMSH_TRY(tools[2 * k + 1] = gmshModelOccAddDisk(g->x, g->y, 0, g->radius, g->radius, -1, &ierr),
-                 "adding a gravel disk");
+        int loop = 0;
+        GMSH_TRY(loop = add_circle(g->x, g->y, g->radius, fmin(h_gravel, g->radius), &ierr),
+                 "adding a gravel");
+        loops[loop_count++] = loop;
+        GMSH_TRY(surfaces[count].tag = gmshModelGeoAddPlaneSurface(&loop, 1, -1, &ierr),
+                 "adding a gravel surface");
+        surfaces[count].phase = PPCZ_PHASE_GRAVEL;
+        surfaces[count].grain = k;
+        count++;
     }
-    int count = 0;
-    if (gravel_count > 0) {
-        int object[2] = {2, matrix_tag};
-        GMSH_TRY(gmshModelOccFragment(object, 2, tools, (size_t)(2 * gravel_count), &out, &out_n, &map,
-                                      &map_n, &map_nn, -1, 1, 1, &ierr),
-                 "fragmenting the domain by the gravels");
-        GMSH_TRY(gmshModelOccSynchronize(&ierr), "synchronizing the geometry");
-        /* map[0] is the matrix object, map[1 + k] gravel k's pieces. */
-        int *is_gravel = calloc(out_n / 2 + 1, sizeof(int));
-        if (!is_gravel) {
-            rc = PPCZ_FAIL(PPCZ_ERR_NOMEM, "conforming mesh: no memory");
-            goto done;
-        }
-        for (size_t k = 1; k < map_nn; k++)
-            for (size_t i = 0; i + 1 < map_n[k]; i += 2)
-                if (map[k][i] == 2) {
-                    surfaces[count++] = (struct surface){map[k][i + 1], PPCZ_PHASE_GRAVEL, (int)k - 1};
-                    for (size_t j = 0; j + 1 < out_n; j += 2)
-                        if (out[j] == 2 && out[j + 1] == map[k][i + 1])
-                            is_gravel[j / 2] = 1;
-                }
-        for (size_t j = 0; j + 1 < out_n; j += 2)
-            if (out[j] == 2 && !is_gravel[j / 2])
-                surfaces[count++] = (struct surface){out[j + 1], PPCZ_PHASE_MATRIX, -1};
-        free(is_gravel);
-    } else {
-        GMSH_TRY(gmshModelOccSynchronize(&ierr), "synchronizing the geometry");
-        surfaces[count++] = (struct surface){matrix_tag, PPCZ_PHASE_MATRIX, -1};
-    }
+    GMSH_TRY(surfaces[count].tag = gmshModelGeoAddPlaneSurface(loops, (size_t)loop_count, -1, &ierr),
+             "adding the matrix surface");
+    surfaces[count].phase = PPCZ_PHASE_MATRIX;
+    surfaces[count].grain = -1;
+    count++;
+    GMSH_TRY(gmshModelGeoSynchronize(&ierr), "synchronizing the geometry");
     set_option("Mesh.MeshSizeMax", h);
-    set_option("Mesh.MeshSizeMin", 0.25 * fmin(h, fmin(h_gravel, h_well)));
     set_option("Mesh.MeshSizeFromCurvature", 0);
     set_option("Mesh.MeshSizeExtendFromBoundary", 1);
-    {
-        int all[2] = {2, 0};
-        for (int i = 0; i < count; i++) {
-            all[1] = surfaces[i].tag;
-            set_boundary_size(all, 2, surfaces[i].phase == PPCZ_PHASE_GRAVEL ? h_gravel : h);
-        }
-        if (s->wellbore_diameter > 0) { /* the wall points: those on the wellbore circle */
-            int *points = NULL, ierr = 0;
-            size_t points_n = 0;
-            gmshModelGetEntities(&points, &points_n, 0, &ierr);
-            for (size_t i = 0; ierr == 0 && i + 1 < points_n; i += 2) {
-                double *xyz = NULL;
-                size_t xyz_n = 0;
-                gmshModelGetValue(0, points[i + 1], NULL, 0, &xyz, &xyz_n, &ierr);
-                int on_wall = ierr == 0 && xyz_n >= 3 &&
-                              fabs(hypot(xyz[0] - s->wellbore_x, xyz[1] - s->wellbore_y) -
-                                   0.5 * s->wellbore_diameter) < 1e-9 * s->width;
-                gmshFree(xyz);
-                if (on_wall)
-                    gmshModelMeshSetSize(&points[i], 2, h_well, &ierr);
-            }
-            gmshFree(points);
-        }
-    }
     all_quad_options();
     GMSH_TRY(gmshModelMeshGenerate(2, &ierr), "meshing (try a larger packing.min_gap_mm or "
              "mesh.method = structured)");
@@ -279,14 +237,7 @@ int ppcz_conforming_mesh(const struct ppcz_scene *s, const struct ppcz_packing *
     if (rc == 0)
         rc = ppcz_mesh_check(m, s->min_quality);
 done:
-    if (map) {
-        for (size_t i = 0; i < map_nn; i++)
-            gmshFree(map[i]);
-    }
-    gmshFree(map);
-    gmshFree(map_n);
-    gmshFree(out);
-    free(tools);
+    free(loops);
     free(surfaces);
     {
         int ierr = 0;

@@ -151,3 +151,10 @@ clean:
 .SECONDARY:
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
+
+# Studies that need the driver (its library and test deck writers).
+BENCHES += $(BUILD)/bench/crack-integration
+$(BUILD)/bench/crack-integration: $(OBJ)/tests/bench/crack_integration.o $(OBJ)/tests/driver/test_decks.o \
+                                  $(DRIVER_A) $(UEL_A) $(COMMON_A)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(DRIVER_LIBS)

@@ -3,7 +3,8 @@
  * 4-8 mm gravel, 0.2 s of injection.  ppcz-prep writes the deck, ppcz-run
  * solves it, and ppcz-post must give the nine JSON keys with finite values, a
  * fracture, a wellbore found from the deck's joined wall, and a CSV row per
- * frame; the picture scripts must draw it. */
+ * frame; the picture scripts must draw it; scripts/study must run a
+ * two-run study of it (tests/post/smoke.study). */
 #include "test_report.h"
 
 #include <math.h>
@@ -65,8 +66,7 @@ int main(int argc, char **argv)
              "--set domain.height_m=0.04 --set mesh.size_m=0.004 --set packing.classes_mm=4-8 "
              "--set packing.fraction=0.3 --set injection.duration_s=0.2", build, data);
     CHECK_MSG(shell(command) == 0, "ppcz-prep the cut-down demo");
-    snprintf(command, sizeof command, "%sbin/ppcz-run %s/demo.inp -o %s/demo.h5 --quiet --uel %slib/libppcz_uel.so",
-             build, data, data, build);
+    snprintf(command, sizeof command, "%sbin/ppcz-run %s/demo.inp -o %s/demo.h5 --quiet", build, data, data);
     int solved = shell(command);
     printf("ppcz-run exit %d\n", solved);
     CHECK_MSG(solved == 0 || solved == 2, "ppcz-run leaves a result (done or not converged)");
@@ -123,5 +123,16 @@ int main(int argc, char **argv)
         CHECK_MSG(f != NULL, pictures[k]);
         if (f) fclose(f);
     }
+    /* scripts/study end to end: two runs side by side, their CSV and trends */
+    snprintf(command, sizeof command, "/usr/bin/python3 scripts/study tests/post/smoke.study -o %s/study", data);
+    CHECK(shell(command) == 0);
+    snprintf(path, sizeof path, "%s/study/study.csv", data);
+    CHECK(count_lines(path) == 2 + 1 + 2);
+    snprintf(command, sizeof command, "grep -c ',done,' %s/study/study.csv", data);
+    CHECK(capture(command, out, sizeof out) == 0 && atoi(out) == 2);
+    snprintf(path, sizeof path, "%s/study/study.png", data);
+    FILE *png = fopen(path, "rb");
+    CHECK(png != NULL);
+    if (png) fclose(png);
     return test_summary();
 }

@@ -210,7 +210,7 @@ int ppcz_conforming_mesh(const struct ppcz_scene *s, const struct ppcz_packing *
     for (int k = 0; k < gravel_count; k++) {
         const struct ppcz_gravel *g = &packing->gravels[k];
         int loop = 0;
-        GMSH_TRY(loop = add_circle(g->x, g->y, g->radius, fmin(h_gravel, g->radius), &ierr),
+        GMSH_TRY(loop = add_circle(g->x, g->y, g->radius, h_gravel, &ierr),
                  "adding a gravel");
         loops[loop_count++] = loop;
         GMSH_TRY(surfaces[count].tag = gmshModelGeoAddPlaneSurface(&loop, 1, -1, &ierr),

@@ -16,7 +16,7 @@ kgd_case kgd_viscosity_case(double cell)
     kgd_case c = {.regime = KGD_VISCOSITY, .young = 30e9, .poisson = 0.25, .injection = 1e-4,
                   .viscosity = 1e-3, .fracture_energy = 0.05, .penalty = 1e12, .gap = 1e-6,
                   .duration = 100, .cell = cell, .path_length = 24, .domain = 200,
-                  .tolerance = 1e-9};
+                  .tolerance = 1e-9, .max_increment = 2.0};
     double e_plane = c.young / (1 - c.poisson * c.poisson);
     c.strength = sqrt(e_plane * c.fracture_energy / (2 * cell));
     return c;
@@ -61,6 +61,7 @@ static int write_deck(const kgd_case *c, const char *path, test_crack *crack, do
     crack->ys = ys;
     crack->ny = test_graded_lines(0.5 * c->cell, 0, 1.25, c->domain, ys, 1024);
     crack->path_cells = path_cells;
+    crack->integer_properties = 1;
     FILE *f = fopen(path, "w");
     if (!f)
         return -1;
@@ -71,13 +72,15 @@ static int write_deck(const kgd_case *c, const char *path, test_crack *crack, do
                "*ELASTIC\n%.9g, %.9g\n", c->young, c->poisson);
     /* Kn, Ks, tn0, ts0, GIc, GIIc, eta, mu, n', ct, cb, g0, zeta, thick, p_far, Dmax */
     fprintf(f, "*UEL PROPERTY, ELSET=CRACK\n%.9g, %.9g, %.9g, %.9g, %.9g, %.9g, 2.0, %.9g,\n"
-               "1.0, 0.0, 0.0, %.9g, 0.0, 1.0, 0.0, 1.0\n",
+               "1.0, 0.0, 0.0, %.9g, %.9g, 1.0, 0.0, 1.0, %d\n",
             c->penalty, c->penalty, c->strength, c->strength, c->fracture_energy,
-            c->fracture_energy, c->viscosity, c->gap);
+            c->fracture_energy, c->viscosity, c->gap, c->regularization, c->integration);
     fprintf(f, "*BOUNDARY\nXSYMM, 1, 1\nFAR_X, 1, 2\nFAR_Y, 1, 2\n");
     fprintf(f, "*STEP, NAME=inject, INC=100000, AMPLITUDE=STEP\n*SOILS, CONSOLIDATION, UTOL=1e9\n"
-               "%.9g, %.9g, %.9g, %.9g\n", 1e-3, c->duration, 1e-9, 0.02 * c->duration);
+               "%.9g, %.9g, %.9g, %.9g\n", 1e-3, c->duration, 1e-9, c->max_increment);
     fprintf(f, "*CONTROLS, PARAMETERS=FIELD, FIELD=PORE FLUID\n%.3g, 1e-3\n", c->tolerance);
+    fprintf(f, "*CONTROLS, PARAMETERS=FIELD, FIELD=DISPLACEMENT\n%.3g, 1e-3\n",
+            getenv("KGD_FORCE_TOL") ? atof(getenv("KGD_FORCE_TOL")) : 5e-3);
     fprintf(f, "*CFLOW\nINJECT, , %.9g\n*OUTPUT, FIELD, FREQUENCY=0\n*END STEP\n",
             0.5 * c->injection);
     return fclose(f);

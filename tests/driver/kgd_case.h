@@ -18,6 +18,9 @@ typedef struct kgd_case {
     double path_length;               /* cohesive elements from 0 to here */
     double domain;                    /* plate half-size */
     double tolerance;                 /* flow R_n */
+    double regularization;            /* viscous regularization time zeta (s) */
+    double max_increment;             /* largest time increment (s) */
+    int integration;                  /* JPROPS(1): 0 default (nodal), 1 Gauss */
 } kgd_case;
 
 typedef struct kgd_result {

@@ -9,8 +9,20 @@
 #include "test_decks.h"
 #include "test_report.h"
 
-static void check(const char *label, const kgd_case *c, const char *deck)
+/* Experiment overrides (not used by make check): KGD_GAUSS, KGD_ZETA, KGD_DTMAX. */
+static void overrides(kgd_case *c)
 {
+    if (getenv("KGD_GAUSS"))
+        c->integration = atoi(getenv("KGD_GAUSS"));
+    if (getenv("KGD_ZETA"))
+        c->regularization = atof(getenv("KGD_ZETA"));
+    if (getenv("KGD_DTMAX"))
+        c->max_increment = atof(getenv("KGD_DTMAX"));
+}
+
+static void check(const char *label, kgd_case *c, const char *deck)
+{
+    overrides(c);
     kgd_result r;
     CHECK(kgd_run(c, deck, &r) == 0);
     printf("%s: K_m = %.3g, cell %.3g m, %d increments, %d iterations, %d cutbacks, %.1f s\n",
@@ -34,9 +46,14 @@ static void check(const char *label, const kgd_case *c, const char *deck)
 int main(void)
 {
     double cell = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 0.5;
-    kgd_case m = kgd_viscosity_case(cell);
-    check("KGD M-vertex", &m, test_path("kgd-viscosity.inp"));
-    kgd_case k = kgd_toughness_case(cell);
-    check("KGD K-vertex", &k, test_path("kgd-toughness.inp"));
+    const char *only = getenv("KGD_ONLY");
+    if (!only || only[0] == 'M') {
+        kgd_case m = kgd_viscosity_case(cell);
+        check("KGD M-vertex", &m, test_path("kgd-viscosity.inp"));
+    }
+    if (!only || only[0] == 'K') {
+        kgd_case k = kgd_toughness_case(cell);
+        check("KGD K-vertex", &k, test_path("kgd-toughness.inp"));
+    }
     return test_summary();
 }

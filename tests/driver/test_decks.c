@@ -181,7 +181,8 @@ void test_write_crack_mesh(FILE *f, const test_crack *c)
                     test_crack_lower(c, i, j));
         }
     fprintf(f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, "
-               "UNSYMM\n1, 2\n5, 8\n*ELEMENT, TYPE=U1, ELSET=CRACK\n");
+               "UNSYMM%s\n1, 2\n5, 8\n*ELEMENT, TYPE=U1, ELSET=CRACK\n",
+            c->integer_properties ? ", I PROPERTIES=1" : "");
     for (int i = 0; i < c->path_cells; i++)
         fprintf(f, "%d, %d, %d, %d, %d, %d, %d\n", TEST_CRACK_BASE + i,
                 test_crack_lower(c, i, 0), test_crack_lower(c, i + 1, 0),

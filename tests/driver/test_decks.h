@@ -58,6 +58,7 @@ typedef struct test_crack {
     const double *xs; int nx;   /* x lines, xs[0] = 0 */
     const double *ys; int ny;   /* y lines of the upper half, ys[0] = 0 */
     int path_cells;             /* cohesive elements along x */
+    int integer_properties;     /* 1: the type takes JPROPS(1) (integration rule) */
 } test_crack;
 
 enum { TEST_LOWER_BASE = 1000000, TEST_FLUID_BASE = 2000000, TEST_CRACK_BASE = 3000000 };

@@ -58,7 +58,12 @@ static int measure(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
 
     metrics->wellbore[0] = wellbore[0];
     metrics->wellbore[1] = wellbore[1];
-    ppcz_fracture_principal_direction(set, wellbore, metrics->direction);
+    if (options->has_split_direction) {
+        metrics->direction[0] = options->split_direction[0];
+        metrics->direction[1] = options->split_direction[1];
+    } else {
+        ppcz_fracture_principal_direction(set, wellbore, metrics->direction);
+    }
     PPCZ_CALL(ppcz_wings_split(set, wellbore, metrics->direction));
     for (int w = 0; w < 2; w++) ppcz_wing_extent_compute(set, w + 1, wellbore, &metrics->wing[w]);
     metrics->L1 = metrics->wing[0].length;

@@ -111,7 +111,7 @@ int ppcz_wings_split(ppcz_fracture_set *set, const double wellbore[2], const dou
 typedef struct {
     long segment_count;
     double direction[2];     /* unit vector from the wellbore to the wing's farthest point */
-    double length;           /* L_i: extent along direction */
+    double length;           /* L_i: reach, the largest distance from the wellbore */
     double width;            /* H_i: extent across direction */
     double along[2], across[2]; /* [min,max] of the projections, relative to the wellbore */
 } ppcz_wing_extent;
@@ -169,6 +169,8 @@ typedef struct {
     int has_box_range;       /* box range given on the command line */
     int specimen_grid;       /* --box-grid specimen: the paper's grid over the specimen */
     int wellbore_network;    /* --network wellbore: only fractures connected to the wellbore */
+    int has_split_direction; /* split the wings along this direction, not the frame's own */
+    double split_direction[2];
     ppcz_box_range box_range;
 } ppcz_post_options;
 

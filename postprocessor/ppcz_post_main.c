@@ -191,9 +191,16 @@ static int write_file_with(const char *directory, const char *name, char *path, 
     return 0;
 }
 
-/* metrics.csv: every frame, measured about the same wellbore. */
-static int write_time_series(const ppcz_result *result, const command_line *cl, const double wellbore[2])
+/* metrics.csv: every frame, measured about the same wellbore and split along
+ * the chosen frame's main direction, so that an element stays in its wing as
+ * the fracture grows (the row of the chosen frame equals its JSON). */
+static int write_time_series(const ppcz_result *result, const command_line *cl, const double wellbore[2],
+                             const double direction[2])
 {
+    ppcz_post_options options = cl->post;
+    options.has_split_direction = 1;
+    options.split_direction[0] = direction[0];
+    options.split_direction[1] = direction[1];
     char path[4200];
     PPCZ_CALL(write_file_with(cl->directory, "metrics.csv", path, sizeof path));
     FILE *out = fopen(path, "w");
@@ -204,7 +211,7 @@ static int write_time_series(const ppcz_result *result, const command_line *cl, 
         ppcz_frame_fields fields;
         ppcz_fracture_metrics m;
         status = ppcz_result_read_frame(result, k, &fields);
-        if (status == 0) status = ppcz_fracture_metrics_compute(&result->mesh, &fields, &cl->post,
+        if (status == 0) status = ppcz_fracture_metrics_compute(&result->mesh, &fields, &options,
                                                                 wellbore, &m, NULL);
         if (status == 0) ppcz_metrics_write_csv_row(out, &result->frames[k], &m);
         ppcz_frame_fields_free(&fields);
@@ -272,7 +279,7 @@ static int run(const command_line *cl)
     if (status == 0) status = ppcz_fracture_metrics_compute(&result->mesh, &fields, &cl->post, wellbore,
                                                             &m, &set);
     if (status == 0 && cl->directory) status = make_directory(cl->directory);
-    if (status == 0 && cl->directory) status = write_time_series(result, cl, wellbore);
+    if (status == 0 && cl->directory) status = write_time_series(result, cl, wellbore, m.direction);
     if (status == 0 && cl->directory)
         status = write_frame_tables(result, cl, &result->frames[index], &m, &set, source);
     if (status == 0 && m.n_fractured == 0) warn_if_damage_capped(&result->mesh, &fields, &cl->post);

@@ -1,10 +1,12 @@
 /* wing_geometry.c: a wing's length L_i and width H_i, the paper's Figure 7.  The
  * wing's main direction is the unit vector from the wellbore to the wing's
- * point farthest from the wellbore.  L_i is the wing's extent along that
- * direction and H_i its extent across it: the sides of the smallest rectangle
- * aligned with the wing that holds the whole wing, so that L_i H_i, summed over
- * the wings, is the stimulated reservoir square SRS (equation 20).  Segment end
- * points suffice: the extremes of a straight segment's projection are its ends. */
+ * point farthest from the wellbore.  L_i is the wing's reach, that distance
+ * (the wing's largest projection on its direction: tip to wellbore centre, so
+ * L = L1 + L2 is tip to tip and never shrinks as the damage grows); H_i is the
+ * wing's extent across the direction.  L_i x H_i is the rectangle from the
+ * wellbore along the wing that holds the wing's width, and their sum the
+ * stimulated reservoir square SRS (equation 20).  Segment end points suffice:
+ * the extremes of a straight segment's projection are its ends. */
 #include "ppcz_post.h"
 
 #include <math.h>
@@ -55,6 +57,6 @@ void ppcz_wing_extent_compute(const ppcz_fracture_set *set, int wing, const doub
     extent->along[1] = along[1];
     extent->across[0] = across[0];
     extent->across[1] = across[1];
-    extent->length = along[1] - along[0];
+    extent->length = along[1]; /* = the distance to the farthest point */
     extent->width = across[1] - across[0];
 }

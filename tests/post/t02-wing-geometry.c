@@ -1,7 +1,8 @@
-/* t02-wing-geometry: the wing split and each wing's L_i and H_i on hand-made
- * fracture sets whose answers are known: the paper's Figure 7 numbers
- * (L1 = 0.75, H1 = 0.24, L2 = 0.65, H2 = 0.30 m, so L = 1.4 m, SRS = 0.375 m^2),
- * an inclined bi-wing fracture, a segment crossing the wellbore, and one wing. */
+/* t02-wing-geometry: the wing split and each wing's L_i (reach from the
+ * wellbore) and H_i (width across the wing) on hand-made fracture sets whose
+ * answers are known: the paper's Figure 7 numbers (L1 = 0.75, H1 = 0.24,
+ * L2 = 0.65, H2 = 0.30 m, so L = 1.4 m, SRS = 0.375 m^2), the same set turned
+ * and moved, a segment crossing the wellbore, a kinked wing, and none. */
 #include "ppcz_post.h"
 #include "test_report.h"
 
@@ -46,13 +47,14 @@ int main(void)
     ppcz_wing_extent wing[2];
     double direction[2], tol = 1e-12;
 
-    /* The paper's Figure 7: a left wing from x = -0.10 to -0.85 m with a branch
-     * 0.24 m up at x = -0.5, a right wing from 0.10 to 0.75 m with a branch
-     * from y = -0.15 to 0.15 at x = 0.4; wellbore at the origin. */
+    /* The paper's Figure 7: a left wing from the wellbore wall at x = -0.083 to
+     * -0.75 m with a branch 0.24 m up at x = -0.5, a right wing from 0.083 to
+     * 0.65 m with a branch from y = -0.15 to 0.15 at x = 0.4; wellbore (0.166 m
+     * across) at the origin.  The reach counts from the wellbore's centre. */
     double origin[2] = {0, 0};
-    fracture(-0.10, 0, -0.85, 0, 75);
+    fracture(-0.083, 0, -0.75, 0, 67);
     fracture(-0.5, 0, -0.5, 0.24, 24);
-    fracture(0.10, 0, 0.75, 0, 65);
+    fracture(0.083, 0, 0.65, 0, 57);
     fracture(0.4, -0.15, 0.4, 0.15, 30);
     measure(origin, wing, direction);
     test_error_bound("Figure 7: L1 - 0.75", wing[0].length - 0.75, tol);
@@ -63,7 +65,7 @@ int main(void)
     double srs = wing[0].length * wing[0].width + wing[1].length * wing[1].width;
     test_error_bound("Figure 7: L - 1.400", L - 1.4, tol);
     test_error_bound("Figure 7: SRS - 0.375", srs - 0.375, tol);
-    CHECK(wing[0].segment_count == 99 && wing[1].segment_count == 95);
+    CHECK(wing[0].segment_count == 91 && wing[1].segment_count == 87);
     CHECK(direction[0] > 0.99); /* main direction along +x: wing 1 is the left one */
 
     /* The same set turned by 35 degrees and moved, the wellbore with it: the
@@ -93,16 +95,16 @@ int main(void)
     test_error_bound("crossing segment: H2", wing[1].width, 1e-12);
     ppcz_fracture_set_free(&set);
 
-    /* One wing only, kinked: from the wellbore along +y to (0, 0.3), then to
-     * (0.4, 0.6).  The farthest point (0.4, 0.6) sets the direction; the wing
-     * spans 0..|(0.4,0.6)| along it and the kink at (0, 0.3) sits at distance
-     * (0.3 x 0.4) / |(0.4, 0.6)| to one side. */
+    /* One wing only, kinked: from the wellbore wall along +y to (0, 0.3), then
+     * to (0.4, 0.6).  The farthest point (0.4, 0.6) sets the direction and the
+     * reach |(0.4, 0.6)|; across it the wing spans from the tip's line (0) to
+     * the kink at (0, 0.3), at distance (0.3 x 0.4) / |(0.4, 0.6)|. */
     fracture(0, 0.05, 0, 0.3, 5);
     fracture(0, 0.3, 0.4, 0.6, 5);
     measure(origin, wing, direction);
     double far = hypot(0.4, 0.6);
     CHECK(wing[0].segment_count == 0 && wing[0].length == 0 && wing[0].width == 0);
-    test_error_bound("one wing: L2 - (|tip| - start)", wing[1].length - (far - 0.05 * 0.6 / far), 1e-12);
+    test_error_bound("one wing: L2 - |tip|", wing[1].length - far, 1e-12);
     test_error_bound("one wing: H2 - kink offset", wing[1].width - 0.3 * 0.4 / far, 1e-12);
     ppcz_fracture_set_free(&set);
 

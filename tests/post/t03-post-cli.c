@@ -265,9 +265,9 @@ int main(int argc, char **argv)
     CHECK(strstr(out, "m, from the wall joined to the injection node") != NULL);
     snprintf(arguments, sizeof arguments, "%s --json", path);
     CHECK(post(arguments, out, sizeof out) == 0);
-    /* wings from the wall at x = -0.1 and 0.1 out to -0.4 and 0.5 */
-    test_error_bound("joined wall: L1 - 0.3", json_value(out, "L1") - 0.3, 1e-9);
-    test_error_bound("joined wall: L2 - 0.4", json_value(out, "L2") - 0.4, 1e-9);
+    /* wings from the wall at x = -0.1 and 0.1 out to -0.4 and 0.5: reaches from the centre */
+    test_error_bound("joined wall: L1 - 0.4", json_value(out, "L1") - 0.4, 1e-9);
+    test_error_bound("joined wall: L2 - 0.5", json_value(out, "L2") - 0.5, 1e-9);
     fixture_frame_free(&frames[0]);
     fixture_grid_free(&grid);
     return test_summary();

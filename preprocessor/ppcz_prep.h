@@ -68,6 +68,8 @@ struct ppcz_scene {
     double wellbore_mesh_size;  /* near the wellbore (conforming mesh) (m) */
     double gravel_mesh_size;    /* on gravel boundaries (conforming mesh) (m) */
     double min_quality;         /* smallest scaled Jacobian accepted */
+    double core_width, core_height; /* structured: uniform band around x = 0 / y = 0 (0 = all) */
+    double growth_ratio;        /* structured: cell growth outside the core band (1 = uniform) */
     int renumber;               /* 1: METIS nested-dissection node order */
 
     int grading;                /* enum ppcz_grading */

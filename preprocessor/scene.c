@@ -45,6 +45,9 @@ static const struct scene_key keys[] = {
     {"mesh", "wellbore_size_m", K_DOUBLE, F(wellbore_mesh_size), 1, 0, 1e6, NULL},
     {"mesh", "gravel_size_m", K_DOUBLE, F(gravel_mesh_size), 1, 0, 1e6, NULL},
     {"mesh", "min_quality", K_DOUBLE, F(min_quality), 1, 0, 1, NULL},
+    {"mesh", "core_width_m", K_DOUBLE, F(core_width), 1, 0, 1e6, NULL},
+    {"mesh", "core_height_m", K_DOUBLE, F(core_height), 1, 0, 1e6, NULL},
+    {"mesh", "growth_ratio", K_DOUBLE, F(growth_ratio), 1, 1, 2, NULL},
     {"mesh", "renumber", K_ENUM, F(renumber), 1, 0, 0, "none|metis"},
     {"packing", "grading", K_ENUM, F(grading), 1, 0, 0, "fuller_walraven|uniform"},
     {"packing", "classes_mm", K_CLASSES, F(class_count), 1e-3, 1e-6, 1e9, NULL},
@@ -124,6 +127,7 @@ void ppcz_scene_defaults(struct ppcz_scene *s)
     s->mesh_method = PPCZ_MESH_STRUCTURED;
     s->mesh_size = 0.005;
     s->min_quality = 0.05;
+    s->growth_ratio = 1;
     s->renumber = 1;
     s->grading = PPCZ_GRADING_FULLER_WALRAVEN;
     s->seed = 1;

@@ -1,5 +1,7 @@
-/* structured_mesh.c: the fallback mesh that never fails.  A uniform quad grid
- * over the domain; each quad takes the phase of the gravel its centroid lies
+/* structured_mesh.c: the fallback mesh that never fails.  A quad grid over the
+ * domain, uniform, or uniform in a core band around the centre lines and
+ * growing geometrically outside it (verification scenes: fine along the crack,
+ * coarse far away); each quad takes the phase of the gravel its centroid lies
  * in (staircase interfaces); quads whose centroid is in the wellbore are
  * removed (a staircase hole).  Any packing fraction meshes. */
 #include "prep_internal.h"
@@ -8,24 +10,84 @@
 #include <math.h>
 #include <stdlib.h>
 
+/* Grid line positions on [-half, half], symmetric about 0: cells of size h
+ * while inside the core half-width, then each ratio times the previous; the
+ * outer cells are scaled so the last line lands on the boundary.  Returns the
+ * cell count (even), or -1 without memory.  *lines gets count + 1 values. */
+static int grid_lines(double half, double h, double core_half, double ratio, double **lines)
+{
+    if (core_half <= 0 || core_half >= half || ratio <= 1) {
+        core_half = half;
+        ratio = 1;
+    }
+    int uniform = (int)fmax(1, lround(core_half / h));
+    double hu = core_half / uniform;
+    /* Cells past the core: grow from hu until the remaining length is used. */
+    int outer = 0;
+    double length = 0, size = hu;
+    while (core_half + length < half - 1e-12 * half) {
+        size *= ratio;
+        length += size;
+        outer++;
+    }
+    double scale = outer ? (half - core_half) / length : 1;
+    int n = uniform + outer;
+    double *x = malloc((size_t)(2 * n + 1) * sizeof(double));
+    if (!x)
+        return -1;
+    x[n] = 0;
+    size = hu;
+    for (int i = 1; i <= n; i++) {
+        double step = i <= uniform ? hu : (size *= ratio) * scale;
+        x[n + i] = x[n + i - 1] + step;
+    }
+    x[2 * n] = half;
+    for (int i = 0; i < n; i++)
+        x[i] = -x[2 * n - i];
+    *lines = x;
+    return 2 * n;
+}
+
+/* The cell [lines[i], lines[i+1]] holding x, clamped to [0, n-1]. */
+static int cell_below(const double *lines, int n, double x)
+{
+    int lo = 0, hi = n;
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        if (lines[mid] <= x)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 int ppcz_structured_mesh(const struct ppcz_scene *s, const struct ppcz_packing *packing,
                          struct ppcz_mesh **result)
 {
     double t0 = prep_seconds();
     *result = NULL;
-    /* Even counts put grid lines through the centre (KGD and Sneddon lines). */
-    int nx = 2 * (int)fmax(1, lround(0.5 * s->width / s->mesh_size));
-    int ny = 2 * (int)fmax(1, lround(0.5 * s->height / s->mesh_size));
-    double hx = s->width / nx, hy = s->height / ny;
-    double x0 = -0.5 * s->width, y0 = -0.5 * s->height;
-    PPCZ_CHECK((double)nx * ny < 2e8, PPCZ_ERR_INPUT, "%s: %d x %d quads is too many",
-               ppcz_scene_origin(s, "mesh", "size_m"), nx, ny);
+    /* Symmetric lines put grid lines through the centre (KGD and Sneddon lines). */
+    double *gx = NULL, *gy = NULL;
+    int nx = grid_lines(0.5 * s->width, s->mesh_size, 0.5 * s->core_width, s->growth_ratio, &gx);
+    int ny = grid_lines(0.5 * s->height, s->mesh_size, 0.5 * s->core_height, s->growth_ratio, &gy);
+    if (nx < 0 || ny < 0 || (double)nx * ny >= 2e8) {
+        free(gx);
+        free(gy);
+        return PPCZ_FAIL(nx < 0 || ny < 0 ? PPCZ_ERR_NOMEM : PPCZ_ERR_INPUT,
+                         "%s: %d x %d quads is too many (or no memory)",
+                         ppcz_scene_origin(s, "mesh", "size_m"), nx, ny);
+    }
     struct ppcz_mesh *m = ppcz_mesh_alloc((nx + 1) * (ny + 1), nx * ny);
-    PPCZ_CHECK(m, PPCZ_ERR_NOMEM, "structured mesh: no memory for %d x %d quads", nx, ny);
+    if (!m) {
+        free(gx);
+        free(gy);
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "structured mesh: no memory for %d x %d quads", nx, ny);
+    }
     for (int j = 0; j <= ny; j++)
         for (int i = 0; i <= nx; i++) {
-            m->xy[2 * (j * (nx + 1) + i)] = x0 + i * hx;
-            m->xy[2 * (j * (nx + 1) + i) + 1] = y0 + j * hy;
+            m->xy[2 * (j * (nx + 1) + i)] = gx[i];
+            m->xy[2 * (j * (nx + 1) + i) + 1] = gy[j];
         }
     for (int j = 0; j < ny; j++)
         for (int i = 0; i < nx; i++) {
@@ -38,13 +100,11 @@ int ppcz_structured_mesh(const struct ppcz_scene *s, const struct ppcz_packing *
     /* Phase by centroid: visit only the cells under each gravel. */
     for (int k = 0; packing && k < packing->count; k++) {
         const struct ppcz_gravel *g = &packing->gravels[k];
-        int i0 = (int)fmax(0, floor((g->x - g->radius - x0) / hx));
-        int i1 = (int)fmin(nx - 1, ceil((g->x + g->radius - x0) / hx));
-        int j0 = (int)fmax(0, floor((g->y - g->radius - y0) / hy));
-        int j1 = (int)fmin(ny - 1, ceil((g->y + g->radius - y0) / hy));
+        int i0 = cell_below(gx, nx, g->x - g->radius), i1 = cell_below(gx, nx, g->x + g->radius);
+        int j0 = cell_below(gy, ny, g->y - g->radius), j1 = cell_below(gy, ny, g->y + g->radius);
         for (int j = j0; j <= j1; j++)
             for (int i = i0; i <= i1; i++) {
-                double cx = x0 + (i + 0.5) * hx, cy = y0 + (j + 0.5) * hy;
+                double cx = 0.5 * (gx[i] + gx[i + 1]), cy = 0.5 * (gy[j] + gy[j + 1]);
                 if (hypot(cx - g->x, cy - g->y) < g->radius) {
                     m->phase[j * nx + i] = PPCZ_PHASE_GRAVEL;
                     m->grain[j * nx + i] = k;
@@ -55,7 +115,7 @@ int ppcz_structured_mesh(const struct ppcz_scene *s, const struct ppcz_packing *
         int kept = 0;
         for (int q = 0; q < m->quad_count; q++) {
             int i = q % nx, j = q / nx;
-            double cx = x0 + (i + 0.5) * hx, cy = y0 + (j + 0.5) * hy;
+            double cx = 0.5 * (gx[i] + gx[i + 1]), cy = 0.5 * (gy[j] + gy[j + 1]);
             if (hypot(cx - s->wellbore_x, cy - s->wellbore_y) < 0.5 * s->wellbore_diameter)
                 continue;
             for (int c = 0; c < 4; c++)
@@ -66,6 +126,8 @@ int ppcz_structured_mesh(const struct ppcz_scene *s, const struct ppcz_packing *
         }
         m->quad_count = kept;
     }
+    free(gx);
+    free(gy);
     int rc = ppcz_mesh_compact(m);
     if (rc == 0)
         rc = ppcz_mesh_check(m, s->min_quality);

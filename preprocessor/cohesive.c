@@ -178,12 +178,14 @@ static double angle_to_sigma_H(const struct ppcz_scene *s, const double *p)
     return fmin(d, PPCZ_PI - d);
 }
 
-/* Middle nodes; the injection node. Returns the node count so far in *next. */
-static int make_middle_nodes(struct work *w, struct ppcz_model *model, int *next)
+/* Middle nodes and the injection node; *next counts nodes, *chosen_out is the
+ * vertex where the injection node sits (-1 without injection). */
+static int make_middle_nodes(struct work *w, struct ppcz_model *model, int *next, int *chosen_out)
 {
     const struct ppcz_scene *s = w->scene;
     const struct ppcz_mesh *m = w->mesh;
     int n = *next, chosen = -1;
+    *chosen_out = -1;
     model->injection_node = -1;
     if (s->insertion != PPCZ_INSERT_NONE && s->injection_location == PPCZ_INJECT_WELLBORE) {
         double best = 1e300;
@@ -226,7 +228,8 @@ static int make_middle_nodes(struct work *w, struct ppcz_model *model, int *next
         model->injection_node = w->middle_of_vertex[chosen];
     }
     *next = n;
-    return chosen;
+    *chosen_out = chosen;
+    return 0;
 }
 
 static int build(struct work *w, struct ppcz_model *model)
@@ -280,9 +283,8 @@ static int build(struct work *w, struct ppcz_model *model)
 
     for (int v = 0; v < nv; v++)
         w->middle_of_vertex[v] = w->own_middle[v] = -1;
-    int chosen = make_middle_nodes(w, model, &n);
-    if (chosen < 0 && s->insertion != PPCZ_INSERT_NONE)
-        return ppcz_error_status() ? ppcz_error_status() : PPCZ_ERR_INTERNAL;
+    int chosen = -1;
+    PPCZ_CALL(make_middle_nodes(w, model, &n, &chosen));
     /* An edge with both ends joined to the injection node gets its own node at one end. */
     for (int e = 0; e < w->interior_count; e++) {
         const struct interior_edge *ie = &w->interior[e];

@@ -1,7 +1,7 @@
-/* metrics_output.c: the metrics as JSON (one frame, on stdout) and CSV (every
- * frame), and the per-frame tables the picture scripts draw: the trace's
- * segments with their wings, the wing rectangles, and the box counts over a
- * wide range of box sizes (the fitted ones marked). */
+/* metrics_output.c: the metrics as JSON (one frame, on stdout), as a readable
+ * summary, and as CSV (every frame), and the per-frame tables the picture
+ * scripts draw: the trace's segments with their wings, the wing rectangles,
+ * and the box counts over a wide range of box sizes (the fitted ones marked). */
 #include "ppcz_post.h"
 #include "ppcz_error.h"
 
@@ -43,6 +43,28 @@ void ppcz_metrics_write_csv_row(FILE *out, const ppcz_frame_info *frame, const p
             m->H1, m->H2, m->L, m->SRS, m->D, m->D_R2,
             box->count ? box->box_size[box->count - 1] : NAN, box->count ? box->box_size[0] : NAN,
             box->count);
+}
+
+void ppcz_metrics_write_summary(FILE *out, const ppcz_result *result, const ppcz_frame_info *frame,
+                                const ppcz_post_options *options, const ppcz_fracture_metrics *m,
+                                const char *wellbore_source)
+{
+    fprintf(out, "%s (run %s), frame %ld (time %g s): %ld fractured cohesive elements (damage >= %g)\n",
+            result->path, result->run_status[0] ? result->run_status : "status not recorded",
+            frame->number, frame->time, m->n_fractured, options->damage_threshold);
+    if (options->wellbore_network)
+        fprintf(out, "%ld fractured elements not connected to the wellbore left out\n", m->n_dropped);
+    fprintf(out, "wellbore (%g, %g) m, from the %s; fracture direction (%.4f, %.4f)\n", m->wellbore[0],
+            m->wellbore[1], wellbore_source, m->direction[0], m->direction[1]);
+    for (int w = 0; w < 2; w++)
+        fprintf(out, "wing %d: L%d = %.6g m, H%d = %.6g m (%ld segments)\n", w + 1, w + 1,
+                m->wing[w].length, w + 1, m->wing[w].width, m->wing[w].segment_count);
+    fprintf(out, "L = %.6g m, SRS = %.6g m^2\n", m->L, m->SRS);
+    if (m->box.count)
+        fprintf(out, "D = %.4f (R^2 = %.4f) over boxes %.4g..%.4g m (%d sizes)\n", m->D, m->D_R2,
+                m->box.box_size[m->box.count - 1], m->box.box_size[0], m->box.count);
+    else
+        fprintf(out, "D undefined: no fractured trace of positive extent\n");
 }
 
 static int open_table(const char *path, FILE **out)

@@ -199,6 +199,10 @@ int ppcz_fracture_metrics_compute(const ppcz_mesh *mesh, const ppcz_frame_fields
 /* ---- output (metrics_output.c) ---- */
 
 void ppcz_metrics_write_json(FILE *out, const ppcz_fracture_metrics *metrics);
+/* A few lines for people: the frame, the wellbore and its source, each wing, L, SRS, D. */
+void ppcz_metrics_write_summary(FILE *out, const ppcz_result *result, const ppcz_frame_info *frame,
+                                const ppcz_post_options *options, const ppcz_fracture_metrics *m,
+                                const char *wellbore_source);
 void ppcz_metrics_write_csv_header(FILE *out);
 void ppcz_metrics_write_csv_row(FILE *out, const ppcz_frame_info *frame,
                                 const ppcz_fracture_metrics *metrics);
@@ -206,5 +210,15 @@ int ppcz_segments_write_csv(const char *path, const ppcz_fracture_set *set, cons
 int ppcz_box_counts_write_csv(const char *path, const ppcz_segment *segments, long count,
                               const ppcz_fracture_metrics *metrics);
 int ppcz_wings_write_csv(const char *path, const ppcz_fracture_metrics *metrics);
+
+/* ---- -o DIR (output_directory.c) ---- */
+
+/* Creates directory and writes metrics.csv for every frame of result (about the
+ * same wellbore, split along metrics->direction) and the tables of the chosen
+ * frame frame_index, whose metrics and split segments are given. */
+int ppcz_post_write_directory(const char *directory, const ppcz_result *result, long frame_index,
+                              const ppcz_post_options *options, const double wellbore[2],
+                              const char *wellbore_source, const ppcz_fracture_metrics *metrics,
+                              const ppcz_fracture_set *set);
 
 #endif

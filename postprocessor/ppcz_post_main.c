@@ -17,7 +17,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 typedef struct {
     const char *results, *directory;
@@ -144,112 +143,6 @@ static int parse_command_line(int argc, char **argv, command_line *cl)
     return 0;
 }
 
-static int make_directory(const char *path)
-{
-    char partial[4096];
-    size_t length = strlen(path);
-    PPCZ_CHECK(length > 0 && length < sizeof partial, PPCZ_ERR_INPUT, "-o %s: bad directory name", path);
-    for (size_t k = 1; k <= length; k++) {
-        if (path[k] != '/' && path[k] != '\0') continue;
-        memcpy(partial, path, k);
-        partial[k] = '\0';
-        if (mkdir(partial, 0777) != 0 && errno != EEXIST)
-            return PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot create directory: %s", partial, strerror(errno));
-    }
-    struct stat info;
-    PPCZ_CHECK(stat(path, &info) == 0 && S_ISDIR(info.st_mode), PPCZ_ERR_IO,
-               "%s: not a directory", path);
-    return 0;
-}
-
-static void write_summary(FILE *out, const command_line *cl, const ppcz_result *result,
-                          const ppcz_frame_info *frame, const ppcz_fracture_metrics *m,
-                          const char *wellbore_source)
-{
-    fprintf(out, "%s (run %s), frame %ld (time %g s): %ld fractured cohesive elements (damage >= %g)\n",
-            cl->results, result->run_status[0] ? result->run_status : "status not recorded",
-            frame->number, frame->time, m->n_fractured, cl->post.damage_threshold);
-    if (cl->post.wellbore_network)
-        fprintf(out, "%ld fractured elements not connected to the wellbore left out\n", m->n_dropped);
-    fprintf(out, "wellbore (%g, %g) m, from the %s; fracture direction (%.4f, %.4f)\n", m->wellbore[0],
-            m->wellbore[1], wellbore_source, m->direction[0], m->direction[1]);
-    for (int w = 0; w < 2; w++)
-        fprintf(out, "wing %d: L%d = %.6g m, H%d = %.6g m (%ld segments)\n", w + 1, w + 1,
-                m->wing[w].length, w + 1, m->wing[w].width, m->wing[w].segment_count);
-    fprintf(out, "L = %.6g m, SRS = %.6g m^2\n", m->L, m->SRS);
-    if (m->box.count)
-        fprintf(out, "D = %.4f (R^2 = %.4f) over boxes %.4g..%.4g m (%d sizes)\n", m->D, m->D_R2,
-                m->box.box_size[m->box.count - 1], m->box.box_size[0], m->box.count);
-    else
-        fprintf(out, "D undefined: no fractured trace of positive extent\n");
-}
-
-static int write_file_with(const char *directory, const char *name, char *path, size_t size)
-{
-    int n = snprintf(path, size, "%s/%s", directory, name);
-    PPCZ_CHECK(n > 0 && (size_t)n < size, PPCZ_ERR_INPUT, "%s/%s: path too long", directory, name);
-    return 0;
-}
-
-/* metrics.csv: every frame, measured about the same wellbore and split along
- * the chosen frame's main direction, so that an element stays in its wing as
- * the fracture grows (the row of the chosen frame equals its JSON). */
-static int write_time_series(const ppcz_result *result, const command_line *cl, const double wellbore[2],
-                             const double direction[2])
-{
-    ppcz_post_options options = cl->post;
-    options.has_split_direction = 1;
-    options.split_direction[0] = direction[0];
-    options.split_direction[1] = direction[1];
-    char path[4200];
-    PPCZ_CALL(write_file_with(cl->directory, "metrics.csv", path, sizeof path));
-    FILE *out = fopen(path, "w");
-    PPCZ_CHECK(out, PPCZ_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
-    ppcz_metrics_write_csv_header(out);
-    int status = 0;
-    for (long k = 0; k < result->frame_count && status == 0; k++) {
-        ppcz_frame_fields fields;
-        ppcz_fracture_metrics m;
-        status = ppcz_result_read_frame(result, k, &fields);
-        if (status == 0) status = ppcz_fracture_metrics_compute(&result->mesh, &fields, &options,
-                                                                wellbore, &m, NULL);
-        if (status == 0) ppcz_metrics_write_csv_row(out, &result->frames[k], &m);
-        ppcz_frame_fields_free(&fields);
-    }
-    int failed = ferror(out);
-    failed |= fclose(out) != 0;
-    PPCZ_CALL(status);
-    PPCZ_CHECK(!failed, PPCZ_ERR_IO, "%s: write failed", path);
-    return 0;
-}
-
-static int write_frame_tables(const ppcz_result *result, const command_line *cl,
-                              const ppcz_frame_info *frame, const ppcz_fracture_metrics *m,
-                              const ppcz_fracture_set *set,
-                              const char *wellbore_source)
-{
-    char path[4200];
-    PPCZ_CALL(write_file_with(cl->directory, "fractures.csv", path, sizeof path));
-    PPCZ_CALL(ppcz_segments_write_csv(path, set, &result->mesh));
-    PPCZ_CALL(write_file_with(cl->directory, "wings.csv", path, sizeof path));
-    PPCZ_CALL(ppcz_wings_write_csv(path, m));
-    PPCZ_CALL(write_file_with(cl->directory, "box_counts.csv", path, sizeof path));
-    /* the split set covers the same trace: cutting a segment adds no box */
-    PPCZ_CALL(ppcz_box_counts_write_csv(path, set->segments, set->count, m));
-    const char *names[2] = {"metrics.json", "summary.txt"};
-    for (int k = 0; k < 2; k++) {
-        PPCZ_CALL(write_file_with(cl->directory, names[k], path, sizeof path));
-        FILE *out = fopen(path, "w");
-        PPCZ_CHECK(out, PPCZ_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
-        if (k == 0) ppcz_metrics_write_json(out, m);
-        else write_summary(out, cl, result, frame, m, wellbore_source);
-        int failed = ferror(out);
-        failed |= fclose(out) != 0;
-        PPCZ_CHECK(!failed, PPCZ_ERR_IO, "%s: write failed", path);
-    }
-    return 0;
-}
-
 /* A cohesive law that caps damage below the threshold would leave nothing
  * "fractured": say so rather than report an empty trace silently. */
 static void warn_if_damage_capped(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
@@ -278,14 +171,13 @@ static int run(const command_line *cl)
     if (status == 0) status = ppcz_result_read_frame(result, index, &fields);
     if (status == 0) status = ppcz_fracture_metrics_compute(&result->mesh, &fields, &cl->post, wellbore,
                                                             &m, &set);
-    if (status == 0 && cl->directory) status = make_directory(cl->directory);
-    if (status == 0 && cl->directory) status = write_time_series(result, cl, wellbore, m.direction);
     if (status == 0 && cl->directory)
-        status = write_frame_tables(result, cl, &result->frames[index], &m, &set, source);
+        status = ppcz_post_write_directory(cl->directory, result, index, &cl->post, wellbore, source,
+                                           &m, &set);
     if (status == 0 && m.n_fractured == 0) warn_if_damage_capped(&result->mesh, &fields, &cl->post);
     if (status == 0) {
         if (cl->json) ppcz_metrics_write_json(stdout, &m);
-        else write_summary(stdout, cl, result, &result->frames[index], &m, source);
+        else ppcz_metrics_write_summary(stdout, result, &result->frames[index], &cl->post, &m, source);
     }
     ppcz_fracture_set_free(&set);
     ppcz_frame_fields_free(&fields);

@@ -268,6 +268,36 @@ int main(int argc, char **argv)
     /* wings from the wall at x = -0.1 and 0.1 out to -0.4 and 0.5: reaches from the centre */
     test_error_bound("joined wall: L1 - 0.4", json_value(out, "L1") - 0.4, 1e-9);
     test_error_bound("joined wall: L2 - 0.5", json_value(out, "L2") - 0.5, 1e-9);
+
+    /* The deformed midplane: every node moved by the same U, the wellbore with
+     * it, gives the same answers; unmoved, the wellbore is off by U. */
+    for (long n = 0; n < grid.node_count; n++) {
+        frames[0].displacement[2 * n] = 0.01;
+        frames[0].displacement[2 * n + 1] = 0.02;
+    }
+    path_in_data(path, sizeof path, "moved.h5");
+    CHECK(fixture_write(path, &grid, &joined) == 0);
+    snprintf(arguments, sizeof arguments, "%s --json --deformed --wellbore 0.01,0.02", path);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    test_error_bound("deformed, moved with U: L1 - 0.4", json_value(out, "L1") - 0.4, 1e-9);
+    test_error_bound("deformed, moved with U: L2 - 0.5", json_value(out, "L2") - 0.5, 1e-9);
+    snprintf(arguments, sizeof arguments, "%s --json --wellbore 0.01,0.02", path);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    test_error_bound("reference, wellbore off by U: L2 - |(0.49, -0.02)|", json_value(out, "L2") - hypot(0.49, 0.02), 1e-9);
+
+    /* A given box range is the one fitted. */
+    snprintf(arguments, sizeof arguments, "%s --box-range 0.05,0.4,4", path);
+    CHECK(post(arguments, out, sizeof out) == 0 && strstr(out, "over boxes 0.05..0.4 m (4 sizes)"));
+
+    /* Nothing fractured: zeros, D and its R^2 null, exit 0. */
+    for (long e = 0; e < grid.cohesive_count; e++) frames[0].damage[e] = 0;
+    path_in_data(path, sizeof path, "intact.h5");
+    CHECK(fixture_write(path, &grid, &joined) == 0);
+    snprintf(arguments, sizeof arguments, "%s --json", path);
+    CHECK(post(arguments, out, sizeof out) == 0);
+    CHECK(json_has_exactly_the_keys(out));
+    CHECK(strstr(out, "\"D\": null, \"D_R2\": null, \"n_fractured\": 0}") != NULL);
+    CHECK(json_value(out, "L") == 0 && json_value(out, "SRS") == 0);
     fixture_frame_free(&frames[0]);
     fixture_grid_free(&grid);
     return test_summary();

@@ -202,8 +202,10 @@ static int accept_increment(ppcz_analysis *a, const ppcz_step *step, double dt,
         if (!a->dof_field[g])
             continue;
         injected += a->external[g];
+        /* a held pressure's reaction (internal - external) is what flows in
+         * from outside to keep it: the drained volume is its opposite */
         if (a->loads.prescribed[g] || a->held[g])
-            drained += a->internal[g] - a->external[g];
+            drained += a->external[g] - a->internal[g];
     }
     double leakoff, far_field;
     volumes_leakoff_rates(a, a->x, &leakoff, &far_field);

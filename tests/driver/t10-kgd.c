@@ -9,7 +9,8 @@
 #include "test_decks.h"
 #include "test_report.h"
 
-/* Experiment overrides (not used by make check): KGD_GAUSS, KGD_ZETA, KGD_DTMAX. */
+/* Experiment overrides (not used by make check): KGD_GAUSS, KGD_ZETA, KGD_DTMAX,
+ * KGD_STRENGTH, KGD_GAP, KGD_PENALTY, KGD_CELL, KGD_ONLY=M|K. */
 static void overrides(kgd_case *c)
 {
     if (getenv("KGD_GAUSS"))
@@ -18,6 +19,12 @@ static void overrides(kgd_case *c)
         c->regularization = atof(getenv("KGD_ZETA"));
     if (getenv("KGD_DTMAX"))
         c->max_increment = atof(getenv("KGD_DTMAX"));
+    if (getenv("KGD_STRENGTH"))
+        c->strength = atof(getenv("KGD_STRENGTH"));
+    if (getenv("KGD_GAP"))
+        c->gap = atof(getenv("KGD_GAP"));
+    if (getenv("KGD_PENALTY"))
+        c->penalty = atof(getenv("KGD_PENALTY"));
 }
 
 static void check(const char *label, kgd_case *c, const char *deck)

@@ -169,7 +169,7 @@ void test_write_crack_mesh(FILE *f, const test_crack *c)
         }
     for (int i = 0; i <= c->path_cells; i++)
         fprintf(f, "%d, %.17g, 0.0\n", TEST_FLUID_BASE + i, c->xs[i]);
-    fprintf(f, "*ELEMENT, TYPE=CPE4, ELSET=BULK\n");
+    fprintf(f, "*ELEMENT, TYPE=%s, ELSET=BULK\n", c->bulk_type ? c->bulk_type : "CPE4");
     int id = 1;
     for (int j = 0; j < c->ny; j++)
         for (int i = 0; i < c->nx; i++) {
@@ -181,8 +181,8 @@ void test_write_crack_mesh(FILE *f, const test_crack *c)
                     test_crack_lower(c, i, j));
         }
     fprintf(f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, "
-               "UNSYMM%s\n1, 2\n5, 8\n*ELEMENT, TYPE=U1, ELSET=CRACK\n",
-            c->integer_properties ? ", I PROPERTIES=1" : "");
+               "UNSYMM%s\n%s\n5, 8\n*ELEMENT, TYPE=U1, ELSET=CRACK\n",
+            c->integer_properties ? ", I PROPERTIES=1" : "", c->coupled ? "1, 2, 8" : "1, 2");
     for (int i = 0; i < c->path_cells; i++)
         fprintf(f, "%d, %d, %d, %d, %d, %d, %d\n", TEST_CRACK_BASE + i,
                 test_crack_lower(c, i, 0), test_crack_lower(c, i + 1, 0),
@@ -210,6 +210,15 @@ void test_write_crack_mesh(FILE *f, const test_crack *c)
         list_line(f, &count, test_crack_upper(c, i, c->ny));
         list_line(f, &count, test_crack_lower(c, i, c->ny));
     }
+    end_list(f, count);
+    count = 0;
+    fprintf(f, "*NSET, NSET=ALLBULK\n");
+    for (int j = 0; j <= c->ny; j++)
+        for (int i = 0; i <= c->nx; i++) {
+            list_line(f, &count, test_crack_upper(c, i, j));
+            if (test_crack_lower(c, i, j) != test_crack_upper(c, i, j))
+                list_line(f, &count, test_crack_lower(c, i, j));
+        }
     end_list(f, count);
     fprintf(f, "*NSET, NSET=FLUID, GENERATE\n%d, %d, 1\n", TEST_FLUID_BASE,
             TEST_FLUID_BASE + c->path_cells);

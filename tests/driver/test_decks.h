@@ -52,13 +52,15 @@ int test_run_program(const char *arguments, char *message, size_t size);
  *   nodes F(i) = fluid_base + i on the path; bulk elements ELSET=BULK (CPE4),
  *   cohesive elements ELSET=CRACK, ids crack_base + i, nodes
  *   L(i,0) L(i+1,0) U(i+1,0) U(i,0) F(i) F(i+1).
- * Node sets: XSYMM (x = 0), FAR_X (x = xmax), FAR_Y (y = +-ymax), FLUID,
+ * Node sets: XSYMM (x = 0), FAR_X (x = xmax), FAR_Y (y = +-ymax), ALLBULK, FLUID,
  * INJECT (F(0)), CRACK_TOP, CRACK_BOTTOM. */
 typedef struct test_crack {
     const double *xs; int nx;   /* x lines, xs[0] = 0 */
     const double *ys; int ny;   /* y lines of the upper half, ys[0] = 0 */
     int path_cells;             /* cohesive elements along x */
     int integer_properties;     /* 1: the type takes JPROPS(1) (integration rule) */
+    const char *bulk_type;      /* NULL: CPE4 */
+    int coupled;                /* 1: the 14-dof form (corners carry dof 8 too) */
 } test_crack;
 
 enum { TEST_LOWER_BASE = 1000000, TEST_FLUID_BASE = 2000000, TEST_CRACK_BASE = 3000000 };

@@ -1,0 +1,61 @@
+/* t12-coupled-leakoff: injection into a line of 14-dof PPCZ elements in a
+ * CPE4P bulk, leaking off into the formation, drained far boundaries: the
+ * fluid balance injected = fracture + bulk storage + drained closes to 1e-6,
+ * with every part present; and ppcz-run prints the same balance. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "test_decks.h"
+#include "test_report.h"
+
+int main(void)
+{
+    static double xs[128], ys[128];
+    test_crack c = {.xs = xs, .ys = ys, .path_cells = 8, .bulk_type = "CPE4P", .coupled = 1};
+    c.nx = test_graded_lines(0.5, 8, 1.4, 20.0, xs, 128);
+    c.ny = test_graded_lines(0.25, 0, 1.4, 20.0, ys, 128);
+    const char *deck = test_path("coupled-leakoff.inp");
+    FILE *f = fopen(deck, "w");
+    test_write_crack_mesh(f, &c);
+    fprintf(f, "*NSET, NSET=FAR\nFAR_X, FAR_Y\n"
+               "*SOLID SECTION, ELSET=BULK, MATERIAL=SANDSTONE\n1.0\n*MATERIAL, NAME=SANDSTONE\n"
+               "*ELASTIC\n10e9, 0.25\n*PERMEABILITY, SPECIFIC=1e4\n1e-7\n"
+               "*POROUS BULK MODULI\n40e9, 2e9\n"
+               "*INITIAL CONDITIONS, TYPE=RATIO\nALLBULK, 0.2\n");
+    fprintf(f, "*UEL PROPERTY, ELSET=CRACK\n1e12, 1e12, 1e5, 1e5, 1.0, 1.0, 2.0, 1e-3,\n"
+               "1.0, 1e-12, 1e-12, 1e-6, 0.0, 1.0, 0.0, 1.0\n"
+               "*BOUNDARY\nXSYMM, 1, 1\nFAR, 1, 2\nFAR, 8, 8, 0.0\n"
+               "*STEP, NAME=inject, AMPLITUDE=STEP, INC=1000\n*SOILS, CONSOLIDATION, UTOL=1e7\n"
+               "0.01, 5.0, 1e-8, 0.5\n*CONTROLS, PARAMETERS=FIELD\n1e-10, 1e-4\n"
+               "*CFLOW\nINJECT, , 5e-5\n*OUTPUT, FIELD, FREQUENCY=10\n*END STEP\n");
+    fclose(f);
+    ppcz_run_options options;
+    ppcz_run_options_default(&options);
+    options.quiet = 1;
+    ppcz_model *model;
+    ppcz_analysis *analysis;
+    CHECK(test_run(deck, &options, &model, &analysis) == 0);
+    if (analysis) {
+        ppcz_volumes v;
+        ppcz_analysis_volumes(analysis, &v);
+        printf("injected %.6e = fracture %.6e + bulk storage %.6e + drained %.6e (leak-off "
+               "%.6e)\n", v.injected, v.fracture, v.bulk_storage, v.drained, v.leakoff);
+        CHECK(fabs(v.injected - 2.5e-4) < 1e-12);
+        CHECK(v.fracture > 0 && v.bulk_storage != 0 && v.leakoff > 0);
+        test_error_bound("coupled leak-off: mass balance (relative)",
+                         ppcz_volumes_balance_error(&v), 1e-6);
+    }
+    ppcz_analysis_destroy(analysis);
+    ppcz_model_destroy(model);
+    char arguments[1024], message[16384];
+    snprintf(arguments, sizeof arguments, "%s -o %s", deck, test_path("coupled-leakoff.h5"));
+    CHECK(test_run_program(arguments, message, sizeof message) == 0);
+    const char *balance = strstr(message, "relative error ");
+    CHECK(balance != NULL);
+    if (balance)
+        test_error_bound("ppcz-run's printed mass balance",
+                         atof(balance + strlen("relative error ")), 1e-6);
+    return test_summary();
+}

@@ -72,9 +72,11 @@ int ppcz_fracture_extract(const ppcz_mesh *mesh, const ppcz_frame_fields *fields
         ppcz_segment segment;
         face_midpoint(mesh, fields, deformed, node[0], node[3], segment.a);
         face_midpoint(mesh, fields, deformed, node[1], node[2], segment.b);
-        PPCZ_CHECK(isfinite(segment.a[0]) && isfinite(segment.a[1]) && isfinite(segment.b[0]) &&
-                   isfinite(segment.b[1]), PPCZ_ERR_INPUT,
-                   "cohesive element %ld: position is not finite", mesh->cohesive_ids[e]);
+        /* beyond 1e12 m a length would overflow the metrics: not a position */
+        PPCZ_CHECK(fabs(segment.a[0]) < 1e12 && fabs(segment.a[1]) < 1e12 && fabs(segment.b[0]) < 1e12 &&
+                   fabs(segment.b[1]) < 1e12, PPCZ_ERR_INPUT,
+                   "cohesive element %ld: position (%g, %g)-(%g, %g) is not finite or beyond 1e12 m",
+                   mesh->cohesive_ids[e], segment.a[0], segment.a[1], segment.b[0], segment.b[1]);
         PPCZ_CALL(ppcz_fracture_set_add(set, &segment, e, fields->opening[e]));
         (*fractured_count)++;
     }

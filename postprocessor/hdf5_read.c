@@ -72,9 +72,22 @@ static int open_shaped(const post_h5 *file, const char *path, long rows, int col
                    (cols_found == columns || (columns == 0 && cols_found == 1));
     if (!shape_ok) {
         H5Dclose(id);
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: %s has rank %d and %llu rows, expected %ld rows of %d",
-                         file->name, path, rank, (unsigned long long)dims[0], rows,
-                         columns ? columns : 1);
+        char expected[64];
+        if (columns) {
+            if (rows < 0) snprintf(expected, sizeof expected, "[N,%d]", columns);
+            else snprintf(expected, sizeof expected, "[%ld,%d]", rows, columns);
+        } else {
+            if (rows < 0) snprintf(expected, sizeof expected, "[N]");
+            else snprintf(expected, sizeof expected, "[%ld]", rows);
+        }
+        if (rank == 2)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: %s has shape [%llu,%llu], expected %s", file->name,
+                             path, (unsigned long long)dims[0], (unsigned long long)dims[1], expected);
+        if (rank == 1)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: %s has shape [%llu], expected %s", file->name, path,
+                             (unsigned long long)dims[0], expected);
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: %s has rank %d, expected %s", file->name, path, rank,
+                         expected);
     }
     *dataset = id;
     *rows_found = (long)dims[0];
@@ -88,6 +101,16 @@ int post_h5_read(const post_h5 *file, const char *path, post_h5_type type, long 
     hid_t dataset;
     long found;
     PPCZ_CALL(open_shaped(file, path, rows, columns, &dataset, &found));
+    if (type == POST_H5_LONG) {
+        hid_t file_type = H5Dget_type(dataset);
+        H5T_class_t class = file_type >= 0 ? H5Tget_class(file_type) : H5T_NO_CLASS;
+        if (file_type >= 0) H5Tclose(file_type);
+        if (class != H5T_INTEGER) {
+            H5Dclose(dataset);
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: %s holds no integers (row numbers must be)",
+                             file->name, path);
+        }
+    }
     size_t item = type == POST_H5_DOUBLE ? sizeof(double) : sizeof(long);
     size_t values = (size_t)found * (size_t)(columns ? columns : 1);
     void *buffer = malloc(values ? values * item : 1);
@@ -227,7 +250,12 @@ int post_h5_read_text_attribute(const post_h5 *file, const char *object, const c
     hid_t attribute = H5Aopen_by_name((hid_t)file->id, object, name, H5P_DEFAULT, H5P_DEFAULT);
     hid_t type = attribute >= 0 ? H5Aget_type(attribute) : -1;
     herr_t status = -1;
-    if (type >= 0 && H5Tget_class(type) == H5T_STRING) {
+    if (type >= 0 && H5Tget_class(type) != H5T_STRING) { /* not text: as if absent */
+        H5Tclose(type);
+        H5Aclose(attribute);
+        return 0;
+    }
+    if (type >= 0) {
         hid_t memory = H5Tcopy(H5T_C_S1);
         if (H5Tis_variable_str(type) > 0) {
             char *value = NULL;

@@ -32,7 +32,8 @@ int post_h5_read_strings(const post_h5 *file, const char *path, long *count, cha
  * 0 if the object or attribute is absent, negative on a malformed attribute. */
 int post_h5_read_attribute(const post_h5 *file, const char *object, const char *name,
                            int count, double *values);
-/* A text attribute (fixed or variable length) into text: 1 if read, 0 if absent. */
+/* A text attribute (fixed or variable length) into text: 1 if read, 0 if absent
+ * or not text. */
 int post_h5_read_text_attribute(const post_h5 *file, const char *object, const char *name,
                                 char *text, size_t size);
 /* Names of the groups directly under path; caller frees each and the array. */

@@ -5,6 +5,7 @@
  * that translates UMFPACK and METIS status codes. */
 #include "analysis.h"
 
+#include <malloc.h>
 #include <metis.h>
 #include <stdlib.h>
 #include <string.h>
@@ -90,6 +91,12 @@ int linear_solver_create(const sparse_pattern *pattern, int ordering, linear_sol
     s->ordering = ordering;
     if (!getenv("OPENBLAS_NUM_THREADS"))
         openblas_set_num_threads(1);
+    /* UMFPACK allocates and frees its large numeric workspace on every
+     * factorization; glibc would map and unmap it each time, and the page
+     * faults of the fresh pages cost more than the factorization itself.
+     * Keep such blocks in the heap instead (glibc; a no-op elsewhere). */
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     umfpack_di_defaults(s->control);
     /* The pattern is structurally symmetric (element blocks): the symmetric
      * strategy keeps the fill-reducing ordering for rows and columns alike. */

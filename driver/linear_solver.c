@@ -6,6 +6,7 @@
 #include "analysis.h"
 
 #include <malloc.h>
+#include <math.h>
 #include <metis.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,6 +24,8 @@ struct linear_solver {
     const sparse_pattern *pattern;
     int ordering;
     int *column_order;  /* METIS permutation (new -> old), NULL for AMD */
+    double *row_scale, *column_scale; /* equilibration of the current matrix */
+    double *scaled, *scaled_rhs;      /* D_r A D_c and D_r b */
     void *symbolic, *numeric;
     double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
     linear_solver_stats stats;
@@ -39,6 +42,47 @@ static int umfpack_failure(int status, const char *what)
                : status == UMFPACK_WARNING_singular_matrix ? PPCZ_ERR_NUMERIC
                                                             : PPCZ_ERR_LIBRARY;
     return PPCZ_FAIL(code, "UMFPACK %s: %s (status %d)", what, why, status);
+}
+
+/* Two-sided equilibration (Ruiz): scale rows and columns so every row and
+ * column has largest entry about 1.  GPPCZ systems span some 28 orders of
+ * magnitude on the diagonal (fluid rows of closed cohesive elements against
+ * penalty rows); unscaled, UMFPACK leaves the pressure columns badly pivoted,
+ * loses digits and, at field size, runs out of memory (docs/solver-study.md). */
+static void equilibrate(linear_solver *s, const double *values, const double *b)
+{
+    const sparse_pattern *p = s->pattern;
+    const int n = p->n;
+    double *r = s->row_scale, *c = s->column_scale;
+    for (int i = 0; i < n; i++)
+        r[i] = c[i] = 1.0;
+    memcpy(s->scaled, values, sizeof(double) * (size_t)p->nnz);
+    for (int sweep = 0; sweep < 6; sweep++) {
+        double *row_max = s->scaled_rhs; /* scratch until the last step */
+        for (int i = 0; i < n; i++)
+            row_max[i] = 0.0;
+        for (int j = 0; j < n; j++) {
+            double column_max = 0.0;
+            for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++) {
+                double a = fabs(s->scaled[q]);
+                if (a > column_max) column_max = a;
+                if (a > row_max[p->row[q]]) row_max[p->row[q]] = a;
+            }
+            double f = column_max > 0 ? 1.0 / sqrt(column_max) : 1.0;
+            c[j] *= f;
+            for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++)
+                s->scaled[q] *= f;
+        }
+        for (int i = 0; i < n; i++)
+            row_max[i] = row_max[i] > 0 ? 1.0 / sqrt(row_max[i]) : 1.0;
+        for (int j = 0; j < n; j++)
+            for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++)
+                s->scaled[q] *= row_max[p->row[q]];
+        for (int i = 0; i < n; i++)
+            r[i] *= row_max[i];
+    }
+    for (int i = 0; i < n; i++)
+        s->scaled_rhs[i] = r[i] * b[i];
 }
 
 /* METIS nested dissection on the graph of the (structurally symmetric)
@@ -101,6 +145,19 @@ int linear_solver_create(const sparse_pattern *pattern, int ordering, linear_sol
     /* The pattern is structurally symmetric (element blocks): the symmetric
      * strategy keeps the fill-reducing ordering for rows and columns alike. */
     s->control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+    /* The system is equilibrated, so a diagonal pivot is acceptable far below
+     * the column maximum; off-diagonal pivots destroy the ordering's fill. */
+    s->control[UMFPACK_SYM_PIVOT_TOLERANCE] = 1e-8;
+    s->control[UMFPACK_SCALE] = UMFPACK_SCALE_NONE;
+    size_t n = (size_t)pattern->n;
+    s->row_scale = malloc(sizeof(double) * (n + 1));
+    s->column_scale = malloc(sizeof(double) * (n + 1));
+    s->scaled = malloc(sizeof(double) * ((size_t)pattern->nnz + 1));
+    s->scaled_rhs = malloc(sizeof(double) * (n + 1));
+    if (!s->row_scale || !s->column_scale || !s->scaled || !s->scaled_rhs) {
+        linear_solver_destroy(s);
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the solver");
+    }
     s->stats.ordering = ordering == PPCZ_ORDERING_METIS ? "METIS" : "AMD";
     if (ordering == PPCZ_ORDERING_METIS) {
         s->column_order = malloc(sizeof(int) * ((size_t)pattern->n + 1));
@@ -126,6 +183,10 @@ void linear_solver_destroy(linear_solver *s)
     if (s->symbolic)
         umfpack_di_free_symbolic(&s->symbolic);
     free(s->column_order);
+    free(s->row_scale);
+    free(s->column_scale);
+    free(s->scaled);
+    free(s->scaled_rhs);
     free(s);
 }
 
@@ -133,6 +194,8 @@ int linear_solver_solve(linear_solver *s, const double *values, const double *b,
 {
     const sparse_pattern *p = s->pattern;
     double t0 = analysis_wall_seconds();
+    equilibrate(s, values, b);
+    values = s->scaled;
     if (!s->symbolic) {
         int status = umfpack_di_qsymbolic(p->n, p->n, p->column_start, p->row, values,
                                           s->column_order, &s->symbolic, s->control, s->info);
@@ -151,11 +214,13 @@ int linear_solver_solve(linear_solver *s, const double *values, const double *b,
         return umfpack_failure(status, "numeric factorization");
     s->stats.lu_nonzeros = s->info[UMFPACK_LNZ] + s->info[UMFPACK_UNZ];
     t0 = analysis_wall_seconds();
-    status = umfpack_di_solve(UMFPACK_A, p->column_start, p->row, values, x, b, s->numeric,
-                              s->control, s->info);
-    s->stats.solve_seconds += analysis_wall_seconds() - t0;
+    status = umfpack_di_solve(UMFPACK_A, p->column_start, p->row, values, x, s->scaled_rhs,
+                              s->numeric, s->control, s->info);
     if (status != UMFPACK_OK)
         return umfpack_failure(status, "solve");
+    for (int j = 0; j < p->n; j++)
+        x[j] *= s->column_scale[j]; /* back from the scaled unknowns */
+    s->stats.solve_seconds += analysis_wall_seconds() - t0;
     return 0;
 }
 

@@ -163,10 +163,12 @@ void ppcz_scene_defaults(struct ppcz_scene *s)
     s->drained_boundary = 1;
 }
 
+/* Sections match in any case; key names exactly, because sigma_H_mpa and
+ * sigma_h_mpa differ only in case (a wrongly cased key is reported unknown). */
 static int find_key(const char *section, const char *name)
 {
     for (int i = 0; i < KEY_COUNT; i++)
-        if (strcasecmp(keys[i].section, section) == 0 && strcasecmp(keys[i].name, name) == 0)
+        if (strcasecmp(keys[i].section, section) == 0 && strcmp(keys[i].name, name) == 0)
             return i;
     return -1;
 }

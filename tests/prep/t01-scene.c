@@ -43,6 +43,14 @@ int main(void)
     CHECK(fabs(s.viscosity - 0.12) < 1e-15);
     CHECK(fabs(s.sigma_H_azimuth - PPCZ_PI / 2) < 1e-12);
 
+    /* sigma_H and sigma_h differ only in case: each keeps its own value. */
+    CHECK(read_scene("[stress]\nsigma_H_mpa = 93\nsigma_h_mpa = 90\n[injection]\nlocation = point\n", &s) == 0);
+    CHECK(s.sigma_H == 93e6 && s.sigma_h == 90e6);
+    CHECK(read_scene("[stress]\nsigma_h_mpa = 5\nsigma_H_mpa = 15\n[injection]\nlocation = point\n", &s) == 0);
+    CHECK(s.sigma_H == 15e6 && s.sigma_h == 5e6);
+    CHECK(read_scene("[stress]\nSIGMA_H_MPA = 15\n", &s) < 0);
+    CHECK(message_has("unknown key"));
+
     /* Unknown key: named with its line. */
     CHECK(read_scene("[domain]\nwidth_m = 2\n\n[gravel]\nfracton = 0.3\n", &s) < 0);
     CHECK(message_has("t01.ini:5: unknown key 'gravel.fracton'"));

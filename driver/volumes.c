@@ -1,6 +1,6 @@
 /* volumes.c: fluid volumes for the history and the mass balance, computed from
  * the nodal state independently of the elements' own bookkeeping:
- *   fracture volume   sum over PPCZ elements of the (positive) normal opening
+ *   fracture volume   sum over PPCZ elements of the signed normal opening
  *   leak-off rate     ct (p_f - p_top) + cb (p_f - p_bottom) along each element
  *   bulk storage      integral of alpha eps_v + S p over the CPE4P elements
  * All with the out-of-plane thickness.  Linear fields along an element are
@@ -45,9 +45,9 @@ static double face_normal(const ppcz_model *m, const ppcz_element *e, double n[2
     return length;
 }
 
-/* Fracture volume: the stored width is the positive part of the normal
- * opening at the element's two integration points (nodal by default, Gauss
- * with JPROPS(1) = 1), as in the element's storage term. */
+/* Fracture volume: the stored width is the signed normal opening at the
+ * element's two integration points (nodal by default, Gauss with JPROPS(1) =
+ * 1), as in the element's storage term (negative: penalty contact). */
 double volumes_fracture(const ppcz_analysis *a, const double *x)
 {
     const ppcz_model *m = a->model;
@@ -69,7 +69,7 @@ double volumes_fracture(const ppcz_analysis *a, const double *x)
             double s = q ? xi : -xi, n1 = 0.5 * (1 - s), n2 = 0.5 * (1 + s);
             double opening = (n1 * jump[0][0] + n2 * jump[1][0]) * n[0] +
                              (n1 * jump[0][1] + n2 * jump[1][1]) * n[1];
-            sum += opening > 0 ? opening : 0.0;
+            sum += opening;
         }
         volume += 0.5 * length * sum * prop(a, e, PPCZ_PROP_THICK, 1.0);
     }

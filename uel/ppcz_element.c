@@ -8,7 +8,7 @@
  * Fracture fluid (middle nodes 5, 6, p_f linear along the element): the
  * continuity equation per unit length,
  *     dw_s/dt + dq/ds + q_top + q_bottom = 0,
- * in weak form, with storage width w_s = <delta_n>, flow width
+ * in weak form, with storage width w_s = delta_n (signed), flow width
  * w = <delta_n> + g0, q from fracture_flow.c, leak-off q_top = ct (p_f - p_top)
  * and q_bottom = cb (p_f - p_bottom).  In the 14-dof form p_top and p_bottom are
  * the corner pore pressures of the faces and the leaked volume enters those
@@ -208,11 +208,15 @@ int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, dou
                 K(row, l.fluid[f]) -= ds * b.row[0][a] * psi[f];
         }
 
-        /* Flow rows.  Opening enters through storage and flow width. */
+        /* Flow rows.  The stored width is the signed normal opening: in contact
+         * it is the penalty's (small, negative) interpenetration, whose change is
+         * the compliance that lets a pressurized closed element take fluid before
+         * it opens; with <delta_n> a closed element would store nothing and an
+         * injection into intact elements would leave the pressure undetermined.
+         * The flow width is <delta_n> + g0. */
         const double open = separation[0] > 0 ? separation[0] : 0.0;
-        const double open_old = separation_old[0] > 0 ? separation_old[0] : 0.0;
         const double d_open = separation[0] > 0 ? 1.0 : 0.0;
-        const double storage_rate = rate_factor * (open - open_old);
+        const double storage_rate = rate_factor * (separation[0] - separation_old[0]);
         struct fracture_flux q;
         fracture_flow_flux(m, open + m->initial_gap, gradient, &q);
 
@@ -229,10 +233,9 @@ int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, dou
             internal[row] += ds * (psi[f] * (storage_rate + leak_top + leak_bottom) -
                                    dpsi_ds[f] * q.flux);
             /* opening: storage rate and conductivity */
-            for (int c = 0; c < 8; c++) {
-                double d_sep_n = b.row[0][c] * d_open;
-                K(row, b.dof[c]) += ds * (psi[f] * rate_factor - dpsi_ds[f] * q.d_width) * d_sep_n;
-            }
+            for (int c = 0; c < 8; c++)
+                K(row, b.dof[c]) += ds * (psi[f] * rate_factor - dpsi_ds[f] * q.d_width * d_open) *
+                                    b.row[0][c];
             for (int h = 0; h < 2; h++)
                 K(row, l.fluid[h]) += ds * (psi[f] * (m->leakoff_top + m->leakoff_bottom) * psi[h] -
                                             dpsi_ds[f] * q.d_gradient * dpsi_ds[h]);

@@ -320,7 +320,17 @@ int ppcz_analysis_run(ppcz_analysis *a)
     if (a->results)
         PPCZ_CALL(results_write_frame(a)); /* frame 0: the initial state */
     for (int s = 0; s < a->model->step_count; s++) {
+        /* Steady and geostatic steps move no tracked volume (their rates are
+         * not volumes), so what they change in the fracture and bulk storage is
+         * taken out of the balance: it starts anew after each of them. */
+        const int tracked = a->model->steps[s].procedure == PPCZ_PROCEDURE_CONSOLIDATION;
+        double fracture_before = tracked ? 0 : volumes_fracture(a, a->x_start);
+        double bulk_before = tracked ? 0 : volumes_bulk_storage(a, a->x_start);
         int status = run_step(a, s);
+        if (!tracked && status == 0) {
+            a->fracture_volume_initial += volumes_fracture(a, a->x_start) - fracture_before;
+            a->bulk_storage_initial += volumes_bulk_storage(a, a->x_start) - bulk_before;
+        }
         if (status < 0) {
             if (a->results) {
                 if (status == PPCZ_ERR_NUMERIC) {

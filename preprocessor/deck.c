@@ -148,6 +148,30 @@ static void initial_stress(const struct ppcz_scene *s, double nu, double out[4])
     out[3] = sxy;
 }
 
+/* In-situ total normal stress on face `face` (0-3: nodes k, k+1) of a quad,
+ * as a pressure (compression positive): the wall load that keeps the drilled
+ * specimen in equilibrium with its initial stress. */
+static double in_situ_wall_pressure(const struct ppcz_scene *s, const struct ppcz_model *m,
+                                    int quad, int face)
+{
+    const int *v = &m->quad[4 * quad];
+    const double *a = &m->xy[2 * v[face]], *b = &m->xy[2 * v[(face + 1) % 4]];
+    double area2 = 0;
+    for (int k = 0; k < 4; k++) {
+        const double *p = &m->xy[2 * v[k]], *q = &m->xy[2 * v[(k + 1) % 4]];
+        area2 += p[0] * q[1] - q[0] * p[1];
+    }
+    double nx = b[1] - a[1], ny = -(b[0] - a[0]); /* outward for counter-clockwise */
+    double length = hypot(nx, ny), sign = area2 > 0 ? 1.0 : -1.0;
+    nx *= sign / length;
+    ny *= sign / length;
+    double c = cos(s->sigma_H_azimuth), sn = sin(s->sigma_H_azimuth);
+    double sxx = -(s->sigma_H * c * c + s->sigma_h * sn * sn);
+    double syy = -(s->sigma_H * sn * sn + s->sigma_h * c * c);
+    double sxy = -(s->sigma_H - s->sigma_h) * c * sn;
+    return -(nx * nx * sxx + 2 * nx * ny * sxy + ny * ny * syy);
+}
+
 static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_model *m,
                        const struct ppcz_deck_info *info, int *quad_id)
 {
@@ -259,13 +283,28 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
           "BOTTOM, 2, 2\nTOP, 2, 2\n", f);
     if (poro && s->drained_boundary)
         fprintf(f, "OUTER, 8, 8, %.10g\n", s->pore_pressure);
+    /* The specimen is drilled in two steps: the geostatic step holds the
+     * wellbore wall at the in-situ stress, so the initial state is in
+     * equilibrium; the drilling step then lowers the wall load to the well
+     * fluid pressure with automatic increments, so the stress concentration
+     * (and any damage it causes around the hole) builds up gradually and a
+     * cutback can mend a hard increment. */
     if (m->wall_face_count > 0) {
-        fputs("** wellbore wall: the well fluid at the initial pore pressure\n*DLOAD\n", f);
+        fputs("** wellbore wall held at the in-situ total stress\n*DLOAD\n", f);
+        for (int i = 0; i < m->wall_face_count; i++)
+            fprintf(f, "%d, P%d, %.10g\n", quad_id[m->wall_face[2 * i]], m->wall_face[2 * i + 1] + 1,
+                    in_situ_wall_pressure(s, m, m->wall_face[2 * i], m->wall_face[2 * i + 1]));
+    }
+    fputs("*END STEP\n", f);
+    if (m->wall_face_count > 0) {
+        fprintf(f, "*STEP, NAME=DRILLING, INC=%d\n*SOILS\n0.1, 1, 1e-05, 0.25\n"
+                   "** wellbore wall: the well fluid at the initial pore pressure\n*DLOAD\n",
+                s->max_increments);
         for (int i = 0; i < m->wall_face_count; i++)
             fprintf(f, "%d, P%d, %.10g\n", quad_id[m->wall_face[2 * i]], m->wall_face[2 * i + 1] + 1,
                     s->pore_pressure);
+        fputs("*END STEP\n", f);
     }
-    fputs("*END STEP\n", f);
     if (s->injection_mode == PPCZ_INJECT_PRESSURE) {
         fprintf(f, "*STEP, NAME=PRESSURE, INC=%d, AMPLITUDE=RAMP\n*STATIC\n%.10g, 1, %.10g, %.10g\n"
                    "*BOUNDARY\nFRACTURE_FLUID, 8, 8, %.10g\n",

@@ -47,6 +47,7 @@ typedef struct linear_solver_stats {
     int factorizations;
     double symbolic_seconds, numeric_seconds, solve_seconds;
     double lu_nonzeros;   /* nnz(L) + nnz(U) of the last factorization */
+    double reciprocal_condition; /* UMFPACK's pivot-ratio estimate of the last one */
     const char *ordering; /* "METIS" or "AMD" */
 } linear_solver_stats;
 void linear_solver_statistics(const linear_solver *solver, linear_solver_stats *stats);

@@ -19,13 +19,30 @@
 typedef struct field_measure {
     double residual_max, flux_mean, change_max, correction_max;
     double stiffness_mean; /* mean |diagonal| of the field's free rows */
-    double size_max;       /* largest |value| of the field */
+    double size_max;       /* largest |value| at the start or prescribed (trusted) */
     int present;
 } field_measure;
 
 static int is_fixed(const ppcz_analysis *a, int g)
 {
     return a->loads.prescribed[g] || a->held[g];
+}
+
+/* The gross flux of each row: sum over j of |A_ij (x_j - x_start_j)|, the
+ * size of the terms that the residual balances.  An undrained increment has
+ * no net flow anywhere, yet large storage and coupling terms that cancel:
+ * they, not the vanishing net flux, set the scale of its flow residual. */
+static void gross_flux(const ppcz_analysis *a, double *gross)
+{
+    const sparse_pattern *p = &a->pattern;
+    memset(gross, 0, sizeof(double) * (size_t)p->n);
+    for (int j = 0; j < p->n; j++) {
+        double change = a->x[j] - a->x_start[j];
+        if (change == 0)
+            continue;
+        for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++)
+            gross[p->row[q]] += fabs(a->values[q] * change);
+    }
 }
 
 static void measure(const ppcz_analysis *a, field_measure f[2])
@@ -39,7 +56,7 @@ static void measure(const ppcz_analysis *a, field_measure f[2])
     for (int g = 0; g < a->dof_count; g++) {
         int k = a->dof_field[g];
         f[k].present = 1;
-        double flux = fmax(fabs(a->internal[g]), fabs(a->external[g]));
+        double flux = fmax(fmax(fabs(a->internal[g]), fabs(a->external[g])), a->correction[g]);
         if (flux > 0) {
             flux_sum[k] += flux;
             flux_count[k]++;
@@ -49,8 +66,13 @@ static void measure(const ppcz_analysis *a, field_measure f[2])
             diagonal_sum[k] += fabs(a->values[a->pattern.diagonal[g]]);
             free_count[k]++;
         }
+        /* the field's size from trusted values only: the start of the
+         * increment and the prescribed targets, never the trial state, which
+         * a near-singular solve could fill with garbage */
+        f[k].size_max = fmax(f[k].size_max, fabs(a->x_start[g]));
+        if (a->loads.prescribed[g])
+            f[k].size_max = fmax(f[k].size_max, fabs(a->x[g]));
         f[k].change_max = fmax(f[k].change_max, fabs(a->x[g] - a->x_start[g]));
-        f[k].size_max = fmax(f[k].size_max, fabs(a->x[g]));
     }
     for (int k = 0; k < 2; k++) {
         f[k].flux_mean = flux_count[k] ? flux_sum[k] / flux_count[k] : 0.0;
@@ -63,10 +85,10 @@ static int field_converged(const field_measure *f, double flux_average, double r
 {
     if (!f->present)
         return 1;
-    /* Round-off level: a field with (almost) no flux, e.g. a uniform pressure
-     * without flow, is converged when its residual is at the round-off of its
-     * own stiffness times its size. */
-    double round_off = 1e-8 * f->stiffness_mean * f->size_max;
+    /* Round-off: a field at rest (a uniform pressure without flow) has no
+     * flux but round-off residuals; compare them with its stiffness times its
+     * trusted size. */
+    double round_off = 1e-10 * f->stiffness_mean * f->size_max;
     if (f->residual_max <= 1e-8 * flux_average || f->residual_max <= round_off)
         return 1;
     if (iteration == 1)
@@ -179,6 +201,7 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
         for (int g = 0; g < n; g++)
             a->residual[g] = is_fixed(a, g) ? 0.0 : a->external[g] - a->internal[g];
         double corrections[2] = {f[0].correction_max, f[1].correction_max};
+        gross_flux(a, a->correction); /* scratch until the solve overwrites it */
         measure(a, f);
         f[0].correction_max = corrections[0];
         f[1].correction_max = corrections[1];

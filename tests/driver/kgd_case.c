@@ -72,36 +72,50 @@ static int write_deck(const kgd_case *c, const char *path, test_crack *crack, do
                "*ELASTIC\n%.9g, %.9g\n", c->young, c->poisson);
     /* Kn, Ks, tn0, ts0, GIc, GIIc, eta, mu, n', ct, cb, g0, zeta, thick, p_far, Dmax */
     fprintf(f, "*UEL PROPERTY, ELSET=CRACK\n%.9g, %.9g, %.9g, %.9g, %.9g, %.9g, 2.0, %.9g,\n"
-               "1.0, 0.0, 0.0, %.9g, %.9g, 1.0, 0.0, 1.0, %d\n",
+               "1.0, %.9g, %.9g, %.9g, %.9g, 1.0, 0.0, 1.0, %d\n",
             c->penalty, c->penalty, c->strength, c->strength, c->fracture_energy,
-            c->fracture_energy, c->viscosity, c->gap, c->regularization, c->integration);
-    fprintf(f, "*BOUNDARY\nXSYMM, 1, 1\nFAR_X, 1, 2\nFAR_Y, 1, 2\n");
+            c->fracture_energy, c->viscosity, c->leakoff, c->leakoff, c->gap, c->regularization,
+            c->integration);
+    /* Step 1 opens every element by 1 Pa of fluid pressure (1e-12 m): the
+     * element's storage tangent vanishes at exactly zero opening, and with
+     * every opening zero the first Jacobian of the injection would be
+     * singular.  The fluid it places, 2e-11 m^3 per metre, is 4e-9 of the
+     * injected volume. */
+    fprintf(f, "*STEP, NAME=open\n*SOILS\n1.0, 1.0\n*BOUNDARY\nXSYMM, 1, 1\nFAR_X, 1, 2\n"
+               "FAR_Y, 1, 2\nFLUID, 8, 8, 1.0\n*OUTPUT, FIELD, FREQUENCY=0\n*END STEP\n");
     fprintf(f, "*STEP, NAME=inject, INC=100000, AMPLITUDE=STEP\n*SOILS, CONSOLIDATION, UTOL=1e9\n"
                "%.9g, %.9g, %.9g, %.9g\n", 1e-3, c->duration, 1e-9, c->max_increment);
     fprintf(f, "*CONTROLS, PARAMETERS=FIELD, FIELD=PORE FLUID\n%.3g, 1e-3\n", c->tolerance);
     fprintf(f, "*CONTROLS, PARAMETERS=FIELD, FIELD=DISPLACEMENT\n%.3g, 1e-3\n",
             getenv("KGD_FORCE_TOL") ? atof(getenv("KGD_FORCE_TOL")) : 5e-3);
+    fprintf(f, "*BOUNDARY, OP=NEW\nXSYMM, 1, 1\nFAR_X, 1, 2\nFAR_Y, 1, 2\n");
     fprintf(f, "*CFLOW\nINJECT, , %.9g\n*OUTPUT, FIELD, FREQUENCY=0\n*END STEP\n",
             0.5 * c->injection);
     return fclose(f);
 }
 
-/* Tip: where the opening profile reaches zero, from the two last open nodes
- * and the vertex asymptote w ~ (l - x)^beta (2/3 viscous, 1/2 toughness). */
-static double tip_of(const kgd_case *c, const double *x, const double *w, int n)
+/* Position where the opening profile falls to `level`, interpolated linearly
+ * between the last node above it and the next. */
+static double front_at(const double *x, const double *w, int n, double level)
 {
-    double threshold = 2 * c->fracture_energy / c->strength; /* fully broken opening */
     int last = -1;
     for (int i = 0; i < n; i++)
-        if (w[i] > threshold)
+        if (w[i] > level)
             last = i;
-    if (last < 1)
-        return last == 0 ? x[0] : 0.0;
-    double beta = c->regime == KGD_VISCOSITY ? 2.0 / 3 : 0.5;
-    double ratio = pow(w[last] / w[last - 1], 1 / beta);
-    double tip = (x[last] - ratio * x[last - 1]) / (1 - ratio);
-    /* never beyond the first closed node */
-    return last + 1 < n ? fmin(tip, x[last + 1]) : tip;
+    if (last < 0)
+        return 0.0;
+    if (last + 1 >= n)
+        return x[n - 1];
+    return x[last] + (w[last] - level) / (w[last] - w[last + 1]) * (x[last + 1] - x[last]);
+}
+
+/* The fracture tip: the traction-free tip, where the opening reaches the
+ * fully-broken separation 2 G_c / tn0 of the linear softening law (behind it
+ * the faces carry no cohesive traction).  The process zone extends about
+ * E' G_c / tn0^2 further. */
+static double tip_of(const kgd_case *c, const double *x, const double *w, int n)
+{
+    return front_at(x, w, n, 2 * c->fracture_energy / c->strength);
 }
 
 int kgd_run(const kgd_case *c, const char *deck_path, kgd_result *r)
@@ -137,6 +151,7 @@ int kgd_run(const kgd_case *c, const char *deck_path, kgd_result *r)
         r->pressure = ppcz_analysis_node_value(
             analysis, ppcz_model_node_row(model, TEST_FLUID_BASE), 8);
         r->length = tip_of(c, x, w, n);
+        r->process_zone_front = front_at(x, w, n, c->strength / c->penalty);
         ppcz_volumes v;
         ppcz_analysis_volumes(analysis, &v);
         r->balance_error = ppcz_volumes_balance_error(&v);

@@ -21,10 +21,12 @@ typedef struct kgd_case {
     double regularization;            /* viscous regularization time zeta (s) */
     double max_increment;             /* largest time increment (s) */
     int integration;                  /* JPROPS(1): 0 default (nodal), 1 Gauss */
+    double leakoff;                   /* ct = cb (m/(Pa s)), to the formation at p_far = 0 */
 } kgd_case;
 
 typedef struct kgd_result {
     double length, opening, pressure;       /* measured at the end */
+    double process_zone_front;              /* where damage begins */
     double length_ref, opening_ref, pressure_ref;
     double balance_error, toughness_number; /* K_m */
     double seconds;

@@ -23,6 +23,8 @@ static void overrides(kgd_case *c)
         c->strength = atof(getenv("KGD_STRENGTH"));
     if (getenv("KGD_GAP"))
         c->gap = atof(getenv("KGD_GAP"));
+    if (getenv("KGD_LEAKOFF"))
+        c->leakoff = atof(getenv("KGD_LEAKOFF"));
     if (getenv("KGD_PENALTY"))
         c->penalty = atof(getenv("KGD_PENALTY"));
 }
@@ -34,6 +36,7 @@ static void check(const char *label, kgd_case *c, const char *deck)
     CHECK(kgd_run(c, deck, &r) == 0);
     printf("%s: K_m = %.3g, cell %.3g m, %d increments, %d iterations, %d cutbacks, %.1f s\n",
            label, r.toughness_number, c->cell, r.increments, r.iterations, r.cutbacks, r.seconds);
+    printf("  process zone front at %.3f m\n", r.process_zone_front);
     printf("  half-length %.4f m (ref %.4f), wellbore opening %.4e m (ref %.4e), net "
            "pressure %.4e Pa (ref %.4e)\n", r.length, r.length_ref, r.opening, r.opening_ref,
            r.pressure, r.pressure_ref);

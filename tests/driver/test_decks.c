@@ -6,6 +6,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "ppcz_error.h"
 
@@ -64,8 +65,10 @@ const char *test_path(const char *name)
     static char path[4][512];
     static int next;
     mkdir("build", 0777);
+    /* one folder per process: concurrent runs of the same test must not
+     * overwrite each other's decks */
     char folder[256];
-    snprintf(folder, sizeof folder, "%s", PPCZ_TEST_TMP);
+    snprintf(folder, sizeof folder, "%s/%ld", PPCZ_TEST_TMP, (long)getpid());
     for (char *c = folder + 1; *c; c++)
         if (*c == '/') {
             *c = '\0';
@@ -74,7 +77,7 @@ const char *test_path(const char *name)
         }
     mkdir(folder, 0777);
     char *out = path[next++ % 4];
-    snprintf(out, 512, "%s/%s", PPCZ_TEST_TMP, name);
+    snprintf(out, 512, "%s/%s", folder, name);
     return out;
 }
 

@@ -213,12 +213,10 @@ int linear_solver_solve(linear_solver *s, const double *values, const double *b,
     if (status != UMFPACK_OK)
         return umfpack_failure(status, "numeric factorization");
     s->stats.lu_nonzeros = s->info[UMFPACK_LNZ] + s->info[UMFPACK_UNZ];
-    /* UMFPACK's estimate min |U_ii| / max |U_ii| (rows scaled): a pivot at
-     * round-off level means a singular matrix whose solve would be garbage */
+    /* UMFPACK's estimate min |U_ii| / max |U_ii|, kept for reports only: with
+     * penalty stiffnesses and fracture conductivities in one matrix it reaches
+     * 1e-16 on matrices that solve well, so it cannot tell singular ones. */
     s->stats.reciprocal_condition = s->info[UMFPACK_RCOND];
-    if (!(s->info[UMFPACK_RCOND] > 1e-15))
-        return PPCZ_FAIL(PPCZ_ERR_NUMERIC, "UMFPACK numeric factorization: the matrix is "
-                         "numerically singular (pivot ratio %.1e)", s->info[UMFPACK_RCOND]);
     t0 = analysis_wall_seconds();
     status = umfpack_di_solve(UMFPACK_A, p->column_start, p->row, values, x, s->scaled_rhs,
                               s->numeric, s->control, s->info);

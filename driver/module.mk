@@ -42,3 +42,5 @@ check-driver: driver-tests
 
 # Tests find the program and their scratch folder of this build (plain or ASAN).
 $(OBJ)/tests/driver/%.o: CPPFLAGS += -DPPCZ_RUN_PATH=\"$(PPCZ_RUN)\" -DPPCZ_TEST_TMP=\"$(BUILD)/tmp/driver\"
+$(OBJ)/tests/driver/t14-user-element.o: CPPFLAGS += -DPPCZ_UEL_SO=\"$(UEL_SO)\"
+$(BUILD)/tests/driver/t14-user-element: | $(UEL_SO)

@@ -62,7 +62,7 @@ void test_write_grid(FILE *f, const test_grid *g)
 
 const char *test_path(const char *name)
 {
-    static char path[4][512];
+    static char path[16][512];
     static int next;
     mkdir("build", 0777);
     /* one folder per process: concurrent runs of the same test must not
@@ -76,7 +76,7 @@ const char *test_path(const char *name)
             *c = '/';
         }
     mkdir(folder, 0777);
-    char *out = path[next++ % 4];
+    char *out = path[next++ % 16];
     snprintf(out, 512, "%s/%s", folder, name);
     return out;
 }
@@ -109,7 +109,9 @@ int test_run(const char *deck, ppcz_run_options *options, ppcz_model **model,
 int test_run_program(const char *arguments, char *message, size_t size)
 {
     char command[2048];
-    const char *log = test_path("program-stderr.txt");
+    /* its own copy: test_path's buffers rotate and the caller holds some */
+    char log[512];
+    snprintf(log, sizeof log, "%s", test_path("program-stderr.txt"));
     snprintf(command, sizeof command, "%s %s 2>%s >/dev/null", PPCZ_RUN_PATH, arguments, log);
     int status = system(command);
     message[0] = '\0';

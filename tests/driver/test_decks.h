@@ -32,7 +32,8 @@ double test_grid_x(const test_grid *g, int i);
 double test_grid_y(const test_grid *g, int j);
 void test_write_grid(FILE *f, const test_grid *g);
 
-/* A path under the test scratch folder (created on first use). */
+/* A path under the test scratch folder (created on first use); the result
+ * stays valid for the next 15 calls. */
 const char *test_path(const char *name);
 /* Write text to a file; returns 0 on success. */
 int test_write_file(const char *path, const char *text);

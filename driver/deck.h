@@ -62,6 +62,13 @@ int deck_read_model(deck_lines *lines, ppcz_model *model);
 int deck_read_step(deck_lines *lines, ppcz_model *model, deck_card *card);
 /* *BOUNDARY, *CFLOW, *CLOAD, *DLOAD data into a step's load list. */
 int deck_read_loads(deck_lines *lines, ppcz_model *model, ppcz_step *step, deck_card *card);
+/* Model-data keywords of deck_materials.c. */
+int deck_read_material(ppcz_model *model, deck_card *card);
+int deck_read_material_keyword(deck_lines *lines, ppcz_model *model, deck_card *card);
+int deck_read_solid_section(deck_lines *lines, ppcz_model *model, deck_card *card);
+int deck_read_initial(deck_lines *lines, ppcz_model *model, deck_card *card);
+int deck_read_amplitude(deck_lines *lines, ppcz_model *model, deck_card *card);
+int deck_read_equation(deck_lines *lines, ppcz_model *model, deck_card *card);
 /* Keywords both readers skip with a warning. */
 int deck_is_harmless(const char *keyword);
 /* Read data cards until the next keyword, calling handle on each. */

@@ -3,19 +3,20 @@
  *
  * The pieces, each in its own file:
  *   deck_lines.c      lines of a deck: comments, continuation, *INCLUDE, keyword parameters
- *   deck_reader.c     keywords into a model (nodes, elements, sets, materials, steps)
+ *   deck_reader.c     mesh keywords (nodes, elements, sets, user elements) and the dispatch
+ *   deck_materials.c  materials, sections, initial conditions, amplitudes, equations
  *   deck_steps.c      history keywords (*STEP ... *END STEP)
- *   model.c           the model: creation, growth, id lookup, resolution of references
- *   elasticity.c      plane-strain elastic matrix and CPE4 kernel
- *   poroelastic.c     CPE4P (Biot) kernel
+ *   model.c           the model: creation, growth, id lookup, load targets
+ *   model_resolve.c   labels into rows; the checks that need the whole deck
+ *   quad4.c cpe4.c cpe4p.c   the bulk kernels (bulk_elements.h)
  *   dof_map.c         degrees of freedom of nodes, ties, element dof lists
  *   sparse_pattern.c  the CSC pattern, built once, and element scatter maps
  *   linear_solver.c   UMFPACK with a METIS or AMD ordering (the one UMFPACK/METIS wrapper)
  *   assembly.c        element loop: bulk kernels and uel_ calls into the global system
- *   loads.c           boundary conditions, concentrated flows and forces, face pressures
- *   amplitude.c       amplitude curves and the step's RAMP/STEP variation
+ *   loads.c           boundary conditions, flows, forces, face pressures, amplitudes
  *   newton.c          one increment: full Newton-Raphson with force and flow tolerances
- *   stepping.c        steps and increments: cutbacks, growth, UTOL, output frequency
+ *   stepping.c        set-up, steps and increments: cutbacks, growth, UTOL, output
+ *   analysis_queries.c  what a running analysis can be asked
  *   volumes.c         fracture, leak-off, bulk-storage volumes; the mass balance
  *   results_hdf5.c    RESULTS.h5 (the one HDF5 wrapper) and RESULTS.xdmf
  *   user_element.c    the uel_ entry point: linked library or --uel PLUGIN.so

@@ -87,6 +87,8 @@ struct ppcz_analysis {
 
     /* state: x at the end of the trial increment, x_start at its start */
     double *x, *x_start, *x_initial;
+    double *last_change;         /* x_start - x_start of the previous increment */
+    double last_dt;              /* its time increment; 0 at the start of a step */
     int *svars_start_index;      /* [elements + 1] */
     double *svars, *svars_start;
     double *energy, *energy_start; /* [8 * elements] */

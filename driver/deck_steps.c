@@ -356,6 +356,18 @@ int deck_read_step(deck_lines *lines, ppcz_model *model, deck_card *card)
             return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP, AMPLITUDE=%s (RAMP or STEP)",
                              WHERE(card), amplitude);
     }
+    step->extrapolate = 1;
+    const char *extrapolation = deck_param(card, "EXTRAPOLATION");
+    if (extrapolation) {
+        char upper[16];
+        snprintf(upper, sizeof upper, "%s", extrapolation);
+        deck_upper(upper);
+        if (strcmp(upper, "NO") == 0)
+            step->extrapolate = 0;
+        else if (strcmp(upper, "LINEAR") != 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP, EXTRAPOLATION=%s (LINEAR or NO)",
+                             WHERE(card), extrapolation);
+    }
     const char *nlgeom = deck_param(card, "NLGEOM");
     if (nlgeom && (nlgeom[0] == '\0' || nlgeom[0] == 'Y' || nlgeom[0] == 'y'))
         return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP, NLGEOM: only small displacements",

@@ -181,6 +181,11 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
 {
     int n = a->dof_count;
     memcpy(a->x, a->x_start, sizeof(double) * (size_t)n);
+    /* Abaqus' linear extrapolation: the first guess continues the previous
+     * increment of this step at the new rate (prescribed dofs are set next) */
+    if (step->extrapolate && a->last_dt > 0)
+        for (int g = 0; g < n; g++)
+            a->x[g] += a->last_change[g] * (dt / a->last_dt);
     PPCZ_CALL(loads_apply(a, a->step_time + dt, step->period, step->amplitude_step));
     assembly_context context = {.procedure = step->procedure,
                                 .lflag_procedure = lflag_procedure(step), .dt = dt,

@@ -141,6 +141,7 @@ typedef struct ppcz_step {
     double utol;                 /* largest pore-pressure change per increment; 0 = none */
     int max_increments;          /* INC= */
     int amplitude_step;          /* 1: AMPLITUDE=STEP, 0: RAMP */
+    int extrapolate;             /* EXTRAPOLATION=LINEAR (default) 1, NO 0 */
     int output_frequency;        /* frames every n increments (last always) */
     double force_tolerance, correction_tolerance; /* R_n, C_n (displacement field) */
     double flow_tolerance, flow_correction_tolerance; /* R_n, C_n (pore fluid field) */

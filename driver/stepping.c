@@ -83,6 +83,7 @@ static int allocate_state(ppcz_analysis *a)
     a->x = calloc(n, sizeof(double));
     a->x_start = calloc(n, sizeof(double));
     a->x_initial = calloc(n, sizeof(double));
+    a->last_change = calloc(n, sizeof(double));
     a->internal = calloc(n, sizeof(double));
     a->external = calloc(n, sizeof(double));
     a->residual = calloc(n, sizeof(double));
@@ -94,6 +95,7 @@ static int allocate_state(ppcz_analysis *a)
     a->energy_start = calloc(8 * (size_t)m->element_count + 1, sizeof(double));
     if (!a->x || !a->x_start || !a->x_initial || !a->internal || !a->external ||
         !a->residual || !a->correction || !a->held || !a->values || !a->svars_start_index ||
+        !a->last_change ||
         !a->energy || !a->energy_start)
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for %d dofs", a->dof_count);
     int total = 0;
@@ -164,7 +166,7 @@ void ppcz_analysis_destroy(ppcz_analysis *a)
     free(a->element_dof_start); free(a->element_dofs);
     free(a->element_scatter_start); free(a->element_scatter);
     free(a->materials); free(a->porosity);
-    free(a->x); free(a->x_start); free(a->x_initial);
+    free(a->x); free(a->x_start); free(a->x_initial); free(a->last_change);
     free(a->svars_start_index); free(a->svars); free(a->svars_start);
     free(a->energy); free(a->energy_start);
     free(a->values); free(a->internal); free(a->external); free(a->residual);
@@ -216,6 +218,9 @@ static int accept_increment(ppcz_analysis *a, const ppcz_step *step, double dt,
         a->leakoff_volume += leakoff * dt;
         a->far_field_volume += far_field * dt;
     }
+    for (int g = 0; g < a->dof_count; g++)
+        a->last_change[g] = a->x[g] - a->x_start[g];
+    a->last_dt = dt;
     memcpy(a->x_start, a->x, sizeof(double) * (size_t)a->dof_count);
     int nsv = a->svars_start_index[a->model->element_count];
     memcpy(a->svars_start, a->svars, sizeof(double) * (size_t)nsv);
@@ -253,6 +258,7 @@ static int run_step(ppcz_analysis *a, int s)
     const ppcz_step *step = &a->model->steps[s];
     a->step = s + 1;
     a->step_time = 0;
+    a->last_dt = 0; /* no extrapolation across a step boundary */
     a->increment = 0;
     a->force_scale_sum = a->flow_scale_sum = 0;
     a->scale_count = 0;

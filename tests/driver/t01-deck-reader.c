@@ -52,6 +52,7 @@ int main(void)
     CHECK(flow->utol == 1e5 && flow->initial_increment == 0.1 && flow->period == 2.0);
     CHECK(flow->min_increment == 1e-6 && flow->max_increment == 0.5);
     CHECK(flow->amplitude_step == 1 && flow->output_frequency == 2);
+    CHECK(geo->extrapolate == 1 && flow->extrapolate == 0);
     CHECK(flow->flow_tolerance == 1e-4 && flow->force_tolerance == 5e-3);
     /* OP=NEW marker, ENCASTRE (2 dofs), CFLOW, DLOAD */
     CHECK(flow->load_count == 5);

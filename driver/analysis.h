@@ -99,6 +99,7 @@ struct ppcz_analysis {
     /* linear system */
     sparse_pattern pattern;
     double *values, *internal, *external, *residual, *correction;
+    double *newton_step;         /* the correction last applied (line search) */
     char *held;                  /* [dofs] dofs nothing stiffens, held fixed (reported) */
     linear_solver *solver;
     load_state loads;

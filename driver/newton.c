@@ -193,7 +193,7 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
     field_measure f[2];
     memset(f, 0, sizeof f);
     double previous[2] = {INFINITY, INFINITY};
-    int growing = 0;
+    int growing = 0, backtracks = 0;
     *factor = 0.25;
     for (int it = 1; it <= a->options.max_iterations; it++) {
         double pnewdt;
@@ -229,10 +229,25 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
             a->pending_flow_flux = f[1].flux_mean;
             return 0;
         }
-        /* diverging: the residual grew in two consecutive iterations */
         double worst = fmax(f[0].residual_max / fmax(force_flux, 1e-300),
                             f[1].residual_max / fmax(flow_flux, 1e-300));
         double last = fmax(previous[0], previous[1]);
+        /* Line search, only when needed: a correction after the first that
+         * made the residual worse (a cohesive element switching between
+         * loading and softening) is halved, at most twice, before the
+         * iteration goes on from there. */
+        if (it > 2 && worst > last && backtracks < 2) {
+            backtracks++;
+            for (int g = 0; g < n; g++) {
+                a->newton_step[g] *= 0.5;
+                a->x[g] -= a->newton_step[g];
+            }
+            f[0].correction_max *= 0.5;
+            f[1].correction_max *= 0.5;
+            continue;
+        }
+        backtracks = 0;
+        /* diverging: the residual grew in two consecutive iterations */
         growing = it > 2 && worst > last ? growing + 1 : 0;
         if (growing >= 2 && it >= 4)
             return 1;
@@ -251,6 +266,7 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
         PPCZ_CALL(status);
         f[0].correction_max = f[1].correction_max = 0;
         for (int g = 0; g < n; g++) {
+            a->newton_step[g] = is_fixed(a, g) ? 0.0 : a->correction[g];
             if (is_fixed(a, g))
                 continue;
             a->x[g] += a->correction[g];

@@ -84,6 +84,7 @@ static int allocate_state(ppcz_analysis *a)
     a->x_start = calloc(n, sizeof(double));
     a->x_initial = calloc(n, sizeof(double));
     a->last_change = calloc(n, sizeof(double));
+    a->newton_step = calloc(n, sizeof(double));
     a->internal = calloc(n, sizeof(double));
     a->external = calloc(n, sizeof(double));
     a->residual = calloc(n, sizeof(double));
@@ -95,7 +96,7 @@ static int allocate_state(ppcz_analysis *a)
     a->energy_start = calloc(8 * (size_t)m->element_count + 1, sizeof(double));
     if (!a->x || !a->x_start || !a->x_initial || !a->internal || !a->external ||
         !a->residual || !a->correction || !a->held || !a->values || !a->svars_start_index ||
-        !a->last_change ||
+        !a->last_change || !a->newton_step ||
         !a->energy || !a->energy_start)
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for %d dofs", a->dof_count);
     int total = 0;
@@ -167,6 +168,7 @@ void ppcz_analysis_destroy(ppcz_analysis *a)
     free(a->element_scatter_start); free(a->element_scatter);
     free(a->materials); free(a->porosity);
     free(a->x); free(a->x_start); free(a->x_initial); free(a->last_change);
+    free(a->newton_step);
     free(a->svars_start_index); free(a->svars); free(a->svars_start);
     free(a->energy); free(a->energy_start);
     free(a->values); free(a->internal); free(a->external); free(a->residual);

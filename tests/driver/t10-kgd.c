@@ -55,14 +55,17 @@ static void check(const char *label, kgd_case *c, const char *deck)
 
 int main(void)
 {
-    double cell = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 0.5;
+    /* the finest meshes that fit the time of make check: 62 and 40 cells per
+     * half-length (about 40 s and 30 s here); make bench has the others */
+    double cell_m = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 0.25;
+    double cell_k = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 0.5;
     const char *only = getenv("KGD_ONLY");
     if (!only || only[0] == 'M') {
-        kgd_case m = kgd_viscosity_case(cell);
+        kgd_case m = kgd_viscosity_case(cell_m);
         check("KGD M-vertex", &m, test_path("kgd-viscosity.inp"));
     }
     if (!only || only[0] == 'K') {
-        kgd_case k = kgd_toughness_case(cell);
+        kgd_case k = kgd_toughness_case(cell_k);
         check("KGD K-vertex", &k, test_path("kgd-toughness.inp"));
     }
     return test_summary();

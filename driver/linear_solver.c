@@ -145,6 +145,9 @@ int linear_solver_create(const sparse_pattern *pattern, int ordering, linear_sol
     /* The pattern is structurally symmetric (element blocks): the symmetric
      * strategy keeps the fill-reducing ordering for rows and columns alike. */
     s->control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+    /* No iterative refinement: Newton's own residual check corrects what a
+     * refinement step would, and each step costs a solve plus a product. */
+    s->control[UMFPACK_IRSTEP] = 0;
     /* The system is equilibrated, so a diagonal pivot is acceptable far below
      * the column maximum; off-diagonal pivots destroy the ordering's fill. */
     s->control[UMFPACK_SYM_PIVOT_TOLERANCE] = 1e-8;

@@ -10,7 +10,8 @@
 #include "test_report.h"
 
 /* Experiment overrides (not used by make check): KGD_GAUSS, KGD_ZETA, KGD_DTMAX,
- * KGD_STRENGTH, KGD_GAP, KGD_PENALTY, KGD_CELL, KGD_ONLY=M|K. */
+ * KGD_STRENGTH, KGD_GAP, KGD_PENALTY, KGD_VISCOSITY, KGD_LEAKOFF, KGD_CELL,
+ * KGD_ONLY=M|K. */
 static void overrides(kgd_case *c)
 {
     if (getenv("KGD_GAUSS"))
@@ -25,6 +26,8 @@ static void overrides(kgd_case *c)
         c->gap = atof(getenv("KGD_GAP"));
     if (getenv("KGD_LEAKOFF"))
         c->leakoff = atof(getenv("KGD_LEAKOFF"));
+    if (getenv("KGD_VISCOSITY"))
+        c->viscosity = atof(getenv("KGD_VISCOSITY"));
     if (getenv("KGD_PENALTY"))
         c->penalty = atof(getenv("KGD_PENALTY"));
 }

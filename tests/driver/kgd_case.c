@@ -76,19 +76,12 @@ static int write_deck(const kgd_case *c, const char *path, test_crack *crack, do
             c->penalty, c->penalty, c->strength, c->strength, c->fracture_energy,
             c->fracture_energy, c->viscosity, c->leakoff, c->leakoff, c->gap, c->regularization,
             c->integration);
-    /* Step 1 opens every element by 1 Pa of fluid pressure (1e-12 m): the
-     * element's storage tangent vanishes at exactly zero opening, and with
-     * every opening zero the first Jacobian of the injection would be
-     * singular.  The fluid it places, 2e-11 m^3 per metre, is 4e-9 of the
-     * injected volume. */
-    fprintf(f, "*STEP, NAME=open\n*SOILS\n1.0, 1.0\n*BOUNDARY\nXSYMM, 1, 1\nFAR_X, 1, 2\n"
-               "FAR_Y, 1, 2\nFLUID, 8, 8, 1.0\n*OUTPUT, FIELD, FREQUENCY=0\n*END STEP\n");
+    fprintf(f, "*BOUNDARY\nXSYMM, 1, 1\nFAR_X, 1, 2\nFAR_Y, 1, 2\n");
     fprintf(f, "*STEP, NAME=inject, INC=100000, AMPLITUDE=STEP\n*SOILS, CONSOLIDATION, UTOL=1e9\n"
                "%.9g, %.9g, %.9g, %.9g\n", 1e-3, c->duration, 1e-9, c->max_increment);
     fprintf(f, "*CONTROLS, PARAMETERS=FIELD, FIELD=PORE FLUID\n%.3g, 1e-3\n", c->tolerance);
     fprintf(f, "*CONTROLS, PARAMETERS=FIELD, FIELD=DISPLACEMENT\n%.3g, 1e-3\n",
             getenv("KGD_FORCE_TOL") ? atof(getenv("KGD_FORCE_TOL")) : 5e-3);
-    fprintf(f, "*BOUNDARY, OP=NEW\nXSYMM, 1, 1\nFAR_X, 1, 2\nFAR_Y, 1, 2\n");
     fprintf(f, "*CFLOW\nINJECT, , %.9g\n*OUTPUT, FIELD, FREQUENCY=0\n*END STEP\n",
             0.5 * c->injection);
     return fclose(f);

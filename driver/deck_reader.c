@@ -388,6 +388,131 @@ static int read_uel_property(deck_lines *lines, ppcz_model *model, deck_card *ca
     return status;
 }
 
+/* --- generation: *NGEN and *ELGEN --- */
+
+static int node_index_of(const ppcz_model *m, int id)
+{
+    for (int i = m->node_count - 1; i >= 0; i--) /* hand decks: a linear search is enough */
+        if (m->node_ids[i] == id)
+            return i;
+    return -1;
+}
+
+static int add_node(ppcz_model *m, int id, double x, double y)
+{
+    PPCZ_CALL(MODEL_GROW(m->node_ids, m->node_capacity, m->node_count + 1));
+    double *coords = realloc(m->coords, sizeof *coords * 2 * (size_t)m->node_capacity);
+    if (!coords)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory generating nodes");
+    m->coords = coords;
+    m->node_ids[m->node_count] = id;
+    m->coords[2 * m->node_count] = x;
+    m->coords[2 * m->node_count + 1] = y;
+    m->node_count++;
+    return 0;
+}
+
+/* *NGEN: first, last[, increment]: nodes spaced evenly on the line between two
+ * defined nodes (the straight-line form; curved forms are not supported). */
+static int ngen_data(const deck_card *card, void *context)
+{
+    node_context *c = context;
+    ppcz_model *m = c->model;
+    int first, last, step = 1;
+    PPCZ_CALL(deck_field_int(card, "NGEN", 0, &first));
+    PPCZ_CALL(deck_field_int(card, "NGEN", 1, &last));
+    if (!deck_field_is_blank(card, 2))
+        PPCZ_CALL(deck_field_int(card, "NGEN", 2, &step));
+    if (card->field_count > 3 && !deck_field_is_blank(card, 3))
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *NGEN: only straight lines (3 fields)",
+                         WHERE(card));
+    if (step <= 0 || last <= first || (last - first) % step != 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *NGEN: %d to %d by %d is not a whole number "
+                         "of steps", WHERE(card), first, last, step);
+    int a = node_index_of(m, first), b = node_index_of(m, last);
+    if (a < 0 || b < 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *NGEN: node %d must be defined first",
+                         WHERE(card), a < 0 ? first : last);
+    double xa = m->coords[2 * a], ya = m->coords[2 * a + 1];
+    double xb = m->coords[2 * b], yb = m->coords[2 * b + 1];
+    int count = (last - first) / step;
+    for (int k = 1; k < count; k++) {
+        double t = (double)k / count;
+        PPCZ_CALL(add_node(m, first + k * step, xa + t * (xb - xa), ya + t * (yb - ya)));
+    }
+    if (c->set)
+        for (int id = first; id <= last; id += step)
+            PPCZ_CALL(set_add(c->set, id));
+    return 0;
+}
+
+static int read_ngen(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    node_context c = {.model = model};
+    const char *nset = deck_param(card, "NSET");
+    if (nset)
+        PPCZ_CALL(find_or_add_set(&model->nsets, &model->nset_count, &model->nset_capacity,
+                                  nset, card, &c.set));
+    return deck_each_data(lines, card, ngen_data, &c);
+}
+
+typedef struct elgen_context {
+    ppcz_model *model;
+    ppcz_set *set;
+} elgen_context;
+
+/* *ELGEN: master, n1, node step 1, element step 1[, n2, node step 2, element step 2]. */
+static int elgen_data(const deck_card *card, void *context)
+{
+    elgen_context *c = context;
+    ppcz_model *m = c->model;
+    int v[7] = {0, 1, 1, 1, 1, 0, 0};
+    for (int i = 0; i < 7 && i < card->field_count; i++)
+        if (!deck_field_is_blank(card, i))
+            PPCZ_CALL(deck_field_int(card, "ELGEN", i, &v[i]));
+    if (card->field_count > 7)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *ELGEN: at most 7 fields in 2D (got %d)",
+                         WHERE(card), card->field_count);
+    int master = -1;
+    for (int i = 0; i < m->element_count; i++)
+        if (m->elements[i].id == v[0])
+            master = i;
+    if (master < 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *ELGEN: master element %d must be defined "
+                         "first", WHERE(card), v[0]);
+    if (v[1] < 1 || v[4] < 1)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *ELGEN: element counts must be positive",
+                         WHERE(card));
+    for (int j = 0; j < v[4]; j++)
+        for (int i = 0; i < v[1]; i++) {
+            int id = v[0] + i * v[3] + j * v[6];
+            if (i || j) {
+                PPCZ_CALL(MODEL_GROW(m->elements, m->element_capacity, m->element_count + 1));
+                ppcz_element *e = &m->elements[m->element_count++];
+                *e = m->elements[master];
+                e->id = id;
+                e->where = card->where;
+                for (int k = 0; k < e->node_count; k++)
+                    e->node_ids[k] += i * v[2] + j * v[5];
+                if (e->elset >= 0)
+                    PPCZ_CALL(set_add(&m->elsets[e->elset], id));
+            }
+            if (c->set)
+                PPCZ_CALL(set_add(c->set, id));
+        }
+    return 0;
+}
+
+static int read_elgen(deck_lines *lines, ppcz_model *model, deck_card *card)
+{
+    elgen_context c = {.model = model};
+    const char *elset = deck_param(card, "ELSET");
+    if (elset)
+        PPCZ_CALL(find_or_add_set(&model->elsets, &model->elset_count,
+                                  &model->elset_capacity, elset, card, &c.set));
+    return deck_each_data(lines, card, elgen_data, &c);
+}
+
 int deck_read_model(deck_lines *lines, ppcz_model *model)
 {
     deck_card *card = malloc(sizeof *card);
@@ -412,6 +537,10 @@ int deck_read_model(deck_lines *lines, ppcz_model *model)
             status = read_node(lines, model, card);
         else if (strcmp(k, "ELEMENT") == 0)
             status = read_element(lines, model, card);
+        else if (strcmp(k, "NGEN") == 0)
+            status = read_ngen(lines, model, card);
+        else if (strcmp(k, "ELGEN") == 0)
+            status = read_elgen(lines, model, card);
         else if (strcmp(k, "NSET") == 0)
             status = read_set(lines, model, card, 1);
         else if (strcmp(k, "ELSET") == 0)

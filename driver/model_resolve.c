@@ -53,8 +53,22 @@ static int build_orders(ppcz_model *m)
     return 0;
 }
 
+static int compare_ints(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    return (x > y) - (x < y);
+}
+
 static int resolve_set(ppcz_model *m, ppcz_set *set, int is_node)
 {
+    /* a label named twice (a set of overlapping sets, *ELGEN into the
+     * master's set) is one member */
+    qsort(set->ids, (size_t)set->count, sizeof(int), compare_ints);
+    int unique = 0;
+    for (int i = 0; i < set->count; i++)
+        if (i == 0 || set->ids[i] != set->ids[i - 1])
+            set->ids[unique++] = set->ids[i];
+    set->count = unique;
     free(set->rows);
     set->rows = malloc(sizeof(int) * (size_t)(set->count + 1));
     if (!set->rows)

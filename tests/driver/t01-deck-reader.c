@@ -61,6 +61,18 @@ int main(void)
     CHECK(flow->loads[4].kind == PPCZ_LOAD_DLOAD && flow->loads[4].dof == 3);
     CHECK(m->warnings == 1); /* *MONITOR */
     ppcz_model_destroy(m);
-    /* a keyword line that continues: parameters on the next line were read */
+    /* the hand-written deck: *NGEN and *ELGEN */
+    m = NULL;
+    CHECK(ppcz_model_read("decks/verify-consolidation.inp", &m) == 0);
+    if (m) {
+        CHECK(m->node_count == 42 && m->element_count == 20);
+        int row = ppcz_model_node_row(m, 111);
+        CHECK(row >= 0 && fabs(m->coords[2 * row + 1] - 0.5) < 1e-15 && m->coords[2 * row] == 0.05);
+        const ppcz_element *top = &m->elements[ppcz_model_element_row(m, 20)];
+        CHECK(top->nodes[0] == ppcz_model_node_row(m, 20) && top->node_ids[2] == 121);
+        CHECK(ppcz_model_elset(m, "CLAY")->count == 20);
+        CHECK(ppcz_model_nset(m, "LEFT")->count == 21);
+        ppcz_model_destroy(m);
+    }
     return test_summary();
 }

@@ -8,6 +8,7 @@
 #include "ppcz_error.h"
 
 #include <math.h>
+#include <string.h>
 #include <stdlib.h>
 
 int ppcz_fracture_set_add(ppcz_fracture_set *set, const ppcz_segment *segment, long element,
@@ -68,6 +69,11 @@ int ppcz_fracture_extract(const ppcz_mesh *mesh, const ppcz_frame_fields *fields
     for (long e = 0; e < mesh->cohesive_count; e++) {
         /* NaN damage (an element not output) never counts as fractured. */
         if (!(fields->damage[e] >= damage_threshold)) continue;
+        /* the wellbore fluid elements ppcz-prep puts on the wall are the well */
+        int set_row = mesh->cohesive_elset ? mesh->cohesive_elset[e] : -1;
+        if (set_row >= 0 && set_row < mesh->elset_count &&
+            strcmp(mesh->elset_names[set_row], "COH_WELLBORE") == 0)
+            continue;
         const long *node = &mesh->cohesive[6 * e];
         ppcz_segment segment;
         face_midpoint(mesh, fields, deformed, node[0], node[3], segment.a);

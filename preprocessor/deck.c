@@ -184,6 +184,16 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
     fputs("*NODE\n", f);
     for (int v = 0; v < n; v++)
         fprintf(f, "%d, %.12g, %.12g\n", v + 1, m->xy[2 * v], m->xy[2 * v + 1]);
+    if (m->wall_face_count > 0 && m->injection_node >= 0) {
+        fputs("** ghost nodes of the wellbore fluid elements (fixed)\n", f);
+        for (int i = 0; i < m->wall_face_count; i++) {
+            const int *v = &m->quad[4 * m->wall_face[2 * i]];
+            int k = m->wall_face[2 * i + 1];
+            const double *a = &m->xy[2 * v[k]], *b = &m->xy[2 * v[(k + 1) % 4]];
+            fprintf(f, "%d, %.12g, %.12g\n%d, %.12g, %.12g\n", n + 2 * i + 1, a[0], a[1],
+                    n + 2 * i + 2, b[0], b[1]);
+        }
+    }
     int id = 0;
     const char *phase_name[2] = {"MATRIX", "GRAVEL"};
     for (int ph = 0; ph < 2; ph++) {
@@ -211,6 +221,35 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
                         v[3] + 1, v[4] + 1, v[5] + 1);
             }
     }
+    const int wall = m->wall_face_count > 0 && m->injection_node >= 0;
+    if (wall) {
+        /* The well: one PPCZ element on each wall face, between the quad's
+         * face (top) and fixed ghost nodes (bottom), its fluid nodes the
+         * injection node.  The well fluid so pushes the wall at the injection
+         * pressure, and the wall's motion is the well's storage. */
+        fprintf(f, "** wellbore fluid elements (the well, not fractures): %d\n"
+                   "*ELEMENT, TYPE=U1, ELSET=COH_WELLBORE\n", m->wall_face_count);
+        for (int i = 0; i < m->wall_face_count; i++) {
+            const int *v = &m->quad[4 * m->wall_face[2 * i]];
+            int k = m->wall_face[2 * i + 1];
+            int a = v[k] + 1, b = v[(k + 1) % 4] + 1, ghost = n + 2 * i + 1;
+            int inj = m->injection_node + 1;
+            fprintf(f, "%d, %d, %d, %d, %d, %d, %d\n", ++id, ghost, ghost + 1, b, a, inj, inj);
+        }
+        /* Traction-free at once: negligible stiffness, strength and energy;
+         * no leak-off (the wall's leak-off is the fractures'). */
+        double p[16];
+        ppcz_cohesive_properties(s, PPCZ_COH_MATRIX, m->mesh_size, p);
+        p[0] = p[1] = 1.0;
+        p[2] = p[3] = 1e-3;
+        p[4] = p[5] = 1e-6;
+        p[9] = p[10] = 0.0;
+        p[12] = 0.0;
+        p[15] = 1.0;
+        fputs("*UEL PROPERTY, ELSET=COH_WELLBORE\n", f);
+        for (int i = 0; i < 16; i++)
+            fprintf(f, i % 8 == 7 ? "%.10g\n" : "%.10g, ", p[i]);
+    }
     for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
         double p[16];
         if (m->class_count[cls] == 0)
@@ -231,6 +270,9 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
     write_nset_flag(f, m, "OUTER", PPCZ_ON_LEFT | PPCZ_ON_RIGHT | PPCZ_ON_BOTTOM | PPCZ_ON_TOP);
     if (m->injection_node >= 0)
         fprintf(f, "*NSET, NSET=INJECTION\n%d\n", m->injection_node + 1);
+    if (m->wall_face_count > 0 && m->injection_node >= 0)
+        fprintf(f, "*NSET, NSET=WELL_GHOSTS, GENERATE\n%d, %d, 1\n", n + 1,
+                n + 2 * m->wall_face_count);
     /* Void ratio by node: gravel where every quad at the node is gravel. */
     int *gravel_only = malloc((size_t)(nb ? nb : 1) * sizeof(int));
     if (poro && gravel_only) {
@@ -289,20 +331,30 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
      * fluid pressure with automatic increments, so the stress concentration
      * (and any damage it causes around the hole) builds up gradually and a
      * cutback can mend a hard increment. */
+    const int well = m->wall_face_count > 0 && m->injection_node >= 0;
+    if (well) {
+        fputs("WELL_GHOSTS, 1, 2\n", f);
+        if (poro)
+            fprintf(f, "WELL_GHOSTS, 8, 8, %.10g\n", s->pore_pressure);
+    }
     if (m->wall_face_count > 0) {
-        fputs("** wellbore wall held at the in-situ total stress\n*DLOAD\n", f);
+        /* The well fluid elements push with the well pressure (p0 at first);
+         * the wall load adds what the in-situ stress needs beyond it. */
+        fprintf(f, "** wellbore wall held at the in-situ total stress%s\n*DLOAD\n",
+                well ? " (with the well fluid's p0)" : "");
         for (int i = 0; i < m->wall_face_count; i++)
             fprintf(f, "%d, P%d, %.10g\n", quad_id[m->wall_face[2 * i]], m->wall_face[2 * i + 1] + 1,
-                    in_situ_wall_pressure(s, m, m->wall_face[2 * i], m->wall_face[2 * i + 1]));
+                    in_situ_wall_pressure(s, m, m->wall_face[2 * i], m->wall_face[2 * i + 1]) -
+                        (well ? s->pore_pressure : 0.0));
     }
     fputs("*END STEP\n", f);
     if (m->wall_face_count > 0) {
         fprintf(f, "*STEP, NAME=DRILLING, INC=%d\n*SOILS\n0.1, 1, 1e-05, 0.25\n"
-                   "** wellbore wall: the well fluid at the initial pore pressure\n*DLOAD\n",
-                s->max_increments);
+                   "** wellbore wall: %s\n*DLOAD\n", s->max_increments,
+                well ? "only the well fluid, at the well pressure" : "the well fluid at p0");
         for (int i = 0; i < m->wall_face_count; i++)
             fprintf(f, "%d, P%d, %.10g\n", quad_id[m->wall_face[2 * i]], m->wall_face[2 * i + 1] + 1,
-                    s->pore_pressure);
+                    well ? 0.0 : s->pore_pressure);
         fputs("*END STEP\n", f);
     }
     if (s->injection_mode == PPCZ_INJECT_PRESSURE) {

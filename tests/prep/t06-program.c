@@ -113,7 +113,10 @@ int main(void)
     long edges = header_number(a, "interior edges ");
     printf("     deck: %ld quads, %ld cohesive elements, %ld interior edges\n", quads, cohesive, edges);
     CHECK(quads > 1000 && quads == element_lines(a, "CPE4P"));
-    CHECK(cohesive == element_lines(a, "U1") && cohesive == edges);
+    /* plus one wellbore fluid element per wall face (the well, elset COH_WELLBORE) */
+    long well = header_number(a, "** wellbore fluid elements (the well, not fractures): ");
+    CHECK(well > 0 && cohesive + well == element_lines(a, "U1") && cohesive == edges);
+    CHECK(strstr(a, "*UEL PROPERTY, ELSET=COH_WELLBORE\n") && strstr(a, "WELL_GHOSTS, 1, 2\n"));
     CHECK(only_known_keywords(a));
     CHECK(strstr(a, "*STEP, NAME=GEOSTATIC\n*GEOSTATIC\n") && strstr(a, "*SOILS, CONSOLIDATION"));
     CHECK(strstr(a, "*CFLOW\n") && strstr(a, "*INITIAL CONDITIONS, TYPE=STRESS\n"));

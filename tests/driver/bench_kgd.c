@@ -2,7 +2,8 @@
  * viscosity-dominated case at several cell sizes, with cells per half-length,
  * wall seconds, Newton iterations and the errors of half-length, wellbore
  * opening, net pressure and mass balance.  `make bench`; not part of check.
- * Arguments: cell sizes in metres (default 2 1 0.5 0.25); "K" first for the
+ * Without arguments: the M-vertex at 2, 1, 0.5, 0.25 m and the K-vertex at 2,
+ * 1, 0.5 m.  Arguments: cell sizes in metres; "K" first for the
  * toughness-dominated case. */
 #include <math.h>
 #include <stdio.h>
@@ -12,29 +13,18 @@
 #include "kgd_case.h"
 #include "test_decks.h"
 
-int main(int argc, char **argv)
+static void table(int toughness, const double *cells, int count)
 {
-    int first = 1, toughness = 0;
-    if (argc > 1 && strcmp(argv[1], "K") == 0) {
-        toughness = 1;
-        first = 2;
-    }
-    double cells[16] = {2.0, 1.0, 0.5, 0.25};
-    int count = 4;
-    if (argc > first) {
-        count = 0;
-        for (int i = first; i < argc && count < 16; i++)
-            cells[count++] = atof(argv[i]);
-    }
     printf("KGD %s-dominated (docs/verification), OpenBLAS 1 thread, METIS + UMFPACK\n",
            toughness ? "toughness" : "viscosity");
     printf("%8s %10s %9s %8s %9s %8s %8s %8s %10s %9s\n", "cell_m", "cells/l", "seconds",
            "newton", "cutbacks", "err_l", "err_w0", "err_p0", "mass_bal", "status");
+    fflush(stdout);
     for (int i = 0; i < count; i++) {
         kgd_case c = toughness ? kgd_toughness_case(cells[i]) : kgd_viscosity_case(cells[i]);
         kgd_result r;
         char name[64];
-        snprintf(name, sizeof name, "bench-kgd-%g.inp", cells[i]);
+        snprintf(name, sizeof name, "bench-kgd-%c-%g.inp", toughness ? 'K' : 'M', cells[i]);
         kgd_run(&c, test_path(name), &r);
         printf("%8.3g %10.1f %9.1f %8d %9d %+8.2f%% %+7.2f%% %+7.2f%% %10.2e %9s\n", cells[i],
                r.length_ref / cells[i], r.seconds, r.iterations, r.cutbacks,
@@ -43,5 +33,25 @@ int main(int argc, char **argv)
                r.status == 0 ? "done" : "failed");
         fflush(stdout);
     }
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 1) { /* make bench: both vertices */
+        const double m_cells[4] = {2.0, 1.0, 0.5, 0.25}, k_cells[3] = {2.0, 1.0, 0.5};
+        table(0, m_cells, 4);
+        table(1, k_cells, 3);
+        return 0;
+    }
+    int first = 1, toughness = 0;
+    if (strcmp(argv[1], "K") == 0) {
+        toughness = 1;
+        first = 2;
+    }
+    double cells[16];
+    int count = 0;
+    for (int i = first; i < argc && count < 16; i++)
+        cells[count++] = atof(argv[i]);
+    table(toughness, cells, count);
     return 0;
 }

@@ -152,6 +152,9 @@ clean:
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
+# The field specimen end to end (a script: prep, run, post; several minutes).
+BENCHES += scripts/bench-field
+
 # Studies that need the driver (its library and test deck writers).
 BENCHES += $(BUILD)/bench/crack-integration
 $(BUILD)/bench/crack-integration: $(OBJ)/tests/bench/crack_integration.o $(OBJ)/tests/driver/test_decks.o \

@@ -127,9 +127,9 @@ static double tangent_error(struct uel_host *h, const double *u, const double *d
         for (int i = 0; i < n; i++)
             fd[i + j * n] = -(rp[i] - rm[i]) / (2 * step);
     }
-    /* A flow row of a closed element in a transient step can be almost empty;
-     * its natural size is then the storage of an open element, L/2 t s_u / DTIME,
-     * against which round-off in U - DU (amplified by 1/DTIME) is measured. */
+    /* A flow row's natural size in a transient step is at least its storage
+     * term, L/2 t s_u / DTIME: round-off in U - DU, amplified by 1/DTIME, is
+     * measured against it even where conductivity and leak-off are zero. */
     const double *x = h->coords;
     const double length = hypot(x[2] - x[0], x[3] - x[1]);
     const int transient = h->lflags[0] == 64 || h->lflags[0] == 65;

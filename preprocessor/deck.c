@@ -132,20 +132,32 @@ static void write_material(FILE *f, const struct ppcz_scene *s, const char *name
 }
 
 /* Initial stress, tension positive: effective for CPE4P, total for CPE4. */
-static void initial_stress(const struct ppcz_scene *s, double nu, double out[4])
+/* The in-situ total stress from the far-field stresses (xx, yy, xy;
+ * tension positive): sigma_H along its azimuth, sigma_h across it. */
+static void in_situ_total_stress(const struct ppcz_scene *s, double out[3])
 {
     double c = cos(s->sigma_H_azimuth), sn = sin(s->sigma_H_azimuth);
-    double sxx = -(s->sigma_H * c * c + s->sigma_h * sn * sn);
-    double syy = -(s->sigma_H * sn * sn + s->sigma_h * c * c);
-    double sxy = -(s->sigma_H - s->sigma_h) * c * sn;
-    if (s->element_form == 14) {
-        sxx += s->pore_pressure;
-        syy += s->pore_pressure;
-    }
-    out[0] = sxx;
-    out[1] = syy;
-    out[2] = nu * (sxx + syy); /* plane strain */
-    out[3] = sxy;
+    out[0] = -(s->sigma_H * c * c + s->sigma_h * sn * sn);
+    out[1] = -(s->sigma_H * sn * sn + s->sigma_h * c * c);
+    out[2] = -(s->sigma_H - s->sigma_h) * c * sn;
+}
+
+static void initial_stress(const struct ppcz_scene *s, double nu, double out[4])
+{
+    double total[3];
+    in_situ_total_stress(s, total);
+    /* CPE4P carries the effective stress, CPE4 the total one */
+    double shift = s->element_form == 14 ? s->pore_pressure : 0.0;
+    out[0] = total[0] + shift;
+    out[1] = total[1] + shift;
+    out[2] = nu * (out[0] + out[1]); /* plane strain */
+    out[3] = total[2];
+}
+
+/* Whether the deck gets the well fluid elements on the wellbore wall. */
+static int has_well_fluid(const struct ppcz_model *m)
+{
+    return m->wall_face_count > 0 && m->injection_node >= 0;
 }
 
 /* In-situ total normal stress on face `face` (0-3: nodes k, k+1) of a quad,
@@ -165,11 +177,9 @@ static double in_situ_wall_pressure(const struct ppcz_scene *s, const struct ppc
     double length = hypot(nx, ny), sign = area2 > 0 ? 1.0 : -1.0;
     nx *= sign / length;
     ny *= sign / length;
-    double c = cos(s->sigma_H_azimuth), sn = sin(s->sigma_H_azimuth);
-    double sxx = -(s->sigma_H * c * c + s->sigma_h * sn * sn);
-    double syy = -(s->sigma_H * sn * sn + s->sigma_h * c * c);
-    double sxy = -(s->sigma_H - s->sigma_h) * c * sn;
-    return -(nx * nx * sxx + 2 * nx * ny * sxy + ny * ny * syy);
+    double total[3];
+    in_situ_total_stress(s, total);
+    return -(nx * nx * total[0] + 2 * nx * ny * total[2] + ny * ny * total[1]);
 }
 
 static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_model *m,
@@ -184,7 +194,7 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
     fputs("*NODE\n", f);
     for (int v = 0; v < n; v++)
         fprintf(f, "%d, %.12g, %.12g\n", v + 1, m->xy[2 * v], m->xy[2 * v + 1]);
-    if (m->wall_face_count > 0 && m->injection_node >= 0) {
+    if (has_well_fluid(m)) {
         fputs("** ghost nodes of the wellbore fluid elements (fixed)\n", f);
         for (int i = 0; i < m->wall_face_count; i++) {
             const int *v = &m->quad[4 * m->wall_face[2 * i]];
@@ -221,8 +231,7 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
                         v[3] + 1, v[4] + 1, v[5] + 1);
             }
     }
-    const int wall = m->wall_face_count > 0 && m->injection_node >= 0;
-    if (wall) {
+    if (has_well_fluid(m)) {
         /* The well: one PPCZ element on each wall face, between the quad's
          * face (top) and fixed ghost nodes (bottom), its fluid nodes the
          * injection node.  The well fluid so pushes the wall at the injection
@@ -270,7 +279,7 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
     write_nset_flag(f, m, "OUTER", PPCZ_ON_LEFT | PPCZ_ON_RIGHT | PPCZ_ON_BOTTOM | PPCZ_ON_TOP);
     if (m->injection_node >= 0)
         fprintf(f, "*NSET, NSET=INJECTION\n%d\n", m->injection_node + 1);
-    if (m->wall_face_count > 0 && m->injection_node >= 0)
+    if (has_well_fluid(m))
         fprintf(f, "*NSET, NSET=WELL_GHOSTS, GENERATE\n%d, %d, 1\n", n + 1,
                 n + 2 * m->wall_face_count);
     /* Void ratio by node: gravel where every quad at the node is gravel. */
@@ -331,7 +340,7 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
      * fluid pressure with automatic increments, so the stress concentration
      * (and any damage it causes around the hole) builds up gradually and a
      * cutback can mend a hard increment. */
-    const int well = m->wall_face_count > 0 && m->injection_node >= 0;
+    const int well = has_well_fluid(m);
     if (well) {
         fputs("WELL_GHOSTS, 1, 2\n", f);
         if (poro)

@@ -164,6 +164,29 @@ static int add_circle(double x, double y, double r, double size, int *ierr)
     return *ierr ? -1 : gmshModelGeoAddCurveLoop(arc, 4, -1, 0, ierr);
 }
 
+/* The meshed surfaces as a checked, compact mesh. */
+static int finish_mesh(const struct surface *surfaces, int count, const char *who,
+                       double min_quality, struct ppcz_mesh **m)
+{
+    PPCZ_CALL(extract_mesh(surfaces, count, who, m));
+    PPCZ_CALL(ppcz_mesh_compact(*m));
+    return ppcz_mesh_check(*m, min_quality);
+}
+
+/* After gmsh, whatever happened: close it, and hand over or free the mesh. */
+static int hand_over(int rc, struct ppcz_mesh *m, double t0, struct ppcz_mesh **result)
+{
+    int ierr = 0;
+    gmshFinalize(&ierr);
+    if (rc < 0) {
+        ppcz_mesh_destroy(m);
+        return rc;
+    }
+    m->seconds = prep_seconds() - t0;
+    *result = m;
+    return 0;
+}
+
 /* Why the built-in kernel and not OpenCASCADE fragments: the gravels do not
  * overlap and stay inside the domain, so no boolean operation is needed; the
  * matrix is one plane surface whose holes are the gravel circles, and each
@@ -231,25 +254,11 @@ int ppcz_conforming_mesh(const struct ppcz_scene *s, const struct ppcz_packing *
     all_quad_options();
     GMSH_TRY(gmshModelMeshGenerate(2, &ierr), "meshing (try a larger packing.min_gap_mm or "
              "mesh.method = structured)");
-    rc = extract_mesh(surfaces, count, "conforming mesh", &m);
-    if (rc == 0)
-        rc = ppcz_mesh_compact(m);
-    if (rc == 0)
-        rc = ppcz_mesh_check(m, s->min_quality);
+    rc = finish_mesh(surfaces, count, "conforming mesh", s->min_quality, &m);
 done:
     free(loops);
     free(surfaces);
-    {
-        int ierr = 0;
-        gmshFinalize(&ierr);
-    }
-    if (rc < 0) {
-        ppcz_mesh_destroy(m);
-        return rc;
-    }
-    m->seconds = prep_seconds() - t0;
-    *result = m;
-    return 0;
+    return hand_over(rc, m, t0, result);
 }
 
 /* The surfaces of the physical group named name (dim 2), or -1 when absent. */
@@ -340,25 +349,11 @@ int ppcz_user_mesh(const struct ppcz_scene *s, const char *path, struct ppcz_mes
             GMSH_TRY(gmshModelMeshGenerate(2, &ierr), "meshing the user geometry");
         }
     }
-    rc = extract_mesh(surfaces, count, path, &m);
-    if (rc == 0)
-        rc = ppcz_mesh_compact(m);
-    if (rc == 0)
-        rc = ppcz_mesh_check(m, s->min_quality);
+    rc = finish_mesh(surfaces, count, path, s->min_quality, &m);
 done:
     gmshFree(matrix);
     gmshFree(gravel);
     gmshFree(entities);
     free(surfaces);
-    {
-        int ierr = 0;
-        gmshFinalize(&ierr);
-    }
-    if (rc < 0) {
-        ppcz_mesh_destroy(m);
-        return rc;
-    }
-    m->seconds = prep_seconds() - t0;
-    *result = m;
-    return 0;
+    return hand_over(rc, m, t0, result);
 }

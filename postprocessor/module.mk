@@ -22,7 +22,7 @@ $(POST_BIN): $(OBJ)/postprocessor/ppcz_post_main.o $(POST_A) $(COMMON_A)
 # Tests: one program each; the fixture writer makes result files in the driver's layout.
 POST_TEST_SRC := $(wildcard tests/post/t[0-9][0-9]-*.c)
 POST_TESTS    := $(POST_TEST_SRC:tests/post/%.c=$(BUILD)/tests/post/%)
-POST_FIXTURE  := $(OBJ)/tests/post/result_fixture.o
+POST_FIXTURE  := $(OBJ)/tests/post/result_fixture.o $(OBJ)/tests/post/program_runs.o
 TESTS         += $(POST_TESTS)
 
 # The command-line tests run the programs next to them: build them first

@@ -5,6 +5,7 @@
  * HDF5, no frames, no such frame, bad connectivity, bad options) exiting
  * non-zero with a clear message. */
 #include "result_fixture.h"
+#include "program_runs.h"
 #include "test_report.h"
 
 #include <math.h>
@@ -26,14 +27,6 @@ static int post(const char *arguments, char *out, size_t size)
     out[n] = '\0';
     int status = pclose(pipe);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-static double json_value(const char *json, const char *key)
-{
-    char pattern[64];
-    snprintf(pattern, sizeof pattern, "\"%s\": ", key);
-    const char *p = strstr(json, pattern);
-    return p ? strtod(p + strlen(pattern), NULL) : NAN;
 }
 
 /* The JSON object has exactly the nine keys, in this order, and nothing else. */
@@ -90,29 +83,19 @@ static void check_known_answers(const char *label, const char *json, double tol)
     char name[128];
     const double L1 = 0.5, H1 = 0.1, L2 = 0.7, H2 = 0.2;
     snprintf(name, sizeof name, "%s: L1 - 0.5", label);
-    test_error_bound(name, json_value(json, "L1") - L1, tol);
+    test_error_bound(name, json_number(json, "L1", NULL) - L1, tol);
     snprintf(name, sizeof name, "%s: H1 - 0.1", label);
-    test_error_bound(name, json_value(json, "H1") - H1, tol);
+    test_error_bound(name, json_number(json, "H1", NULL) - H1, tol);
     snprintf(name, sizeof name, "%s: L2 - 0.7", label);
-    test_error_bound(name, json_value(json, "L2") - L2, tol);
+    test_error_bound(name, json_number(json, "L2", NULL) - L2, tol);
     snprintf(name, sizeof name, "%s: H2 - 0.2", label);
-    test_error_bound(name, json_value(json, "H2") - H2, tol);
+    test_error_bound(name, json_number(json, "H2", NULL) - H2, tol);
     snprintf(name, sizeof name, "%s: L - 1.2", label);
-    test_error_bound(name, json_value(json, "L") - (L1 + L2), tol);
+    test_error_bound(name, json_number(json, "L", NULL) - (L1 + L2), tol);
     snprintf(name, sizeof name, "%s: SRS - 0.19", label);
-    test_error_bound(name, json_value(json, "SRS") - (L1 * H1 + L2 * H2), tol);
+    test_error_bound(name, json_number(json, "SRS", NULL) - (L1 * H1 + L2 * H2), tol);
     /* 10 + 2 + 14 + 4 fully damaged edges */
-    CHECK_MSG(json_value(json, "n_fractured") == 30, label);
-}
-
-static long count_lines(const char *path)
-{
-    FILE *f = fopen(path, "r");
-    if (!f) return -1;
-    long lines = 0;
-    for (int c; (c = fgetc(f)) != EOF;) lines += c == '\n';
-    fclose(f);
-    return lines;
+    CHECK_MSG(json_number(json, "n_fractured", NULL) == 30, label);
 }
 
 int main(int argc, char **argv)
@@ -144,7 +127,7 @@ int main(int argc, char **argv)
     printf("ppcz-post --json: %s", out);
     CHECK(json_has_exactly_the_keys(out));
     check_known_answers("attribute wellbore", out, 1e-9);
-    double dimension = json_value(out, "D"), r2 = json_value(out, "D_R2");
+    double dimension = json_number(out, "D", NULL), r2 = json_number(out, "D_R2", NULL);
     CHECK(dimension > 0.9 && dimension < 1.6 && r2 > 0.8 && r2 <= 1);
 
     /* Wellbore from the highest PF, and from the option: the same answers. */
@@ -157,21 +140,21 @@ int main(int argc, char **argv)
     /* A wellbore moved 0.1 m left shortens the left wing and lengthens the right. */
     snprintf(arguments, sizeof arguments, "%s --json --wellbore -0.1,0", without_wellbore);
     CHECK(post(arguments, out, sizeof out) == 0);
-    test_error_bound("moved wellbore: L1 - 0.4", json_value(out, "L1") - 0.4, 1e-9);
-    test_error_bound("moved wellbore: L2 - 0.8", json_value(out, "L2") - 0.8, 1e-9);
+    test_error_bound("moved wellbore: L1 - 0.4", json_number(out, "L1", NULL) - 0.4, 1e-9);
+    test_error_bound("moved wellbore: L2 - 0.8", json_number(out, "L2", NULL) - 0.8, 1e-9);
 
     /* Frame 0: x from -0.2 to 0.3, no branches. */
     snprintf(arguments, sizeof arguments, "%s --json --frame 0", with_wellbore);
     CHECK(post(arguments, out, sizeof out) == 0);
-    test_error_bound("frame 0: L1 - 0.2", json_value(out, "L1") - 0.2, 1e-9);
-    test_error_bound("frame 0: L2 - 0.3", json_value(out, "L2") - 0.3, 1e-9);
-    test_error_bound("frame 0: SRS", json_value(out, "SRS"), 1e-12);
-    CHECK(json_value(out, "n_fractured") == 10);
+    test_error_bound("frame 0: L1 - 0.2", json_number(out, "L1", NULL) - 0.2, 1e-9);
+    test_error_bound("frame 0: L2 - 0.3", json_number(out, "L2", NULL) - 0.3, 1e-9);
+    test_error_bound("frame 0: SRS", json_number(out, "SRS", NULL), 1e-12);
+    CHECK(json_number(out, "n_fractured", NULL) == 10);
 
     /* A lower damage threshold takes in the half-damaged element too. */
     snprintf(arguments, sizeof arguments, "%s --json --damage-threshold 0.4", with_wellbore);
     CHECK(post(arguments, out, sizeof out) == 0);
-    CHECK(json_value(out, "n_fractured") == 31);
+    CHECK(json_number(out, "n_fractured", NULL) == 31);
 
     /* An isolated failure far from the wellbore (x 0.75..0.85 at y = -0.75): counted
      * by default, left out by --network wellbore, which restores the answers. */
@@ -181,9 +164,9 @@ int main(int argc, char **argv)
     CHECK(fixture_write(isolated, &grid, &options) == 0);
     snprintf(arguments, sizeof arguments, "%s --json --wellbore 0,0", isolated);
     CHECK(post(arguments, out, sizeof out) == 0);
-    CHECK(json_value(out, "n_fractured") == 32);
+    CHECK(json_number(out, "n_fractured", NULL) == 32);
     /* the right wing now reaches (0.85, -0.75): L2 runs from the wellbore to there */
-    test_error_bound("isolated failure: L2 - |(0.85, -0.75)|", json_value(out, "L2") - hypot(0.85, 0.75), 1e-9);
+    test_error_bound("isolated failure: L2 - |(0.85, -0.75)|", json_number(out, "L2", NULL) - hypot(0.85, 0.75), 1e-9);
     snprintf(arguments, sizeof arguments, "%s --json --wellbore 0,0 --network wellbore", isolated);
     CHECK(post(arguments, out, sizeof out) == 0);
     check_known_answers("--network wellbore", out, 1e-9);
@@ -266,8 +249,8 @@ int main(int argc, char **argv)
     snprintf(arguments, sizeof arguments, "%s --json", path);
     CHECK(post(arguments, out, sizeof out) == 0);
     /* wings from the wall at x = -0.1 and 0.1 out to -0.4 and 0.5: reaches from the centre */
-    test_error_bound("joined wall: L1 - 0.4", json_value(out, "L1") - 0.4, 1e-9);
-    test_error_bound("joined wall: L2 - 0.5", json_value(out, "L2") - 0.5, 1e-9);
+    test_error_bound("joined wall: L1 - 0.4", json_number(out, "L1", NULL) - 0.4, 1e-9);
+    test_error_bound("joined wall: L2 - 0.5", json_number(out, "L2", NULL) - 0.5, 1e-9);
 
     /* The deformed midplane: every node moved by the same U, the wellbore with
      * it, gives the same answers; unmoved, the wellbore is off by U. */
@@ -279,11 +262,11 @@ int main(int argc, char **argv)
     CHECK(fixture_write(path, &grid, &joined) == 0);
     snprintf(arguments, sizeof arguments, "%s --json --deformed --wellbore 0.01,0.02", path);
     CHECK(post(arguments, out, sizeof out) == 0);
-    test_error_bound("deformed, moved with U: L1 - 0.4", json_value(out, "L1") - 0.4, 1e-9);
-    test_error_bound("deformed, moved with U: L2 - 0.5", json_value(out, "L2") - 0.5, 1e-9);
+    test_error_bound("deformed, moved with U: L1 - 0.4", json_number(out, "L1", NULL) - 0.4, 1e-9);
+    test_error_bound("deformed, moved with U: L2 - 0.5", json_number(out, "L2", NULL) - 0.5, 1e-9);
     snprintf(arguments, sizeof arguments, "%s --json --wellbore 0.01,0.02", path);
     CHECK(post(arguments, out, sizeof out) == 0);
-    test_error_bound("reference, wellbore off by U: L2 - |(0.49, -0.02)|", json_value(out, "L2") - hypot(0.49, 0.02), 1e-9);
+    test_error_bound("reference, wellbore off by U: L2 - |(0.49, -0.02)|", json_number(out, "L2", NULL) - hypot(0.49, 0.02), 1e-9);
 
     /* A given box range is the one fitted. */
     snprintf(arguments, sizeof arguments, "%s --box-range 0.05,0.4,4", path);
@@ -297,7 +280,7 @@ int main(int argc, char **argv)
     CHECK(post(arguments, out, sizeof out) == 0);
     CHECK(json_has_exactly_the_keys(out));
     CHECK(strstr(out, "\"D\": null, \"D_R2\": null, \"n_fractured\": 0}") != NULL);
-    CHECK(json_value(out, "L") == 0 && json_value(out, "SRS") == 0);
+    CHECK(json_number(out, "L", NULL) == 0 && json_number(out, "SRS", NULL) == 0);
     fixture_frame_free(&frames[0]);
     fixture_grid_free(&grid);
     return test_summary();

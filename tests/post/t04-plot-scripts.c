@@ -2,6 +2,7 @@
  * driver's layout (tests/post/make-synthetic-result.py): ppcz-post's tables,
  * then plot-morphology (both pictures), plot-boxcount, plot-history and
  * plot-study each write a PNG; each fails cleanly on a missing file. */
+#include "program_runs.h"
 #include "test_report.h"
 
 #include <stdio.h>
@@ -10,12 +11,6 @@
 #include <sys/wait.h>
 
 static char program[512], data[512];
-
-static int shell(const char *command)
-{
-    int status = system(command);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 /* A PNG file of some size: the signature and more than a few kilobytes. */
 static int is_picture(const char *name)
@@ -44,20 +39,20 @@ int main(int argc, char **argv)
     strcpy(tests, "bin/ppcz-post");
     char command[4096];
     snprintf(command, sizeof command, "rm -rf %s && mkdir -p %s", data, data);
-    CHECK(shell(command) == 0);
+    CHECK(run_shell(command) == 0);
 
     snprintf(command, sizeof command,
              "/usr/bin/python3 tests/post/make-synthetic-result.py %s/synthetic.h5 --frames 4", data);
-    CHECK(shell(command) == 0);
+    CHECK(run_shell(command) == 0);
     /* PPCZ_POST: the scripts use the ppcz-post of this build (plain or ASAN). */
     const char *scripts[3] = {"plot-morphology", "plot-boxcount", "plot-history"};
     snprintf(command, sizeof command, "PPCZ_POST=%s %s %s/synthetic.h5 -o %s > /dev/null", program,
              program, data, data);
-    CHECK(shell(command) == 0);
+    CHECK(run_shell(command) == 0);
     for (int k = 0; k < 3; k++) {
         snprintf(command, sizeof command, "PPCZ_POST=%s /usr/bin/python3 scripts/%s %s/synthetic.h5 -o %s",
                  program, scripts[k], data, data);
-        CHECK_MSG(shell(command) == 0, scripts[k]);
+        CHECK_MSG(run_shell(command) == 0, scripts[k]);
     }
     CHECK(is_picture("morphology.png"));
     CHECK(is_picture("morphology-deformed.png"));
@@ -78,22 +73,22 @@ int main(int argc, char **argv)
         fclose(table);
     }
     snprintf(command, sizeof command, "/usr/bin/python3 scripts/plot-study %s/study.csv -o %s", data, data);
-    CHECK(shell(command) == 0);
+    CHECK(run_shell(command) == 0);
     CHECK(is_picture("study.png"));
     /* the fit of L over the three finished runs: slope -0.025 per MPa */
     snprintf(command, sizeof command, "grep -q '^L,1.36667,-0.025,0.98684' %s/trends.csv", data);
-    CHECK(shell(command) == 0);
+    CHECK(run_shell(command) == 0);
 
     for (int k = 0; k < 3; k++) {
         snprintf(command, sizeof command, "/usr/bin/python3 scripts/%s %s/missing.h5 -o %s 2>/dev/null",
                  scripts[k], data, data);
-        CHECK_MSG(shell(command) == 1, scripts[k]);
+        CHECK_MSG(run_shell(command) == 1, scripts[k]);
     }
     snprintf(command, sizeof command, "/usr/bin/python3 scripts/study %s/missing.study 2>/dev/null", data);
-    CHECK(shell(command) == 1);
+    CHECK(run_shell(command) == 1);
     /* every shipped study file parses (the runs themselves need prep and run) */
     snprintf(command, sizeof command, "for f in studies/*.study; do /usr/bin/python3 scripts/study $f "
              "--dry-run -o %s/dry > /dev/null || exit 1; done", data);
-    CHECK(shell(command) == 0);
+    CHECK(run_shell(command) == 0);
     return test_summary();
 }

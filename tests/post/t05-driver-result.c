@@ -5,6 +5,7 @@
  * fracture, a wellbore found from the deck's joined wall, and a CSV row per
  * frame; the picture scripts must draw it; scripts/study must run a
  * two-run study of it (tests/post/smoke.study). */
+#include "program_runs.h"
 #include "test_report.h"
 
 #include <math.h>
@@ -12,41 +13,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
-
-static int shell(const char *command)
-{
-    int status = system(command);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-static int capture(const char *command, char *out, size_t size)
-{
-    FILE *pipe = popen(command, "r");
-    if (!pipe) return -1;
-    size_t n = fread(out, 1, size - 1, pipe);
-    out[n] = '\0';
-    int status = pclose(pipe);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-static double json_value(const char *json, const char *key, int *found)
-{
-    char pattern[64];
-    snprintf(pattern, sizeof pattern, "\"%s\": ", key);
-    const char *p = strstr(json, pattern);
-    *found = p != NULL;
-    return p ? strtod(p + strlen(pattern), NULL) : NAN;
-}
-
-static long count_lines(const char *path)
-{
-    FILE *f = fopen(path, "r");
-    if (!f) return -1;
-    long lines = 0;
-    for (int c; (c = fgetc(f)) != EOF;) lines += c == '\n';
-    fclose(f);
-    return lines;
-}
 
 int main(int argc, char **argv)
 {
@@ -59,26 +25,26 @@ int main(int argc, char **argv)
     *tests = '\0'; /* build/ or build/asan/ */
     snprintf(data, sizeof data, "%stests/post/t05-data", build);
     snprintf(command, sizeof command, "rm -rf %s && mkdir -p %s", data, data);
-    CHECK(shell(command) == 0);
+    CHECK(run_shell(command) == 0);
 
     snprintf(command, sizeof command,
              "%sbin/ppcz-prep decks/demo.ini -o %s/demo.inp --quiet --set domain.width_m=0.04 "
              "--set domain.height_m=0.04 --set mesh.size_m=0.004 --set packing.classes_mm=4-8 "
              "--set packing.fraction=0.3 --set injection.duration_s=0.2", build, data);
-    CHECK_MSG(shell(command) == 0, "ppcz-prep the cut-down demo");
+    CHECK_MSG(run_shell(command) == 0, "ppcz-prep the cut-down demo");
     snprintf(command, sizeof command, "%sbin/ppcz-run %s/demo.inp -o %s/demo.h5 --quiet", build, data, data);
-    int solved = shell(command);
+    int solved = run_shell(command);
     printf("ppcz-run exit %d\n", solved);
     CHECK_MSG(solved == 0 || solved == 2, "ppcz-run leaves a result (done or not converged)");
 
     snprintf(command, sizeof command, "%sbin/ppcz-post %s/demo.h5 --json -o %s", build, data, data);
-    CHECK(capture(command, out, sizeof out) == 0);
+    CHECK(run_capture(command, out, sizeof out) == 0);
     printf("ppcz-post --json: %s", out);
     const char *keys[9] = {"L1", "L2", "H1", "H2", "L", "SRS", "D", "D_R2", "n_fractured"};
     double value[9];
     for (int k = 0; k < 9; k++) {
         int found;
-        value[k] = json_value(out, keys[k], &found);
+        value[k] = json_number(out, keys[k], &found);
         CHECK_MSG(found && isfinite(value[k]), keys[k]);
     }
     CHECK(value[8] > 0);                             /* something fractured */
@@ -100,12 +66,12 @@ int main(int argc, char **argv)
 
     /* one CSV row per frame of the result */
     snprintf(command, sizeof command, "%sbin/ppcz-post %s/demo.h5 --frame 0 --json > /dev/null", build, data);
-    CHECK(shell(command) == 0);
+    CHECK(run_shell(command) == 0);
     snprintf(path, sizeof path, "%s/metrics.csv", data);
     long rows = count_lines(path) - 1;
     snprintf(command, sizeof command, "HDF5_USE_FILE_LOCKING=FALSE /usr/bin/python3 -c \"import h5py; "
              "print(len(h5py.File('%s/demo.h5', 'r')['frames']))\"", data);
-    CHECK(capture(command, out, sizeof out) == 0);
+    CHECK(run_capture(command, out, sizeof out) == 0);
     printf("metrics.csv: %ld rows, the result: %s", rows, out);
     CHECK(rows > 1 && rows == atol(out));
 
@@ -114,7 +80,7 @@ int main(int argc, char **argv)
     for (int k = 0; k < 3; k++) {
         snprintf(command, sizeof command, "PPCZ_POST=%sbin/ppcz-post /usr/bin/python3 scripts/%s %s/demo.h5 -o %s",
                  build, scripts[k], data, data);
-        CHECK_MSG(shell(command) == 0, scripts[k]);
+        CHECK_MSG(run_shell(command) == 0, scripts[k]);
     }
     const char *pictures[4] = {"morphology.png", "morphology-deformed.png", "boxcount.png", "history.png"};
     for (int k = 0; k < 4; k++) {
@@ -125,11 +91,11 @@ int main(int argc, char **argv)
     }
     /* scripts/study end to end: two runs side by side, their CSV and trends */
     snprintf(command, sizeof command, "/usr/bin/python3 scripts/study tests/post/smoke.study -o %s/study", data);
-    CHECK(shell(command) == 0);
+    CHECK(run_shell(command) == 0);
     snprintf(path, sizeof path, "%s/study/study.csv", data);
     CHECK(count_lines(path) == 2 + 1 + 2);
     snprintf(command, sizeof command, "grep -c ',done,' %s/study/study.csv", data);
-    CHECK(capture(command, out, sizeof out) == 0 && atoi(out) == 2);
+    CHECK(run_capture(command, out, sizeof out) == 0 && atoi(out) == 2);
     snprintf(path, sizeof path, "%s/study/study.png", data);
     FILE *png = fopen(path, "rb");
     CHECK(png != NULL);

@@ -6,6 +6,7 @@
  * modelling that makes it so: sigma_h read apart from sigma_H, the drilling
  * step, and the well fluid pushing the wall (without it the rock spalled
  * along the wall and L stayed at the hole's size, 0.20 m). */
+#include "program_runs.h"
 #include "test_report.h"
 
 #include <math.h>
@@ -13,25 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
-
-static int run(const char *command, char *out, size_t size)
-{
-    FILE *pipe = popen(command, "r");
-    if (!pipe) return -1;
-    size_t n = out ? fread(out, 1, size - 1, pipe) : 0;
-    if (out) out[n] = '\0';
-    else while (fgetc(pipe) != EOF) {}
-    int status = pclose(pipe);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-static double json_value(const char *json, const char *key)
-{
-    char pattern[64];
-    snprintf(pattern, sizeof pattern, "\"%s\": ", key);
-    const char *p = strstr(json, pattern);
-    return p ? strtod(p + strlen(pattern), NULL) : NAN;
-}
 
 int main(int argc, char **argv)
 {
@@ -44,17 +26,17 @@ int main(int argc, char **argv)
     *tests = '\0';
     snprintf(data, sizeof data, "%stests/post/t07-data", build);
     snprintf(command, sizeof command, "rm -rf %s && mkdir -p %s", data, data);
-    CHECK(run(command, NULL, 0) == 0);
+    CHECK(run_capture(command, NULL, 0) == 0);
 
     snprintf(command, sizeof command,
              "%sbin/ppcz-prep decks/field.ini -o %s/cutout.inp --quiet --set domain.width_m=0.5 "
              "--set domain.height_m=0.5 --set mesh.size_m=0.0125 --set mesh.wellbore_size_m=0.0125 "
              "--set mesh.gravel_size_m=0.0125 --set packing.classes_mm=40-50,20-30,10-20 "
              "--set injection.duration_s=0.2", build, data);
-    CHECK_MSG(run(command, NULL, 0) == 0, "ppcz-prep the field cut-out");
+    CHECK_MSG(run_capture(command, NULL, 0) == 0, "ppcz-prep the field cut-out");
     snprintf(command, sizeof command, "%sbin/ppcz-run %s/cutout.inp -o %s/cutout.h5 2>&1", build,
              data, data);
-    int solved = run(command, out, sizeof out);
+    int solved = run_capture(command, out, sizeof out);
     const char *balance = strstr(out, "relative error ");
     double balance_error = balance ? strtod(balance + strlen("relative error "), NULL) : NAN;
     CHECK_MSG(solved == 0, "ppcz-run converges to the end of injection");
@@ -62,12 +44,12 @@ int main(int argc, char **argv)
 
     snprintf(command, sizeof command, "%sbin/ppcz-post %s/cutout.h5 --last --json -o %s", build,
              data, data);
-    CHECK(run(command, out, sizeof out) == 0);
+    CHECK(run_capture(command, out, sizeof out) == 0);
     printf("ppcz-post --json: %s", out);
-    double length = json_value(out, "L");
+    double length = json_number(out, "L", NULL);
     snprintf(command, sizeof command, "grep -o 'fracture direction ([^)]*)' %s/summary.txt", data);
     double dx = NAN, dy = NAN;
-    CHECK(run(command, out, sizeof out) == 0 &&
+    CHECK(run_capture(command, out, sizeof out) == 0 &&
           sscanf(out, "fracture direction (%lf, %lf)", &dx, &dy) == 2);
     double angle = atan2(fabs(dy), fabs(dx)) * 180 / M_PI;
     printf("fracture direction (%g, %g): %.1f degrees from sigma_H; L = %g m\n", dx, dy, angle,

@@ -12,10 +12,11 @@ kgd_case kgd_viscosity_case(double cell)
 {
     /* docs/verification: E = 30 GPa, nu = 0.25, Q0 = 1e-4 m^2/s, mu = 1e-3 Pa s, t = 100 s.
      * G_c = 0.05 J/m^2 gives K_m = 0.05; the strength makes the cohesive zone
-     * E' G_c / tn0^2 about two cells long. */
+     * E' G_c / tn0^2 about two cells long.  The plate reaches 800 m (40 l): at
+     * 200 m its clamped edges raised the K-vertex pressure by 1.5 points. */
     kgd_case c = {.regime = KGD_VISCOSITY, .young = 30e9, .poisson = 0.25, .injection = 1e-4,
                   .viscosity = 1e-3, .fracture_energy = 0.05, .penalty = 1e12, .gap = 1e-6,
-                  .duration = 100, .cell = cell, .path_length = 24, .domain = 200,
+                  .duration = 100, .cell = cell, .path_length = 24, .domain = 800,
                   .tolerance = 1e-9, .max_increment = 2.0};
     double e_plane = c.young / (1 - c.poisson * c.poisson);
     c.strength = sqrt(e_plane * c.fracture_energy / (2 * cell));
@@ -140,6 +141,11 @@ int kgd_run(const kgd_case *c, const char *deck_path, kgd_result *r)
                    ppcz_analysis_node_value(analysis, bottom, 2);
             x[i] = xs[i];
         }
+        if (getenv("KGD_PROFILE")) /* diagnosis: x, opening, fluid pressure */
+            for (int i = 0; i < n; i++)
+                printf("profile %8.3f %.5e %.5e\n", x[i], w[i],
+                       ppcz_analysis_node_value(
+                           analysis, ppcz_model_node_row(model, TEST_FLUID_BASE + i), 8));
         r->opening = w[0];
         r->pressure = ppcz_analysis_node_value(
             analysis, ppcz_model_node_row(model, TEST_FLUID_BASE), 8);

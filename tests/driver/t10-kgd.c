@@ -11,7 +11,7 @@
 
 /* Experiment overrides (not used by make check): KGD_GAUSS, KGD_ZETA, KGD_DTMAX,
  * KGD_STRENGTH, KGD_GAP, KGD_PENALTY, KGD_VISCOSITY, KGD_LEAKOFF, KGD_CELL,
- * KGD_ONLY=M|K. */
+ * KGD_DOMAIN, KGD_DURATION, KGD_PATH, KGD_ONLY=M|K. */
 static void overrides(kgd_case *c)
 {
     if (getenv("KGD_GAUSS"))
@@ -28,6 +28,12 @@ static void overrides(kgd_case *c)
         c->leakoff = atof(getenv("KGD_LEAKOFF"));
     if (getenv("KGD_VISCOSITY"))
         c->viscosity = atof(getenv("KGD_VISCOSITY"));
+    if (getenv("KGD_DURATION"))
+        c->duration = atof(getenv("KGD_DURATION"));
+    if (getenv("KGD_PATH"))
+        c->path_length = atof(getenv("KGD_PATH"));
+    if (getenv("KGD_DOMAIN"))
+        c->domain = atof(getenv("KGD_DOMAIN"));
     if (getenv("KGD_PENALTY"))
         c->penalty = atof(getenv("KGD_PENALTY"));
 }

@@ -82,6 +82,13 @@ struct ppcz_analysis {
     int *element_dofs;
     long *element_scatter_start; /* [elements + 1] */
     int *element_scatter;        /* positions in the CSC values */
+    int colour_count;            /* element colours of the threaded assembly */
+    int shared_colours;          /* the leading ones shared among threads; one
+                                  * thread takes the rest, in order */
+    int *colour_start;           /* [colours + 1] into colour_elements */
+    int *colour_elements;        /* [elements] by colour, in element order within one */
+    int threads;                 /* assembly threads (PPCZ_THREADS) */
+    double assembly_seconds;     /* wall time spent assembling */
     bulk_material *materials;    /* per model material */
     double *porosity;            /* [nodes] from the void ratio */
 
@@ -119,6 +126,10 @@ struct ppcz_analysis {
 
 /* dof_map.c */
 int dof_map_build(ppcz_analysis *a);
+/* element_colouring.c: colours such that no two elements of one colour share
+ * a dof; the same whatever the thread count. */
+int element_colouring_build(ppcz_analysis *a);
+void element_colouring_free(ppcz_analysis *a);
 /* sparse_pattern.c */
 int sparse_pattern_build(ppcz_analysis *a);
 void sparse_pattern_free(sparse_pattern *pattern);
@@ -153,5 +164,8 @@ int results_close(ppcz_analysis *a, const char *status);
 int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,
                      double *factor);
 double analysis_wall_seconds(void);
+/* analysis_queries.c: one line on where the wall time went since the
+ * analysis was created: assembly, factorization, solve and the rest. */
+void analysis_time_report(const ppcz_analysis *a, char *line, int size);
 
 #endif

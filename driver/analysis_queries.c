@@ -1,6 +1,6 @@
 /* analysis_queries.c: what a running or finished analysis can be asked: time,
  * step and increment, nodal values, bulk stresses, cohesive state, counters
- * and the linear-solver report. */
+ * and the linear-solver and wall-time reports. */
 #include "analysis.h"
 
 #include <math.h>
@@ -74,4 +74,20 @@ void ppcz_analysis_solver_report(const ppcz_analysis *a, char *line, int size)
              "solve %.2f s", a->dof_count, a->pattern.nnz, st.ordering, st.factorizations,
              st.lu_nonzeros, st.lu_nonzeros / (a->pattern.nnz > 0 ? a->pattern.nnz : 1),
              st.symbolic_seconds, st.numeric_seconds, st.solve_seconds);
+}
+
+void analysis_time_report(const ppcz_analysis *a, char *line, int size)
+{
+    linear_solver_stats st;
+    linear_solver_statistics(a->solver, &st);
+    double total = analysis_wall_seconds() - a->wall_start;
+    double factorization = st.symbolic_seconds + st.numeric_seconds;
+    double other = total - a->assembly_seconds - factorization - st.solve_seconds;
+    double percent = total > 0 ? 100 / total : 0;
+    snprintf(line, (size_t)size, "wall time: %.2f s = assembly %.2f s (%.1f %%) + factorization "
+             "%.2f s (%.1f %%) + solve %.2f s (%.1f %%) + other %.2f s (%.1f %%); assembly on %d "
+             "threads, %d element colours (%d shared)", total, a->assembly_seconds,
+             a->assembly_seconds * percent, factorization, factorization * percent,
+             st.solve_seconds, st.solve_seconds * percent, other, other * percent, a->threads,
+             a->colour_count, a->shared_colours);
 }

@@ -6,6 +6,7 @@
 #include "analysis.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -127,18 +128,64 @@ static int user_element(ppcz_analysis *a, int e, const assembly_context *c, doub
     return 0;
 }
 
+/* The failure of the lowest element row met by one thread, copied out of it:
+ * the error buffers are per thread. */
+typedef struct element_failure {
+    int element; /* element row; element_count when none */
+    int status;
+    char message[1024];
+} element_failure;
+
+static void keep_failure(element_failure *failure, int e, int status)
+{
+    if (e < failure->element) {
+        failure->element = e;
+        failure->status = status;
+        snprintf(failure->message, sizeof failure->message, "%s", ppcz_error_message());
+    }
+    ppcz_error_clear(); /* this thread records its next failure afresh */
+}
+
+static void evaluate(ppcz_analysis *a, int e, const assembly_context *c, double *pnewdt,
+                     element_failure *failure)
+{
+    int status = a->model->elements[e].kind == PPCZ_USER ? user_element(a, e, c, pnewdt)
+                                                         : bulk_element(a, e, c);
+    if (status < 0)
+        keep_failure(failure, e, status);
+}
+
+/* Colour by colour, the elements of one colour shared among the threads: no
+ * two of them touch one dof, and every entry is summed in colour order
+ * whatever the thread count.  Every element is evaluated even after a
+ * failure, so that the lowest failing row reports, as in a serial loop. */
 int assembly_evaluate(ppcz_analysis *a, const assembly_context *c, double *pnewdt)
 {
     const ppcz_model *m = a->model;
+    double started = analysis_wall_seconds();
     memset(a->internal, 0, sizeof(double) * (size_t)a->dof_count);
     if (c->want_matrix)
         memset(a->values, 0, sizeof(double) * (size_t)a->pattern.nnz);
-    *pnewdt = 1e36;
-    for (int e = 0; e < m->element_count; e++) {
-        if (m->elements[e].kind == PPCZ_USER)
-            PPCZ_CALL(user_element(a, e, c, pnewdt));
-        else
-            PPCZ_CALL(bulk_element(a, e, c));
+    element_failure first = {.element = m->element_count};
+    double smallest = 1e36;
+#pragma omp parallel num_threads(a->threads > 1 ? a->threads : 1) reduction(min : smallest)
+    {
+        element_failure mine = {.element = m->element_count};
+        for (int colour = 0; colour < a->shared_colours; colour++) {
+#pragma omp for schedule(dynamic, 16)
+            for (int k = a->colour_start[colour]; k < a->colour_start[colour + 1]; k++)
+                evaluate(a, a->colour_elements[k], c, &smallest, &mine);
+        }
+#pragma omp single nowait
+        for (int k = a->colour_start[a->shared_colours]; k < m->element_count; k++)
+            evaluate(a, a->colour_elements[k], c, &smallest, &mine);
+#pragma omp critical(assembly_failure)
+        if (mine.element < first.element)
+            first = mine;
     }
+    *pnewdt = smallest;
+    a->assembly_seconds += analysis_wall_seconds() - started;
+    if (first.element < m->element_count)
+        return PPCZ_FAIL(first.status, "%s", first.message);
     return 0;
 }

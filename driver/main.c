@@ -8,9 +8,25 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "analysis.h" /* the time report: ppcz-run is part of the driver module */
 #include "ppcz_driver.h"
 #include "ppcz_error.h"
+
+/* OpenMP threads that wait at a barrier spin for some 10 ms by default: on a
+ * machine whose other cores are busy the assembly then loses a time slice at
+ * every colour (the demo deck ran 2-4x slower).  Waiting passively costs
+ * microseconds a colour.  libgomp reads OMP_WAIT_POLICY only as it loads,
+ * before main (a pre-initializer's setenv came too late), so the program
+ * starts itself once more with it set; a user's setting is kept. */
+static void wait_passively_by_default(char **argv)
+{
+    if (getenv("OMP_WAIT_POLICY"))
+        return;
+    setenv("OMP_WAIT_POLICY", "passive", 1);
+    execv("/proc/self/exe", argv); /* returns only on failure: go on as we are */
+}
 
 static void usage(FILE *to)
 {
@@ -44,10 +60,13 @@ static void print_mass_balance(const ppcz_analysis *analysis)
     char line[512];
     ppcz_analysis_solver_report(analysis, line, sizeof line);
     fprintf(stderr, "%s\n", line);
+    analysis_time_report(analysis, line, sizeof line);
+    fprintf(stderr, "%s\n", line);
 }
 
 int main(int argc, char **argv)
 {
+    wait_passively_by_default(argv);
     ppcz_run_options options;
     ppcz_run_options_default(&options);
     const char *deck = NULL, *output = NULL;

@@ -9,6 +9,11 @@ PPCZ_RUN    := $(BUILD)/bin/ppcz-run
 
 PROGRAMS    += $(PPCZ_RUN)
 
+# The element loop is threaded with OpenMP (assembly.c); whatever links the
+# driver's library links libgomp too.
+$(DRIVER_OBJ): CFLAGS += -fopenmp
+DRIVER_LIBS += -fopenmp
+
 $(DRIVER_A): $(DRIVER_OBJ)
 	@mkdir -p $(@D)
 	$(Q)ar rcs $@ $^

@@ -55,6 +55,33 @@ static int build_materials(ppcz_analysis *a)
     return 0;
 }
 
+/* Assembly threads: PPCZ_THREADS, else OMP_NUM_THREADS (its first level),
+ * else 2, the cores of the machines this runs on.  By default a model whose
+ * shared colours hold fewer than 256 elements on average assembles on one
+ * thread:
+ * a colour's barrier would cost more than its share of the work (a small
+ * consolidation test ran 2x slower on two threads).  Results do not depend on
+ * the count (element_colouring.c). */
+static int thread_count(ppcz_analysis *a)
+{
+    const char *name = "PPCZ_THREADS", *value = getenv(name);
+    if (!value || !*value) {
+        name = "OMP_NUM_THREADS";
+        value = getenv(name);
+    }
+    if (!value || !*value) {
+        long shared = a->colour_start[a->shared_colours];
+        a->threads = a->shared_colours > 0 && shared >= 256L * a->shared_colours ? 2 : 1;
+        return 0;
+    }
+    char *end;
+    long threads = strtol(value, &end, 10);
+    if (end == value || (*end && *end != ',') || threads < 1 || threads > 1024)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s=%s: not a thread count (1 to 1024)", name, value);
+    a->threads = (int)threads;
+    return 0;
+}
+
 static int check_procedures(const ppcz_analysis *a)
 {
     const ppcz_model *m = a->model;
@@ -136,6 +163,8 @@ int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
     if (status == 0) status = build_materials(a);
     if (status == 0) status = dof_map_build(a);
     if (status == 0) status = sparse_pattern_build(a);
+    if (status == 0) status = element_colouring_build(a);
+    if (status == 0) status = thread_count(a);
     if (status == 0) status = allocate_state(a);
     if (status == 0)
         status = linear_solver_create(&a->pattern, options->ordering, &a->solver);
@@ -162,6 +191,7 @@ void ppcz_analysis_destroy(ppcz_analysis *a)
     linear_solver_destroy(a->solver);
     user_element_library_close(&a->library);
     sparse_pattern_free(&a->pattern);
+    element_colouring_free(a);
     loads_free(&a->loads);
     free(a->node_dof); free(a->dof_field); free(a->dof_node); free(a->fracture_node);
     free(a->element_dof_start); free(a->element_dofs);

@@ -85,8 +85,8 @@ void analysis_time_report(const ppcz_analysis *a, char *line, int size)
     double other = total - a->assembly_seconds - factorization - st.solve_seconds;
     double percent = total > 0 ? 100 / total : 0;
     snprintf(line, (size_t)size, "wall time: %.2f s = assembly %.2f s (%.1f %%) + factorization "
-             "%.2f s (%.1f %%) + solve %.2f s (%.1f %%) + other %.2f s (%.1f %%); assembly on %d "
-             "threads, %d element colours (%d shared)", total, a->assembly_seconds,
+             "%.2f s (%.1f %%) + solve %.2f s (%.1f %%) + other %.2f s (%.1f %%); assembly threads %d, "
+             "element colours %d (%d shared)", total, a->assembly_seconds,
              a->assembly_seconds * percent, factorization, factorization * percent,
              st.solve_seconds, st.solve_seconds * percent, other, other * percent, a->threads,
              a->colour_count, a->shared_colours);

@@ -16,10 +16,11 @@
 
 /* OpenMP threads that wait at a barrier spin for some 10 ms by default: on a
  * machine whose other cores are busy the assembly then loses a time slice at
- * every colour (the demo deck ran 2-4x slower).  Waiting passively costs
- * microseconds a colour.  libgomp reads OMP_WAIT_POLICY only as it loads,
- * before main (a pre-initializer's setenv came too late), so the program
- * starts itself once more with it set; a user's setting is kept. */
+ * every colour (the demo deck at 2 threads took 16-44 s, not 7-10 s).
+ * Waiting passively costs microseconds a colour.  libgomp reads
+ * OMP_WAIT_POLICY only as it loads, before main (a pre-initializer's setenv
+ * came too late), so the program starts itself once more with it set; a
+ * user's setting is kept. */
 static void wait_passively_by_default(char **argv)
 {
     if (getenv("OMP_WAIT_POLICY"))

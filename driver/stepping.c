@@ -58,9 +58,8 @@ static int build_materials(ppcz_analysis *a)
 /* Assembly threads: PPCZ_THREADS, else OMP_NUM_THREADS (its first level),
  * else 2, the cores of the machines this runs on.  By default a model whose
  * shared colours hold fewer than 256 elements on average assembles on one
- * thread:
- * a colour's barrier would cost more than its share of the work (a small
- * consolidation test ran 2x slower on two threads).  Results do not depend on
+ * thread: a colour's barrier would cost more than its share of the work (the
+ * Mandel test, t07, ran 2x slower on two threads).  Results do not depend on
  * the count (element_colouring.c). */
 static int thread_count(ppcz_analysis *a)
 {

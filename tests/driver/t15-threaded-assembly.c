@@ -241,7 +241,7 @@ int main(void)
              test_path("threaded.h5"));
     setenv("PPCZ_THREADS", "2", 1);
     CHECK(test_run_program(arguments, log, sizeof log) == 0);
-    CHECK(strstr(log, "wall time: ") != NULL && strstr(log, "assembly on 2 threads") != NULL);
+    CHECK(strstr(log, "wall time: ") != NULL && strstr(log, "assembly threads 2,") != NULL);
     setenv("PPCZ_THREADS", "two", 1);
     CHECK(test_run_program(arguments, log, sizeof log) == 1);
     printf("PPCZ_THREADS=two: %s", log);

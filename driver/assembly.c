@@ -2,7 +2,8 @@
  * internal forces and flows, and the Jacobian scattered into the fixed CSC
  * pattern.  Bulk quads go to their kernels; every user element is called
  * through uel_ exactly as Abaqus calls it, with SVARS and ENERGY restored to
- * their start-of-increment values before every call. */
+ * their start-of-increment values before every call.  The loop runs on
+ * OpenMP threads, colour by colour (element_colouring.c). */
 #include "analysis.h"
 
 #include <math.h>

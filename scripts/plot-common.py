@@ -74,7 +74,9 @@ def line_fit(x, y):
         return float("nan"), float("nan"), float("nan")
     b = sxy / sxx
     a = my - b * mx
-    r2 = 1 - max(syy - b * sxy, 0) / syy if syy > 0 else 1.0
+    # a constant y (every run saturated at the specimen edge) has no variance
+    # to explain: R^2 is undefined, not a perfect fit
+    r2 = 1 - max(syy - b * sxy, 0) / syy if syy > 0 else float("nan")
     return a, b, r2
 
 

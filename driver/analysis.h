@@ -120,6 +120,7 @@ struct ppcz_analysis {
     int frame_count;
     int frame_increment;         /* total_increments when the last frame was written */
     double wall_start;
+    double step_wall_start; /* for the remaining-time estimate */
     double force_scale_sum, flow_scale_sum; int scale_count; /* time-averaged fluxes */
     double pending_force_flux, pending_flow_flux; /* of the increment being accepted */
 };

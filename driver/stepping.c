@@ -219,8 +219,13 @@ static void report_progress(const ppcz_analysis *a, const ppcz_step *step, int i
     if (a->options.quiet)
         return;
     double total = total_period(a->model), done = a->time / total;
-    double elapsed = analysis_wall_seconds() - a->wall_start;
-    double remaining = done > 0 ? elapsed * (1 - done) / done : 0;
+    double now = analysis_wall_seconds(), elapsed = now - a->wall_start;
+    /* Extrapolate at the current step's pace: a fast geostatic step says
+     * nothing about the injection that follows. */
+    double later = step->period - a->step_time;
+    for (int s = a->step; s < a->model->step_count; s++)
+        later += a->model->steps[s].period;
+    double remaining = a->step_time > 0 ? (now - a->step_wall_start) / a->step_time * later : 0;
     fprintf(stderr, "step %d/%d %-12.12s t %.4e/%.4e (%5.1f%%) inc %4d iter %2d dt %.3e "
             "elapsed %.1fs remaining ~%.1fs\n", a->step, a->model->step_count, step->name,
             a->time, total, 100 * done, a->increment, iterations, dt, elapsed, remaining);
@@ -289,6 +294,7 @@ static int run_step(ppcz_analysis *a, int s)
     const ppcz_step *step = &a->model->steps[s];
     a->step = s + 1;
     a->step_time = 0;
+    a->step_wall_start = analysis_wall_seconds();
     a->last_dt = 0; /* no extrapolation across a step boundary */
     a->increment = 0;
     a->force_scale_sum = a->flow_scale_sum = 0;

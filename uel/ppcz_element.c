@@ -9,7 +9,8 @@
  * continuity equation per unit length,
  *     dw_s/dt + dq/ds + q_top + q_bottom = 0,
  * in weak form, with storage width w_s = delta_n (signed), flow width
- * w = <delta_n> + g0, q from fracture_flow.c, leak-off q_top = ct (p_f - p_top)
+ * w = <delta_n> + g0 (at each point, or the element's mean, JPROPS(2)), q from
+ * fracture_flow.c, leak-off q_top = ct (p_f - p_top)
  * and q_bottom = cb (p_f - p_bottom).  In the 14-dof form p_top and p_bottom are
  * the corner pore pressures of the faces and the leaked volume enters those
  * corners' flow rows, so volume is conserved exactly; in the 10-dof form they
@@ -134,6 +135,30 @@ static void separation_of(const struct dof_layout *l, const struct midplane *g, 
     separation[1] = g->tangent[0] * jump[0] + g->tangent[1] * jump[1];
 }
 
+/* The element's mean open width <delta_n> over its integration points and its
+ * derivative by U.  As the width of the whole flow channel it keeps a tip
+ * element, open at one end and shut at the other, from conducting as if it
+ * were half open: a per-point conductance gives it (w1^3 + w2^3)/2. */
+static double mean_opening(const struct dof_layout *l, const struct midplane *g, const double *xi,
+                           int npoints, const double *u, int nd, double *d_mean)
+{
+    double mean = 0.0;
+    for (int k = 0; k < nd; k++)
+        d_mean[k] = 0.0;
+    for (int ip = 0; ip < npoints; ip++) {
+        double separation[2];
+        separation_of(l, g, xi[ip], u, separation);
+        if (separation[0] <= 0)
+            continue;
+        struct jump_operator b;
+        jump_operator_at(l, g, xi[ip], &b);
+        mean += separation[0] / npoints;
+        for (int c = 0; c < 8; c++)
+            d_mean[b.dof[c]] += b.row[0][c] / npoints;
+    }
+    return mean;
+}
+
 int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, double *amatrx,
                           double *svars, double *energy, char *why, size_t why_size)
 {
@@ -157,6 +182,10 @@ int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, dou
     const double dpsi_ds[2] = {-1.0 / g.length, 1.0 / g.length};
     const double rate_factor = call->transient && call->dtime > 0 ? 1.0 / call->dtime : 0.0;
     double elastic_energy = 0.0, work_increment = 0.0, elastic_old = 0.0;
+    const int element_channel = m->conductance == PPCZ_CONDUCTANCE_ELEMENT;
+    double d_channel[MAX_DOF];
+    const double channel =
+        element_channel ? mean_opening(&l, &g, xi, npoints, call->u, nd, d_channel) : 0.0;
 
 #define K(i, j) k[(i) + (j) * nd]
     for (int ip = 0; ip < npoints; ip++) {
@@ -218,7 +247,7 @@ int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, dou
         const double d_open = separation[0] > 0 ? 1.0 : 0.0;
         const double storage_rate = rate_factor * (separation[0] - separation_old[0]);
         struct fracture_flux q;
-        fracture_flow_flux(m, open + m->initial_gap, gradient, &q);
+        fracture_flow_flux(m, (element_channel ? channel : open) + m->initial_gap, gradient, &q);
 
         double p_top = m->formation_pressure, p_bottom = m->formation_pressure;
         if (l.pore_pressure[0] >= 0) {
@@ -234,8 +263,13 @@ int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, dou
                                    dpsi_ds[f] * q.flux);
             /* opening: storage rate and conductivity */
             for (int c = 0; c < 8; c++)
-                K(row, b.dof[c]) += ds * (psi[f] * rate_factor - dpsi_ds[f] * q.d_width * d_open) *
-                                    b.row[0][c];
+                K(row, b.dof[c]) += ds * psi[f] * rate_factor * b.row[0][c];
+            if (element_channel)
+                for (int c = 0; c < nd; c++)
+                    K(row, c) -= ds * dpsi_ds[f] * q.d_width * d_channel[c];
+            else
+                for (int c = 0; c < 8; c++)
+                    K(row, b.dof[c]) -= ds * dpsi_ds[f] * q.d_width * d_open * b.row[0][c];
             for (int h = 0; h < 2; h++)
                 K(row, l.fluid[h]) += ds * (psi[f] * (m->leakoff_top + m->leakoff_bottom) * psi[h] -
                                             dpsi_ds[f] * q.d_gradient * dpsi_ds[h]);

@@ -86,12 +86,21 @@ enum ppcz_uel_prop {
 
 /* JPROPS (optional integer properties). */
 enum ppcz_uel_jprop {
-    PPCZ_JPROP_INTEGRATION = 0 /* 0 default (nodal), 1 Gauss, 2 nodal (Newton-Cotes) */
+    PPCZ_JPROP_INTEGRATION = 0, /* 0 default (nodal), 1 Gauss, 2 nodal (Newton-Cotes) */
+    PPCZ_JPROP_CONDUCTANCE = 1  /* 0 default (per point), 1 per point, 2 element opening */
 };
 enum ppcz_uel_integration {
     PPCZ_INTEGRATION_DEFAULT = 0,
     PPCZ_INTEGRATION_GAUSS = 1,
     PPCZ_INTEGRATION_NODAL = 2
+};
+/* Where the fracture conductance w^3/(12 mu) takes its width: at each
+ * integration point, or once from the element's mean opening (the aperture
+ * of the element as a flow channel; see docs/uel.md). */
+enum ppcz_uel_conductance {
+    PPCZ_CONDUCTANCE_DEFAULT = 0,
+    PPCZ_CONDUCTANCE_POINT = 1,
+    PPCZ_CONDUCTANCE_ELEMENT = 2
 };
 
 /* SVARS: two integration points along the element, four values each. */

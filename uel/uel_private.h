@@ -34,6 +34,7 @@ struct ppcz_material {
     double formation_pressure;    /* p_far (Pa), 10-dof form */
     double max_damage;            /* Dmax in (0, 1] */
     int integration;              /* PPCZ_INTEGRATION_GAUSS or _NODAL */
+    int conductance;              /* PPCZ_CONDUCTANCE_POINT or _ELEMENT */
 };
 
 /* Read and validate PROPS and JPROPS.  On failure writes the reason into

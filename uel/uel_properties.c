@@ -81,5 +81,15 @@ int uel_read_material(const double *props, int nprops, const int *jprops, int nj
                           "JPROPS(%d) = %g: integration must be 0 (default), 1 (Gauss) "
                           "or 2 (nodal)", PPCZ_JPROP_INTEGRATION + 1, (double)scheme);
     }
+    m->conductance = PPCZ_CONDUCTANCE_POINT;
+    if (njprop > PPCZ_JPROP_CONDUCTANCE && jprops) {
+        int rule = jprops[PPCZ_JPROP_CONDUCTANCE];
+        if (rule == PPCZ_CONDUCTANCE_ELEMENT)
+            m->conductance = PPCZ_CONDUCTANCE_ELEMENT;
+        else if (rule != PPCZ_CONDUCTANCE_DEFAULT && rule != PPCZ_CONDUCTANCE_POINT)
+            return reject(why, why_size,
+                          "JPROPS(%d) = %g: conductance must be 0 (default), 1 (per point) "
+                          "or 2 (element opening)", PPCZ_JPROP_CONDUCTANCE + 1, (double)rule);
+    }
     return UEL_OK;
 }

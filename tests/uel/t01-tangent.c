@@ -183,6 +183,7 @@ int main(void)
     const int procedures[] = {1, 2, 61, 62, 63, 64, 65};
     const int forms[] = {14, 10};
     const int schemes[] = {PPCZ_INTEGRATION_GAUSS, PPCZ_INTEGRATION_NODAL};
+    const int channels[] = {PPCZ_CONDUCTANCE_POINT, PPCZ_CONDUCTANCE_ELEMENT};
     double worst_regime[REGIME_COUNT] = {0};
     int requests_ok = 1, evaluations = 0;
 
@@ -191,12 +192,13 @@ int main(void)
             for (int fl = 0; fl < FLOW_COUNT; fl++)
                 for (int pi = 0; pi < 7; pi++)
                     for (int si = 0; si < 2; si++)
-                        for (int sample = 0; sample < 2; sample++) {
+                        for (int sample = 0; sample < 4; sample++) {
                             struct uel_host h;
                             host_init(&h, forms[fi]);
                             host_place(&h, uniform(-1, 1), uniform(-1, 1), uniform(0.005, 0.02),
                                        uniform(0, 6.283));
                             h.jprops[0] = schemes[si];
+                            h.jprops[1] = channels[sample % 2];
                             h.lflags[0] = procedures[pi];
                             set_flow(&h, (enum flow)fl);
                             double normal[2], shear[2];
@@ -223,9 +225,10 @@ int main(void)
                             if (e > worst_regime[r])
                                 worst_regime[r] = e;
                             if (!(e <= 1e-6))
-                                printf("  %s, %s, NDOFEL %d, LFLAGS(1) %d, %s: error %.2e\n",
-                                       regime_name[r], flow_name[fl], forms[fi], procedures[pi],
-                                       si ? "nodal" : "Gauss", e);
+                                printf("  %s, %s, NDOFEL %d, LFLAGS(1) %d, %s, %s conductance: "
+                                       "error %.2e\n", regime_name[r], flow_name[fl], forms[fi],
+                                       procedures[pi], si ? "nodal" : "Gauss",
+                                       sample % 2 ? "element" : "point", e);
                             requests_ok &= requests_agree(&h, u, du);
                         }
     printf("%d states checked\n", evaluations);

@@ -61,6 +61,7 @@ int main(void)
     FRESH(14); h.nprops = 13;                     expect_fatal(&h, "13 properties", "NPROPS = 13");
     FRESH(14); h.nprops = 17;                     expect_fatal(&h, "17 properties", "NPROPS = 17");
     FRESH(14); h.jprops[0] = 7;                   expect_fatal(&h, "bad integration scheme", "JPROPS(1)");
+    FRESH(14); h.jprops[1] = 3;                   expect_fatal(&h, "bad conductance rule", "JPROPS(2)");
     FRESH(12);                                    expect_fatal(&h, "NDOFEL 12", "NDOFEL = 12");
     FRESH(14); h.lflags[0] = 11;                  expect_fatal(&h, "dynamic procedure", "LFLAGS(1) = 11");
     FRESH(14); h.lflags[1] = 1;                   expect_fatal(&h, "NLGEOM", "NLGEOM");

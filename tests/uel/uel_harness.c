@@ -23,8 +23,9 @@ void host_init(struct uel_host *h, int ndofel)
         1.0            /* Dmax */
     };
     memcpy(h->props, props, sizeof props);
-    h->njprop = 1;
+    h->njprop = 2;
     h->jprops[0] = PPCZ_INTEGRATION_DEFAULT;
+    h->jprops[1] = PPCZ_CONDUCTANCE_DEFAULT;
     h->lflags[0] = PPCZ_PROC_TRANSIENT_AUTO;
     h->lflags[2] = PPCZ_REQUEST_RESIDUAL_AND_JACOBIAN;
     h->dtime = 1e-3;

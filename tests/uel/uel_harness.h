@@ -9,7 +9,7 @@ struct uel_host {
     int ndofel;
     int nprops;
     double props[16];
-    int jprops[1];
+    int jprops[2];
     int njprop;
     double coords[12];     /* COORDS(2, 6) */
     double svars[8];       /* start-of-increment state, updated by calls */

@@ -25,13 +25,8 @@ $(PPCZ_RUN): $(OBJ)/driver/main.o $(DRIVER_A) $(UEL_A) $(COMMON_A)
 # Tests: tests/driver/tNN-*.c, one program each, sharing the deck-writing helper.
 DRIVER_TEST_SRC  := $(wildcard tests/driver/t[0-9][0-9]-*.c)
 DRIVER_TESTS     := $(DRIVER_TEST_SRC:tests/driver/%.c=$(BUILD)/tests/driver/%)
-# KGD does not meet issue 3's 3 % bounds yet (half-length +7 % M-vertex, -5 %
-# K-vertex; docs/driver.md): it is kept whole, with its bounds, in
-# `make check-kgd` (and its tables in `make bench`), but out of `make check`
-# until the tip-element conductance is mended.
+# KGD (t10, about 1.5 min) is in make check; `make check-kgd` runs it alone.
 KGD_TEST         := $(BUILD)/tests/driver/t10-kgd
-DRIVER_TESTS     := $(filter-out $(KGD_TEST),$(DRIVER_TESTS))
-TEST_HELPERS     += $(KGD_TEST)
 DRIVER_TEST_HELP := $(OBJ)/tests/driver/test_decks.o $(OBJ)/tests/driver/kgd_case.o
 TESTS            += $(DRIVER_TESTS)
 

@@ -15,7 +15,8 @@
 
 static void table(int toughness, const double *cells, int count)
 {
-    printf("KGD %s-dominated (docs/verification), OpenBLAS 1 thread, METIS + UMFPACK\n",
+    printf("KGD %s-dominated (docs/verification), Gauss points, element-opening "
+           "conductance, dtmax = cell x 1 s/m; OpenBLAS 1 thread, METIS + UMFPACK\n",
            toughness ? "toughness" : "viscosity");
     printf("%8s %10s %9s %8s %9s %8s %8s %8s %10s %9s\n", "cell_m", "cells/l", "seconds",
            "newton", "cutbacks", "err_l", "err_w0", "err_p0", "mass_bal", "status");

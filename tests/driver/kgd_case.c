@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "ppcz_uel.h"
 #include "test_decks.h"
 
 kgd_case kgd_viscosity_case(double cell)
@@ -17,7 +18,14 @@ kgd_case kgd_viscosity_case(double cell)
     kgd_case c = {.regime = KGD_VISCOSITY, .young = 30e9, .poisson = 0.25, .injection = 1e-4,
                   .viscosity = 1e-3, .fracture_energy = 0.05, .penalty = 1e12, .gap = 1e-6,
                   .duration = 100, .cell = cell, .path_length = 24, .domain = 800,
-                  .tolerance = 1e-9, .max_increment = 2.0};
+                  .tolerance = 1e-9};
+    /* The scheme that converges on this case (docs/driver.md): Gauss points,
+     * the element's mean opening as its flow width, and increments of at
+     * most cell x 1 s/m, about ten while the tip (0.1 m/s at 100 s) crosses
+     * a cell. */
+    c.integration = PPCZ_INTEGRATION_GAUSS;
+    c.conductance = PPCZ_CONDUCTANCE_ELEMENT;
+    c.max_increment = cell * 1.0;
     double e_plane = c.young / (1 - c.poisson * c.poisson);
     c.strength = sqrt(e_plane * c.fracture_energy / (2 * cell));
     return c;
@@ -62,7 +70,7 @@ static int write_deck(const kgd_case *c, const char *path, test_crack *crack, do
     crack->ys = ys;
     crack->ny = test_graded_lines(0.5 * c->cell, 0, 1.25, c->domain, ys, 1024);
     crack->path_cells = path_cells;
-    crack->integer_properties = 1;
+    crack->integer_properties = 2;
     FILE *f = fopen(path, "w");
     if (!f)
         return -1;
@@ -73,10 +81,10 @@ static int write_deck(const kgd_case *c, const char *path, test_crack *crack, do
                "*ELASTIC\n%.9g, %.9g\n", c->young, c->poisson);
     /* Kn, Ks, tn0, ts0, GIc, GIIc, eta, mu, n', ct, cb, g0, zeta, thick, p_far, Dmax */
     fprintf(f, "*UEL PROPERTY, ELSET=CRACK\n%.9g, %.9g, %.9g, %.9g, %.9g, %.9g, 2.0, %.9g,\n"
-               "1.0, %.9g, %.9g, %.9g, %.9g, 1.0, 0.0, 1.0, %d\n",
+               "1.0, %.9g, %.9g, %.9g, %.9g, 1.0, 0.0, 1.0, %d, %d\n",
             c->penalty, c->penalty, c->strength, c->strength, c->fracture_energy,
             c->fracture_energy, c->viscosity, c->leakoff, c->leakoff, c->gap, c->regularization,
-            c->integration);
+            c->integration, c->conductance);
     fprintf(f, "*BOUNDARY\nXSYMM, 1, 1\nFAR_X, 1, 2\nFAR_Y, 1, 2\n");
     fprintf(f, "*STEP, NAME=inject, INC=100000, AMPLITUDE=STEP\n*SOILS, CONSOLIDATION, UTOL=1e9\n"
                "%.9g, %.9g, %.9g, %.9g\n", 1e-3, c->duration, 1e-9, c->max_increment);
@@ -101,6 +109,27 @@ static double front_at(const double *x, const double *w, int n, double level)
     if (last + 1 >= n)
         return x[n - 1];
     return x[last] + (w[last] - level) / (w[last] - w[last + 1]) * (x[last + 1] - x[last]);
+}
+
+/* The half-length of the elastic crack whose opening the body of the fracture
+ * has: a least-squares fit of w^2 = w0^2 (1 - x^2/l^2), the K-vertex profile,
+ * over the nodes up to 0.8 of the traction-free tip.  A cohesive crack is
+ * compared with LEFM through this equivalent crack: its traction-free tip
+ * lies behind the LEFM tip and its process-zone front ahead of it. */
+static double equivalent_elastic_length(const double *x, const double *w, int n, double tip)
+{
+    double s1 = 0, sx = 0, sxx = 0, sy = 0, sxy = 0;
+    for (int i = 0; i < n; i++) {
+        if (x[i] > 0.8 * tip || w[i] <= 0)
+            continue;
+        double x2 = x[i] * x[i], y = w[i] * w[i];
+        s1 += 1; sx += x2; sxx += x2 * x2; sy += y; sxy += x2 * y;
+    }
+    double det = s1 * sxx - sx * sx;
+    if (s1 < 3 || det <= 0)
+        return 0.0;
+    double a = (sxx * sy - sx * sxy) / det, slope = (s1 * sxy - sx * sy) / det;
+    return a > 0 && slope < 0 ? sqrt(-a / slope) : 0.0;
 }
 
 /* The fracture tip: the traction-free tip, where the opening reaches the
@@ -149,7 +178,10 @@ int kgd_run(const kgd_case *c, const char *deck_path, kgd_result *r)
         r->opening = w[0];
         r->pressure = ppcz_analysis_node_value(
             analysis, ppcz_model_node_row(model, TEST_FLUID_BASE), 8);
-        r->length = tip_of(c, x, w, n);
+        r->traction_free_tip = tip_of(c, x, w, n);
+        r->length = c->regime == KGD_TOUGHNESS
+                        ? equivalent_elastic_length(x, w, n, r->traction_free_tip)
+                        : r->traction_free_tip;
         r->process_zone_front = front_at(x, w, n, c->strength / c->penalty);
         ppcz_volumes v;
         ppcz_analysis_volumes(analysis, &v);

@@ -21,11 +21,15 @@ typedef struct kgd_case {
     double regularization;            /* viscous regularization time zeta (s) */
     double max_increment;             /* largest time increment (s) */
     int integration;                  /* JPROPS(1): 0 default (nodal), 1 Gauss */
+    int conductance;                  /* JPROPS(2): 0 default (per point), 2 element opening */
     double leakoff;                   /* ct = cb (m/(Pa s)), to the formation at p_far = 0 */
 } kgd_case;
 
 typedef struct kgd_result {
-    double length, opening, pressure;       /* measured at the end */
+    double length, opening, pressure;       /* measured at the end; length: the
+                                               traction-free tip (M), the
+                                               equivalent elastic crack (K) */
+    double traction_free_tip;               /* opening = 2 G_c / tn0 */
     double process_zone_front;              /* where damage begins */
     double length_ref, opening_ref, pressure_ref;
     double balance_error, toughness_number; /* K_m */

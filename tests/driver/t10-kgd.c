@@ -9,13 +9,15 @@
 #include "test_decks.h"
 #include "test_report.h"
 
-/* Experiment overrides (not used by make check): KGD_GAUSS, KGD_ZETA, KGD_DTMAX,
- * KGD_STRENGTH, KGD_GAP, KGD_PENALTY, KGD_VISCOSITY, KGD_LEAKOFF, KGD_CELL,
+/* Experiment overrides (not used by make check): KGD_GAUSS, KGD_CONDUCTANCE,
+ * KGD_ZETA, KGD_DTMAX, KGD_STRENGTH, KGD_GAP, KGD_PENALTY, KGD_VISCOSITY, KGD_LEAKOFF, KGD_CELL,
  * KGD_DOMAIN, KGD_DURATION, KGD_PATH, KGD_ONLY=M|K. */
 static void overrides(kgd_case *c)
 {
     if (getenv("KGD_GAUSS"))
         c->integration = atoi(getenv("KGD_GAUSS"));
+    if (getenv("KGD_CONDUCTANCE"))
+        c->conductance = atoi(getenv("KGD_CONDUCTANCE"));
     if (getenv("KGD_ZETA"))
         c->regularization = atof(getenv("KGD_ZETA"));
     if (getenv("KGD_DTMAX"))
@@ -45,7 +47,9 @@ static void check(const char *label, kgd_case *c, const char *deck)
     CHECK(kgd_run(c, deck, &r) == 0);
     printf("%s: K_m = %.3g, cell %.3g m, %d increments, %d iterations, %d cutbacks, %.1f s\n",
            label, r.toughness_number, c->cell, r.increments, r.iterations, r.cutbacks, r.seconds);
-    printf("  process zone front at %.3f m\n", r.process_zone_front);
+    printf("  traction-free tip at %.3f m, process zone front at %.3f m%s\n",
+           r.traction_free_tip, r.process_zone_front,
+           c->regime == KGD_TOUGHNESS ? " (half-length: the equivalent elastic crack)" : "");
     printf("  half-length %.4f m (ref %.4f), wellbore opening %.4e m (ref %.4e), net "
            "pressure %.4e Pa (ref %.4e)\n", r.length, r.length_ref, r.opening, r.opening_ref,
            r.pressure, r.pressure_ref);
@@ -64,9 +68,9 @@ static void check(const char *label, kgd_case *c, const char *deck)
 
 int main(void)
 {
-    /* the finest meshes that fit the time of make check: 62 and 40 cells per
-     * half-length (about 40 s and 30 s here); make bench has the others */
-    double cell_m = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 0.25;
+    /* 31 and 40 cells per half-length (about 40 s and 50 s here on a shared
+     * machine); make bench has the other meshes */
+    double cell_m = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 0.5;
     double cell_k = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 0.5;
     const char *only = getenv("KGD_ONLY");
     if (!only || only[0] == 'M') {

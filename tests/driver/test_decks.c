@@ -185,9 +185,12 @@ void test_write_crack_mesh(FILE *f, const test_crack *c)
                     test_crack_lower(c, i + 1, j + 1), test_crack_lower(c, i + 1, j),
                     test_crack_lower(c, i, j));
         }
+    char integer_properties[32];
+    snprintf(integer_properties, sizeof integer_properties, ", I PROPERTIES=%d",
+             c->integer_properties);
     fprintf(f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, "
                "UNSYMM%s\n%s\n5, 8\n*ELEMENT, TYPE=U1, ELSET=CRACK\n",
-            c->integer_properties ? ", I PROPERTIES=1" : "", c->coupled ? "1, 2, 8" : "1, 2");
+            c->integer_properties ? integer_properties : "", c->coupled ? "1, 2, 8" : "1, 2");
     for (int i = 0; i < c->path_cells; i++)
         fprintf(f, "%d, %d, %d, %d, %d, %d, %d\n", TEST_CRACK_BASE + i,
                 test_crack_lower(c, i, 0), test_crack_lower(c, i + 1, 0),

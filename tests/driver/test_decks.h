@@ -59,7 +59,7 @@ typedef struct test_crack {
     const double *xs; int nx;   /* x lines, xs[0] = 0 */
     const double *ys; int ny;   /* y lines of the upper half, ys[0] = 0 */
     int path_cells;             /* cohesive elements along x */
-    int integer_properties;     /* 1: the type takes JPROPS(1) (integration rule) */
+    int integer_properties;     /* JPROPS count: 1 integration rule, 2 and the conductance */
     const char *bulk_type;      /* NULL: CPE4 */
     int coupled;                /* 1: the 14-dof form (corners carry dof 8 too) */
 } test_crack;

@@ -182,6 +182,14 @@ static double in_situ_wall_pressure(const struct ppcz_scene *s, const struct ppc
     return -(nx * nx * total[0] + 2 * nx * ny * total[2] + ny * ny * total[1]);
 }
 
+/* JPROPS of the PPCZ type (docs/uel.md), written only when the scene asks for
+ * other than the element's defaults: integration rule, conductance rule. */
+static void write_element_scheme(FILE *f, const struct ppcz_scene *s)
+{
+    if (s->integration != 0 || s->conductance != 0)
+        fprintf(f, "%d, %d\n", s->integration ? 1 : 2, s->conductance ? 2 : 1);
+}
+
 static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_model *m,
                        const struct ppcz_deck_info *info, int *quad_id)
 {
@@ -217,8 +225,10 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
                 fprintf(f, "%d, %d, %d, %d, %d\n", id, v[0] + 1, v[1] + 1, v[2] + 1, v[3] + 1);
             }
     }
-    fprintf(f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, UNSYMM\n"
-               "%s\n5, 8\n", poro ? "1, 2, 8" : "1, 2");
+    const int scheme_set = s->integration != 0 || s->conductance != 0;
+    fprintf(f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, "
+               "UNSYMM%s\n%s\n5, 8\n", scheme_set ? ", I PROPERTIES=2" : "",
+            poro ? "1, 2, 8" : "1, 2");
     for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
         if (m->class_count[cls] == 0)
             continue;
@@ -258,6 +268,7 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
         fputs("*UEL PROPERTY, ELSET=COH_WELLBORE\n", f);
         for (int i = 0; i < 16; i++)
             fprintf(f, i % 8 == 7 ? "%.10g\n" : "%.10g, ", p[i]);
+        write_element_scheme(f, s);
     }
     for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
         double p[16];
@@ -268,6 +279,7 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
                    "*UEL PROPERTY, ELSET=%s\n", class_elset[cls]);
         for (int i = 0; i < 16; i++)
             fprintf(f, i % 8 == 7 ? "%.10g\n" : "%.10g, ", p[i]);
+        write_element_scheme(f, s);
     }
     fprintf(f, "*NSET, NSET=BULK_NODES, GENERATE\n1, %d, 1\n", nb);
     if (n > nb)

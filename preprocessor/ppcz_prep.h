@@ -110,6 +110,8 @@ struct ppcz_scene {
     double initial_gap;         /* g0 (m) */
     double viscous_regularization; /* zeta (s) */
     double max_damage;          /* Dmax */
+    int integration;            /* JPROPS(1): 0 nodal (the element's default), 1 Gauss */
+    int conductance;            /* JPROPS(2): 0 per point (default), 1 element opening */
 
     int injection_location;     /* enum ppcz_injection_location */
     int injection_mode;         /* enum ppcz_injection_mode */

@@ -95,6 +95,8 @@ static const struct scene_key keys[] = {
     {"cohesive", "initial_gap_m", K_DOUBLE, F(initial_gap), 1, 0, 1, NULL},
     {"cohesive", "viscous_regularization_s", K_DOUBLE, F(viscous_regularization), 1, 0, 1e9, NULL},
     {"cohesive", "max_damage", K_DOUBLE, F(max_damage), 1, 0.5, 1, NULL},
+    {"cohesive", "integration", K_ENUM, F(integration), 1, 0, 0, "nodal|gauss"},
+    {"cohesive", "conductance", K_ENUM, F(conductance), 1, 0, 0, "point|element"},
     {"injection", "location", K_ENUM, F(injection_location), 1, 0, 0, "wellbore|point"},
     {"injection", "mode", K_ENUM, F(injection_mode), 1, 0, 0, "rate|pressure"},
     {"injection", "rate_m3_s", K_DOUBLE, F(injection_rate), 1, 0, 1e6, NULL},

@@ -136,6 +136,18 @@ int main(void)
     CHECK(d && !strstr(d, "CPE4P") && !strstr(d, "*PERMEABILITY"));
     free(d);
 
+    /* The element scheme: JPROPS(1) Gauss, JPROPS(2) element opening, after
+     * the 16 PROPS of every PPCZ property; none by default. */
+    CHECK(run(DIR "t06.ini -o " DIR "t06-s.inp --set cohesive.integration=gauss "
+              "--set cohesive.conductance=element") == 0);
+    char *sch = read_text(DIR "t06-s.inp", NULL);
+    CHECK(sch && strstr(sch, "UNSYMM, I PROPERTIES=2\n"));
+    CHECK(sch && strstr(sch, ", 0.9999\n1, 2\n"));
+    free(sch);
+    char *plain = read_text(DIR "t06-d.inp", NULL);
+    CHECK(plain && !strstr(plain, "I PROPERTIES"));
+    free(plain);
+
     /* Bad scenes: non-zero exit, the line named, no deck left behind. */
     CHECK(write_text(DIR "t06-bad.ini", "[domain]\nwidth_m = 0.1\nhieght_m = 0.1\n") == 0);
     unlink(DIR "t06-bad.inp");

@@ -35,17 +35,38 @@ typedef struct sparse_pattern {
     int *diagonal;     /* [n] position of (i, i) */
 } sparse_pattern;
 
+/* GMRES with a fixed right preconditioner (krylov.c): op->multiply(v) = A v,
+ * op->precondition(v) ~ A^-1 v.  Returns the iterations taken, or -1 when
+ * max_iterations were not enough (x then untouched). */
+typedef struct krylov_operator {
+    void (*multiply)(void *context, const double *in, double *out);
+    void (*precondition)(void *context, const double *in, double *out);
+    void *context;
+} krylov_operator;
+typedef struct krylov_workspace krylov_workspace;
+int krylov_workspace_create(int n, int capacity, krylov_workspace **workspace);
+void krylov_workspace_destroy(krylov_workspace *workspace);
+int krylov_gmres(krylov_workspace *workspace, const krylov_operator *op, const double *b,
+                 double *x, int max_iterations, double tolerance, double *relative_residual);
+
 typedef struct linear_solver linear_solver;
-int linear_solver_create(const sparse_pattern *pattern, int ordering, linear_solver **solver);
+/* reuse_factorization: solve by GMRES preconditioned with the LU of an
+ * earlier matrix while that is cheaper than a new factorization. */
+int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_factorization,
+                         linear_solver **solver);
 void linear_solver_destroy(linear_solver *solver);
-/* Factor the matrix with these values (symbolic analysis only the first time)
- * and solve A x = b. */
+/* Solve A x = b for a matrix with these values: by a new factorization
+ * (symbolic analysis only the first time), or, with reuse, by GMRES on the
+ * factors of an earlier one to the relative residual forcing (Newton's
+ * forcing term; a direct solve is exact to round-off). */
 int linear_solver_solve(linear_solver *solver, const double *values, const double *b,
-                        double *x);
+                        double forcing, double *x);
 /* Statistics for progress and benchmarks. */
 typedef struct linear_solver_stats {
     int factorizations;
+    int krylov_solves, krylov_iterations, krylov_failures; /* reuse: solved, its work, gave up */
     double symbolic_seconds, numeric_seconds, solve_seconds;
+    double krylov_seconds; /* GMRES, failed attempts included */
     double lu_nonzeros;   /* nnz(L) + nnz(U) of the last factorization */
     double reciprocal_condition; /* UMFPACK's pivot-ratio estimate of the last one */
     const char *ordering; /* "METIS" or "AMD" */

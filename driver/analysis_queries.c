@@ -71,9 +71,12 @@ void ppcz_analysis_solver_report(const ppcz_analysis *a, char *line, int size)
     linear_solver_statistics(a->solver, &st);
     snprintf(line, (size_t)size, "linear solver: %d dofs, %d nonzeros, %s ordering, %d "
              "factorizations, LU nonzeros %.3g (fill %.1f), symbolic %.2f s, numeric %.2f s, "
-             "solve %.2f s", a->dof_count, a->pattern.nnz, st.ordering, st.factorizations,
+             "solve %.2f s; reuse %s: %d GMRES solves (%d iterations, %d given up), %.2f s",
+             a->dof_count, a->pattern.nnz, st.ordering, st.factorizations,
              st.lu_nonzeros, st.lu_nonzeros / (a->pattern.nnz > 0 ? a->pattern.nnz : 1),
-             st.symbolic_seconds, st.numeric_seconds, st.solve_seconds);
+             st.symbolic_seconds, st.numeric_seconds, st.solve_seconds,
+             a->options.reuse_factorization ? "on" : "off", st.krylov_solves,
+             st.krylov_iterations, st.krylov_failures, st.krylov_seconds);
 }
 
 void analysis_time_report(const ppcz_analysis *a, char *line, int size)
@@ -82,12 +85,13 @@ void analysis_time_report(const ppcz_analysis *a, char *line, int size)
     linear_solver_statistics(a->solver, &st);
     double total = analysis_wall_seconds() - a->wall_start;
     double factorization = st.symbolic_seconds + st.numeric_seconds;
-    double other = total - a->assembly_seconds - factorization - st.solve_seconds;
+    double solve = st.solve_seconds + st.krylov_seconds;
+    double other = total - a->assembly_seconds - factorization - solve;
     double percent = total > 0 ? 100 / total : 0;
     snprintf(line, (size_t)size, "wall time: %.2f s = assembly %.2f s (%.1f %%) + factorization "
              "%.2f s (%.1f %%) + solve %.2f s (%.1f %%) + other %.2f s (%.1f %%); assembly threads %d, "
              "element colours %d (%d shared)", total, a->assembly_seconds,
              a->assembly_seconds * percent, factorization, factorization * percent,
-             st.solve_seconds, st.solve_seconds * percent, other, other * percent, a->threads,
+             solve, solve * percent, other, other * percent, a->threads,
              a->colour_count, a->shared_colours);
 }

@@ -1,8 +1,10 @@
 /* linear_solver.c: the unsymmetric sparse solve of each Newton iteration:
  * UMFPACK with a METIS nested-dissection (or AMD) column ordering.  The
  * pattern never changes, so the ordering and UMFPACK's symbolic analysis are
- * done once and kept; each call refactors numerically.  This is the one place
- * that translates UMFPACK and METIS status codes. */
+ * done once and kept; each call refactors numerically, unless the factors of
+ * an earlier matrix, as a GMRES preconditioner, solve the new one for less
+ * than a factorization costs.  This is the one place that translates UMFPACK
+ * and METIS status codes. */
 #include "analysis.h"
 
 #include <malloc.h>
@@ -29,7 +31,25 @@ struct linear_solver {
     void *symbolic, *numeric;
     double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
     linear_solver_stats stats;
+    /* reuse of the factors (numeric, with row_scale, column_scale and scaled
+     * still those of the factored matrix) */
+    int reuse, refactor_next;
+    double factor_flops, factor_lu_nonzeros; /* of the factors at hand */
+    krylov_workspace *krylov;
+    double *krylov_scratch;
+    const double *krylov_values; /* the matrix being solved */
 };
+
+/* GMRES may spend on one solve at most this share of a factorization's time,
+ * counted in LU solves; below REUSE_MIN_ITERATIONS it does not try.  The
+ * count comes from flops, so that a run does not depend on the machine's
+ * load: a GMRES iteration (two triangular solves and a product) runs at
+ * about REUSE_SOLVE_SPEED of the factorization's flop rate (measured: 0.40
+ * on the 4 cm field deck, 0.55 on the demo deck; docs/solver-study.md). */
+#define REUSE_COST_SHARE 0.5
+#define REUSE_SOLVE_SPEED 0.45
+#define REUSE_MIN_ITERATIONS 4
+#define REUSE_MAX_ITERATIONS 40
 
 static int umfpack_failure(int status, const char *what)
 {
@@ -126,13 +146,15 @@ done:
     return status;
 }
 
-int linear_solver_create(const sparse_pattern *pattern, int ordering, linear_solver **out)
+int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_factorization,
+                         linear_solver **out)
 {
     linear_solver *s = calloc(1, sizeof *s);
     if (!s)
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the solver");
     s->pattern = pattern;
     s->ordering = ordering;
+    s->reuse = reuse_factorization;
     if (!getenv("OPENBLAS_NUM_THREADS"))
         openblas_set_num_threads(1);
     /* UMFPACK allocates and frees its large numeric workspace on every
@@ -190,12 +212,94 @@ void linear_solver_destroy(linear_solver *s)
     free(s->column_scale);
     free(s->scaled);
     free(s->scaled_rhs);
+    krylov_workspace_destroy(s->krylov);
+    free(s->krylov_scratch);
     free(s);
 }
 
-int linear_solver_solve(linear_solver *s, const double *values, const double *b, double *x)
+/* The reused system in the factored matrix's scaling: B = R0 A C0, whose
+ * preconditioner (R0 A0 C0)^-1 is the LU at hand; B is near the identity
+ * while A is near A0. */
+static void reuse_multiply(void *context, const double *z, double *out)
+{
+    linear_solver *s = context;
+    const sparse_pattern *p = s->pattern;
+    double *t = s->krylov_scratch;
+    for (int j = 0; j < p->n; j++) {
+        t[j] = s->column_scale[j] * z[j];
+        out[j] = 0;
+    }
+    for (int j = 0; j < p->n; j++) {
+        if (t[j] == 0)
+            continue;
+        for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++)
+            out[p->row[q]] += s->krylov_values[q] * t[j];
+    }
+    for (int i = 0; i < p->n; i++)
+        out[i] *= s->row_scale[i];
+}
+
+static void reuse_precondition(void *context, const double *v, double *z)
+{
+    linear_solver *s = context;
+    const sparse_pattern *p = s->pattern;
+    int status = umfpack_di_solve(UMFPACK_A, p->column_start, p->row, s->scaled, z, v,
+                                  s->numeric, s->control, s->info);
+    if (status != UMFPACK_OK) /* GMRES then breaks down and the matrix is factored */
+        for (int i = 0; i < p->n; i++)
+            z[i] = NAN;
+}
+
+/* Try GMRES on the factors at hand.  1 solved, 0 not tried or not converged
+ * (x untouched), negative an error. */
+static int solve_by_reuse(linear_solver *s, const double *values, const double *b,
+                          double forcing, double *x)
 {
     const sparse_pattern *p = s->pattern;
+    double iteration_flops = 2.0 * (s->factor_lu_nonzeros + p->nnz);
+    double ratio = REUSE_SOLVE_SPEED * s->factor_flops / fmax(iteration_flops, 1.0);
+    int budget = (int)fmin(REUSE_COST_SHARE * ratio, REUSE_MAX_ITERATIONS);
+    if (budget < REUSE_MIN_ITERATIONS)
+        return 0;
+    if (!s->krylov) {
+        PPCZ_CALL(krylov_workspace_create(p->n, REUSE_MAX_ITERATIONS, &s->krylov));
+        s->krylov_scratch = malloc(sizeof(double) * ((size_t)p->n + 1));
+        if (!s->krylov_scratch)
+            return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for the Krylov workspace");
+    }
+    double t0 = analysis_wall_seconds();
+    for (int i = 0; i < p->n; i++)
+        s->scaled_rhs[i] = s->row_scale[i] * b[i];
+    s->krylov_values = values;
+    krylov_operator op = {reuse_multiply, reuse_precondition, s};
+    double residual;
+    int iterations = krylov_gmres(s->krylov, &op, s->scaled_rhs, x, budget, forcing,
+                                  &residual);
+    s->stats.krylov_seconds += analysis_wall_seconds() - t0;
+    if (iterations < 0) {
+        s->stats.krylov_failures++;
+        s->stats.krylov_iterations += budget;
+        return 0;
+    }
+    s->stats.krylov_solves++;
+    s->stats.krylov_iterations += iterations;
+    /* past half the budget the tangent has drifted: factor the next one */
+    s->refactor_next = 2 * iterations > budget;
+    for (int j = 0; j < p->n; j++)
+        x[j] *= s->column_scale[j];
+    return 1;
+}
+
+int linear_solver_solve(linear_solver *s, const double *values, const double *b, double forcing,
+                        double *x)
+{
+    const sparse_pattern *p = s->pattern;
+    if (s->reuse && s->numeric && !s->refactor_next) {
+        int solved = solve_by_reuse(s, values, b, forcing, x);
+        if (solved != 0)
+            return solved < 0 ? solved : 0;
+    }
+    s->refactor_next = 0;
     double t0 = analysis_wall_seconds();
     equilibrate(s, values, b);
     values = s->scaled;
@@ -213,9 +317,13 @@ int linear_solver_solve(linear_solver *s, const double *values, const double *b,
                                     s->control, s->info);
     s->stats.factorizations++;
     s->stats.numeric_seconds += analysis_wall_seconds() - t0;
-    if (status != UMFPACK_OK)
+    if (status != UMFPACK_OK) {
+        umfpack_di_free_numeric(&s->numeric); /* nothing left to reuse */
         return umfpack_failure(status, "numeric factorization");
+    }
     s->stats.lu_nonzeros = s->info[UMFPACK_LNZ] + s->info[UMFPACK_UNZ];
+    s->factor_lu_nonzeros = s->stats.lu_nonzeros;
+    s->factor_flops = s->info[UMFPACK_FLOPS];
     /* UMFPACK's estimate min |U_ii| / max |U_ii|, kept for reports only: with
      * penalty stiffnesses and fracture conductivities in one matrix it reaches
      * 1e-16 on matrices that solve well, so it cannot tell singular ones. */

@@ -1,6 +1,7 @@
 /* main.c: the ppcz-run command line.
  *
  *   ppcz-run DECK.inp [-o RESULTS.h5] [--quiet] [--uel PLUGIN.so] [--ordering metis|amd]
+ *            [--reuse-factorization on|off]
  *
  * Exit status: 0 done, 1 bad input (no result file left behind), 2 not
  * converged (the result file holds every frame up to the last good one and
@@ -33,6 +34,7 @@ static void usage(FILE *to)
 {
     fprintf(to, "usage: ppcz-run DECK.inp [-o RESULTS.h5] [--quiet] [--uel PLUGIN.so] "
                 "[--ordering metis|amd]\n"
+                "       [--reuse-factorization on|off]\n"
                 "exit status: 0 done, 1 bad input, 2 not converged\n");
 }
 
@@ -88,6 +90,13 @@ int main(int argc, char **argv)
                 usage(stderr);
                 return 1;
             }
+        } else if (strcmp(argv[i], "--reuse-factorization") == 0 && i + 1 < argc) {
+            const char *o = argv[++i];
+            if (strcmp(o, "on") != 0 && strcmp(o, "off") != 0) {
+                usage(stderr);
+                return 1;
+            }
+            options.reuse_factorization = strcmp(o, "on") == 0;
         } else if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             usage(stdout);
             return 0;

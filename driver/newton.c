@@ -176,6 +176,23 @@ static int lflag_procedure(const ppcz_step *step)
     }
 }
 
+/* How accurately an iterative solve must meet the Newton system: Eisenstat
+ * and Walker's choice 2, 0.9 (|F_k| / |F_k-1|)^2, at most FORCING_MAX, but
+ * never tighter than needed to bring the residual below half the
+ * convergence tolerance (Kelley's safeguard against oversolving the last
+ * iteration), nor than FORCING_MIN.  Residuals are the field maxima over
+ * their fluxes that the convergence check uses. */
+#define FORCING_MAX 1e-2
+#define FORCING_MIN 1e-8
+static double forcing_term(const ppcz_step *step, double worst, double last)
+{
+    double eta = isfinite(last) && last > 0 ? 0.9 * (worst / last) * (worst / last) : FORCING_MAX;
+    double target = fmin(step->force_tolerance, step->flow_tolerance);
+    if (worst > 0)
+        eta = fmax(eta, 0.5 * target / worst);
+    return fmax(fmin(eta, FORCING_MAX), FORCING_MIN);
+}
+
 int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,
                      double *factor)
 {
@@ -256,7 +273,8 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
         hold_unstiffened(a);
         fix_rows(a);
         dump_matrix(a);
-        int status = linear_solver_solve(a->solver, a->values, a->residual, a->correction);
+        int status = linear_solver_solve(a->solver, a->values, a->residual,
+                                         forcing_term(step, worst, last), a->correction);
         if (status == PPCZ_ERR_NUMERIC) {
             if (!a->options.quiet)
                 fprintf(stderr, "ppcz-run: %s; cutting back\n", ppcz_error_message());

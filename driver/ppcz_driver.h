@@ -211,6 +211,7 @@ typedef struct ppcz_run_options {
     const char *uel_plugin;    /* --uel PLUGIN.so, or NULL for the linked uel_ */
     int quiet;
     int ordering;              /* enum ppcz_ordering */
+    int reuse_factorization;   /* GMRES on earlier LU factors where cheaper (linear_solver.c) */
     int max_cutbacks;          /* per increment; default 5 */
     int max_iterations;        /* per attempt; default 16 */
     int trace_newton;          /* print every iteration's measures (PPCZ_TRACE_NEWTON=1) */

@@ -29,6 +29,8 @@ void ppcz_run_options_default(ppcz_run_options *o)
     o->max_cutbacks = 5;
     o->max_iterations = 16;
     o->trace_newton = getenv("PPCZ_TRACE_NEWTON") != NULL;
+    const char *reuse = getenv("PPCZ_REUSE_FACTORIZATION");
+    o->reuse_factorization = reuse && strcmp(reuse, "1") == 0;
 }
 
 static int build_materials(ppcz_analysis *a)
@@ -166,7 +168,8 @@ int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
     if (status == 0) status = thread_count(a);
     if (status == 0) status = allocate_state(a);
     if (status == 0)
-        status = linear_solver_create(&a->pattern, options->ordering, &a->solver);
+        status = linear_solver_create(&a->pattern, options->ordering,
+                                      options->reuse_factorization, &a->solver);
     if (status == 0) {
         a->fracture_volume_initial = volumes_fracture(a, a->x_initial);
         a->bulk_storage_initial = volumes_bulk_storage(a, a->x_initial);

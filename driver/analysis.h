@@ -51,9 +51,11 @@ int krylov_gmres(krylov_workspace *workspace, const krylov_operator *op, const d
 
 typedef struct linear_solver linear_solver;
 /* reuse_factorization: solve by GMRES preconditioned with the LU of an
- * earlier matrix while that is cheaper than a new factorization. */
+ * earlier matrix while that is cheaper than a new factorization; its
+ * tolerance then holds for each field of row_field (0 or 1 a row; NULL: one
+ * field) relative to that field's part of the right-hand side. */
 int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_factorization,
-                         linear_solver **solver);
+                         const char *row_field, linear_solver **solver);
 void linear_solver_destroy(linear_solver *solver);
 /* Solve A x = b for a matrix with these values: by a new factorization
  * (symbolic analysis only the first time), or, with reuse, by GMRES on the

@@ -38,6 +38,8 @@ struct linear_solver {
     krylov_workspace *krylov;
     double *krylov_scratch;
     const double *krylov_values; /* the matrix being solved */
+    const char *row_field;       /* [n] 0 forces, 1 flows; NULL one field */
+    double field_weight[2];      /* 1 / |scaled right-hand side| of each field */
 };
 
 /* GMRES may spend on one solve at most this share of a factorization's time,
@@ -147,7 +149,7 @@ done:
 }
 
 int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_factorization,
-                         linear_solver **out)
+                         const char *row_field, linear_solver **out)
 {
     linear_solver *s = calloc(1, sizeof *s);
     if (!s)
@@ -155,6 +157,7 @@ int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_
     s->pattern = pattern;
     s->ordering = ordering;
     s->reuse = reuse_factorization;
+    s->row_field = row_field;
     if (!getenv("OPENBLAS_NUM_THREADS"))
         openblas_set_num_threads(1);
     /* UMFPACK allocates and frees its large numeric workspace on every
@@ -217,9 +220,17 @@ void linear_solver_destroy(linear_solver *s)
     free(s);
 }
 
-/* The reused system in the factored matrix's scaling: B = R0 A C0, whose
- * preconditioner (R0 A0 C0)^-1 is the LU at hand; B is near the identity
- * while A is near A0. */
+static double field_weight(const linear_solver *s, int row)
+{
+    return s->field_weight[s->row_field ? s->row_field[row] : 0];
+}
+
+/* The reused system in the factored matrix's scaling, B = R0 A C0, whose
+ * preconditioner (R0 A0 C0)^-1 is the LU at hand: B is near the identity
+ * while A is near A0.  GMRES sees W B W^-1 with W weighting each field's
+ * rows by the inverse norm of its right-hand side, so that its residual
+ * norm is relative to each field's own, not to the largest (the force rows
+ * would hide an inexact flow balance). */
 static void reuse_multiply(void *context, const double *z, double *out)
 {
     linear_solver *s = context;
@@ -236,14 +247,17 @@ static void reuse_multiply(void *context, const double *z, double *out)
             out[p->row[q]] += s->krylov_values[q] * t[j];
     }
     for (int i = 0; i < p->n; i++)
-        out[i] *= s->row_scale[i];
+        out[i] *= s->row_scale[i] * field_weight(s, i);
 }
 
 static void reuse_precondition(void *context, const double *v, double *z)
 {
     linear_solver *s = context;
     const sparse_pattern *p = s->pattern;
-    int status = umfpack_di_solve(UMFPACK_A, p->column_start, p->row, s->scaled, z, v,
+    double *unweighted = s->krylov_scratch;
+    for (int i = 0; i < p->n; i++)
+        unweighted[i] = v[i] / field_weight(s, i);
+    int status = umfpack_di_solve(UMFPACK_A, p->column_start, p->row, s->scaled, z, unweighted,
                                   s->numeric, s->control, s->info);
     if (status != UMFPACK_OK) /* GMRES then breaks down and the matrix is factored */
         for (int i = 0; i < p->n; i++)
@@ -268,8 +282,15 @@ static int solve_by_reuse(linear_solver *s, const double *values, const double *
             return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for the Krylov workspace");
     }
     double t0 = analysis_wall_seconds();
-    for (int i = 0; i < p->n; i++)
+    double norm[2] = {0, 0};
+    for (int i = 0; i < p->n; i++) {
         s->scaled_rhs[i] = s->row_scale[i] * b[i];
+        norm[s->row_field ? s->row_field[i] : 0] += s->scaled_rhs[i] * s->scaled_rhs[i];
+    }
+    for (int k = 0; k < 2; k++)
+        s->field_weight[k] = norm[k] > 0 ? 1.0 / sqrt(norm[k]) : 1.0;
+    for (int i = 0; i < p->n; i++)
+        s->scaled_rhs[i] *= field_weight(s, i);
     s->krylov_values = values;
     krylov_operator op = {reuse_multiply, reuse_precondition, s};
     double residual;

@@ -5,7 +5,7 @@
  * new factorization, to the forcing asked for, and falls back to a
  * factorization, exact to round-off, when the matrix has changed too much;
  * and a PPCZ injection run ends in the same state with reuse as without,
- * with fewer factorizations. */
+ * with fewer factorizations and its mass balance closed. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -164,8 +164,8 @@ static void check_linear_solver(void)
     build_matrix(&p2, &a2, scale);
 
     linear_solver *reuse = NULL, *direct = NULL;
-    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 1, &reuse) == 0);
-    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 0, &direct) == 0);
+    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 1, NULL, &reuse) == 0);
+    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 0, NULL, &direct) == 0);
     linear_solver_stats st;
     CHECK(linear_solver_solve(reuse, a0, b, 1e-10, x) == 0);
     linear_solver_statistics(reuse, &st);
@@ -311,6 +311,15 @@ static void check_run(void)
     test_error_bound("end pressures with reuse against without (max, relative)",
                      difference[1] / range[1], 1e-6);
     CHECK(a->total_increments == b->total_increments);
+    /* the balance closes to round-off with exact solves, and to Newton's
+     * tolerance with inexact ones (docs/solver-study.md: 1e-8 to 4e-7) */
+    ppcz_volumes v[2];
+    for (int k = 0; k < 2; k++)
+        ppcz_analysis_volumes(analysis[k], &v[k]);
+    test_error_bound("mass balance without reuse (relative)", ppcz_volumes_balance_error(&v[0]),
+                     1e-12);
+    test_error_bound("mass balance with reuse (relative)", ppcz_volumes_balance_error(&v[1]),
+                     1e-6);
     for (int k = 0; k < 2; k++) {
         ppcz_analysis_destroy(analysis[k]);
         ppcz_model_destroy(model[k]);

@@ -125,6 +125,7 @@ struct ppcz_analysis {
     double step_time, time, increment_size;
     int step, increment, total_increments;
     int newton_iterations, cutbacks;
+    int attempt_iterations, utol_repeats; /* iterations of every attempt; UTOL redos */
 
     /* linear system */
     sparse_pattern pattern;

@@ -323,10 +323,12 @@ static int run_step(ppcz_analysis *a, int s)
             int status = newton_increment(a, step, dt, &iterations, &factor);
             if (status < 0)
                 return status;
+            a->attempt_iterations += iterations;
             if (status == 0 && step->utol > 0) {
                 double change = largest_pressure_change(a);
                 if (change > step->utol && dt > step->min_increment * (1 + 1e-9)) {
                     dt = fmax(dt * fmax(0.25, 0.85 * step->utol / change), step->min_increment);
+                    a->utol_repeats++;
                     continue;
                 }
             }

@@ -182,11 +182,17 @@ static double in_situ_wall_pressure(const struct ppcz_scene *s, const struct ppc
     return -(nx * nx * total[0] + 2 * nx * ny * total[2] + ny * ny * total[1]);
 }
 
-/* JPROPS of the PPCZ type (docs/uel.md), written only when the scene asks for
- * other than the element's defaults: integration rule, conductance rule. */
+/* JPROPS of the PPCZ type (docs/uel.md): written only when the scene asks
+ * for other than the element's defaults, so default decks stay unchanged. */
+static int element_scheme_set(const struct ppcz_scene *s)
+{
+    return s->integration != 0 || s->conductance != 0;
+}
+
+/* The JPROPS line: integration rule, conductance rule. */
 static void write_element_scheme(FILE *f, const struct ppcz_scene *s)
 {
-    if (s->integration != 0 || s->conductance != 0)
+    if (element_scheme_set(s))
         fprintf(f, "%d, %d\n", s->integration ? 1 : 2, s->conductance ? 2 : 1);
 }
 
@@ -225,9 +231,8 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
                 fprintf(f, "%d, %d, %d, %d, %d\n", id, v[0] + 1, v[1] + 1, v[2] + 1, v[3] + 1);
             }
     }
-    const int scheme_set = s->integration != 0 || s->conductance != 0;
     fprintf(f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, "
-               "UNSYMM%s\n%s\n5, 8\n", scheme_set ? ", I PROPERTIES=2" : "",
+               "UNSYMM%s\n%s\n5, 8\n", element_scheme_set(s) ? ", I PROPERTIES=2" : "",
             poro ? "1, 2, 8" : "1, 2");
     for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
         if (m->class_count[cls] == 0)

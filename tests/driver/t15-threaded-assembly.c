@@ -25,17 +25,7 @@ static const char *write_deck(const char *name, double normal_stiffness)
     const char *deck = test_path(name);
     FILE *f = fopen(deck, "w");
     test_write_crack_mesh(f, &c);
-    fprintf(f, "*NSET, NSET=FAR\nFAR_X, FAR_Y\n"
-               "*SOLID SECTION, ELSET=BULK, MATERIAL=SANDSTONE\n1.0\n*MATERIAL, NAME=SANDSTONE\n"
-               "*ELASTIC\n10e9, 0.25\n*PERMEABILITY, SPECIFIC=1e4\n1e-7\n"
-               "*POROUS BULK MODULI\n40e9, 2e9\n"
-               "*INITIAL CONDITIONS, TYPE=RATIO\nALLBULK, 0.2\n");
-    fprintf(f, "*UEL PROPERTY, ELSET=CRACK\n%g, 1e12, 1e5, 1e5, 1.0, 1.0, 2.0, 1e-3,\n"
-               "1.0, 1e-12, 1e-12, 1e-6, 0.0, 1.0, 0.0, 1.0\n"
-               "*BOUNDARY\nXSYMM, 1, 1\nFAR, 1, 2\nFAR, 8, 8, 0.0\n"
-               "*STEP, NAME=inject, AMPLITUDE=STEP, INC=1000\n*SOILS, CONSOLIDATION, UTOL=1e7\n"
-               "0.01, 1.0, 1e-8, 0.25\n*CONTROLS, PARAMETERS=FIELD\n1e-10, 1e-4\n"
-               "*CFLOW\nINJECT, , 5e-5\n*END STEP\n", normal_stiffness);
+    test_write_coupled_injection(f, normal_stiffness, 1.0, 0.25, 0);
     fclose(f);
     return deck;
 }

@@ -68,5 +68,12 @@ enum { TEST_LOWER_BASE = 1000000, TEST_FLUID_BASE = 2000000, TEST_CRACK_BASE = 3
 int test_crack_upper(const test_crack *c, int i, int j);
 int test_crack_lower(const test_crack *c, int i, int j);
 void test_write_crack_mesh(FILE *f, const test_crack *c);
+/* After test_write_crack_mesh of a coupled CPE4P crack: a poroelastic
+ * sandstone, the 14-dof PPCZ properties with this normal stiffness, the far
+ * sides drained and fixed, and one consolidation step injecting 5e-5 at
+ * INJECT over period (dt0 0.01, dtmax max_increment; *OUTPUT every
+ * output_frequency increments when > 0). */
+void test_write_coupled_injection(FILE *f, double normal_stiffness, double period,
+                                  double max_increment, int output_frequency);
 /* Lines 0 = x_0 < ... : n_uniform cells of size h, then cells growing by ratio up to xmax. */
 int test_graded_lines(double h, int n_uniform, double ratio, double xmax, double *lines, int max);

@@ -126,6 +126,7 @@ struct ppcz_analysis {
     int step, increment, total_increments;
     int newton_iterations, cutbacks;
     int attempt_iterations, utol_repeats; /* iterations of every attempt; UTOL redos */
+    int slow_attempts; /* attempts given up by the convergence-rate check */
 
     /* linear system */
     sparse_pattern pattern;
@@ -188,6 +189,11 @@ int results_close(ppcz_analysis *a, const char *status);
  * *factor), negative on a fatal error. */
 int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,
                      double *factor);
+/* The convergence-rate check: 1 if, at iteration it (from check_from on, 0
+ * for never), a residual `excess` times the tolerance that fell from `last`
+ * at this rate would not reach the tolerance within max_iterations. */
+int newton_converging_too_slowly(int check_from, int max_iterations, int it, double excess,
+                                 double last);
 double analysis_wall_seconds(void);
 /* analysis_queries.c: one line on where the wall time went since the
  * analysis was created: assembly, factorization, solve and the rest. */

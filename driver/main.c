@@ -59,9 +59,9 @@ static void print_mass_balance(const ppcz_analysis *analysis)
             "relative error %.3e\n", v.injected, v.fracture, v.bulk_storage, v.drained,
             v.far_field, v.leakoff, ppcz_volumes_balance_error(&v));
     fprintf(stderr, "newton iterations %d (%d with the attempts cut back or repeated for UTOL), "
-            "cutbacks %d, UTOL repeats %d\n", ppcz_analysis_newton_iterations(analysis),
-            analysis->attempt_iterations, ppcz_analysis_cutbacks(analysis),
-            analysis->utol_repeats);
+            "cutbacks %d (%d by the convergence-rate check), UTOL repeats %d\n",
+            ppcz_analysis_newton_iterations(analysis), analysis->attempt_iterations,
+            ppcz_analysis_cutbacks(analysis), analysis->slow_attempts, analysis->utol_repeats);
     char line[512];
     ppcz_analysis_solver_report(analysis, line, sizeof line);
     fprintf(stderr, "%s\n", line);

@@ -193,6 +193,34 @@ static double forcing_term(const ppcz_step *step, double worst, double last)
     return fmax(fmin(eta, FORCING_MAX), FORCING_MIN);
 }
 
+/* How far the residual is from convergence: the larger of the two fields'
+ * largest residual over its tolerance times its flux (1 at the tolerance). */
+static double residual_excess(const field_measure f[2], const double flux[2],
+                              const ppcz_step *step)
+{
+    double tolerance[2] = {step->force_tolerance, step->flow_tolerance}, excess = 0;
+    for (int k = 0; k < 2; k++)
+        if (f[k].present && f[k].residual_max > 0)
+            excess = fmax(excess, f[k].residual_max / fmax(tolerance[k] * flux[k], 1e-300));
+    return excess;
+}
+
+/* Abaqus' logarithmic rate check (from iteration I_R): an attempt whose
+ * residual, at its last rate of decrease, would not reach the tolerance
+ * within the iterations left is given up now, not after all of them.  A
+ * cohesive element switching between loading and unloading keeps the
+ * residual near the flux for the rest of such an attempt. */
+int newton_converging_too_slowly(int check_from, int max_iterations, int it, double excess,
+                                 double last)
+{
+    if (check_from <= 0 || it < check_from || excess <= 1 || !isfinite(last))
+        return 0;
+    if (excess >= last)
+        return 1;
+    double needed = log(excess) / -log(excess / last);
+    return it + needed > max_iterations;
+}
+
 int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,
                      double *factor)
 {
@@ -209,7 +237,7 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
                                 .want_matrix = 1};
     field_measure f[2];
     memset(f, 0, sizeof f);
-    double previous[2] = {INFINITY, INFINITY};
+    double previous[2] = {INFINITY, INFINITY}, last_excess = INFINITY;
     int growing = 0, backtracks = 0;
     *factor = 0.25;
     for (int it = 1; it <= a->options.max_iterations; it++) {
@@ -248,6 +276,13 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
         }
         double worst = fmax(f[0].residual_max / fmax(force_flux, 1e-300),
                             f[1].residual_max / fmax(flow_flux, 1e-300));
+        double excess = residual_excess(f, (double[2]){force_flux, flow_flux}, step);
+        if (newton_converging_too_slowly(a->options.rate_check_from, a->options.max_iterations,
+                                         it, excess, last_excess)) {
+            a->slow_attempts++;
+            return 1;
+        }
+        last_excess = excess;
         double last = fmax(previous[0], previous[1]);
         /* Line search, only when needed: a correction after the first that
          * made the residual worse (a cohesive element switching between

@@ -213,7 +213,9 @@ typedef struct ppcz_run_options {
     int ordering;              /* enum ppcz_ordering */
     int reuse_factorization;   /* GMRES on earlier LU factors where cheaper (linear_solver.c) */
     int max_cutbacks;          /* per increment; default 5 */
-    int max_iterations;        /* per attempt; default 16 */
+    int max_iterations;        /* per attempt; default 16 (Abaqus' I_C) */
+    int rate_check_from;       /* iteration of the first convergence-rate check; default 8
+                                * (Abaqus' I_R), 0 for none (PPCZ_RATE_CHECK_FROM=N) */
     int trace_newton;          /* print every iteration's measures (PPCZ_TRACE_NEWTON=1) */
     /* Called after each converged increment (tests); may be NULL. */
     void (*on_increment)(const ppcz_analysis *analysis, void *user);

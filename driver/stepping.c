@@ -28,6 +28,8 @@ void ppcz_run_options_default(ppcz_run_options *o)
     o->ordering = PPCZ_ORDERING_METIS;
     o->max_cutbacks = 5;
     o->max_iterations = 16;
+    const char *rate = getenv("PPCZ_RATE_CHECK_FROM");
+    o->rate_check_from = rate ? atoi(rate) : 8;
     o->trace_newton = getenv("PPCZ_TRACE_NEWTON") != NULL;
     const char *reuse = getenv("PPCZ_REUSE_FACTORIZATION");
     o->reuse_factorization = reuse && strcmp(reuse, "1") == 0;

@@ -27,6 +27,24 @@ int run_capture(const char *command, char *out, size_t size)
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+int run_capture_end(const char *command, char *out, size_t size)
+{
+    FILE *pipe = popen(command, "r");
+    if (!pipe)
+        return -1;
+    size_t n = 0, keep = size / 2;
+    for (int c; (c = fgetc(pipe)) != EOF;) {
+        if (n == size - 1) { /* full: drop the older half */
+            memmove(out, out + (n - keep), keep);
+            n = keep;
+        }
+        out[n++] = (char)c;
+    }
+    out[n] = '\0';
+    int status = pclose(pipe);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 double json_number(const char *json, const char *key, int *found)
 {
     char pattern[64];

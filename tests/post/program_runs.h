@@ -9,6 +9,9 @@
 int run_shell(const char *command);
 /* The same, with its standard output in out[size] (out may be NULL: discarded). */
 int run_capture(const char *command, char *out, size_t size);
+/* The same, keeping the end of a longer output (a run's closing summary):
+ * at least the last size / 2 bytes. */
+int run_capture_end(const char *command, char *out, size_t size);
 /* The number after "key": in a flat JSON object; NaN (and *found = 0) if absent. */
 double json_number(const char *json, const char *key, int *found);
 /* Lines of a text file, -1 if it cannot be read. */

@@ -36,10 +36,13 @@ int main(int argc, char **argv)
     CHECK_MSG(run_capture(command, NULL, 0) == 0, "ppcz-prep the field cut-out");
     snprintf(command, sizeof command, "%sbin/ppcz-run %s/cutout.inp -o %s/cutout.h5 2>&1", build,
              data, data);
-    int solved = run_capture(command, out, sizeof out);
+    int solved = run_capture_end(command, out, sizeof out); /* the summary is last */
     const char *balance = strstr(out, "relative error ");
     double balance_error = balance ? strtod(balance + strlen("relative error "), NULL) : NAN;
     CHECK_MSG(solved == 0, "ppcz-run converges to the end of injection");
+    const char *newton = strstr(out, "newton iterations");
+    if (newton)
+        printf("%.*s\n", (int)strcspn(newton, "\n"), newton);
     test_error_bound("field cut-out: mass balance (relative)", balance_error, 1e-9);
 
     snprintf(command, sizeof command, "%sbin/ppcz-post %s/cutout.h5 --last --json -o %s", build,

@@ -7,6 +7,8 @@ import os
 import subprocess
 import sys
 
+import numpy as np
+
 # Read results that ppcz-run is still writing (it flushes every frame): HDF5's
 # file locking would refuse them.  Must be set before h5py opens a file.
 os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
@@ -97,3 +99,28 @@ def frame_group(h5, frame):
         if number == frame:
             return h5["frames"][name], number
     fail("%s: no frame %d" % (h5.filename, frame))
+
+
+def breakdown_pressure(time, pressure, injected, drop=0.005):
+    """The breakdown of an injection history: the first maximum of the
+    pressure after the injection starts (the last sample with nothing
+    injected) from which it then falls by more than `drop` of itself.
+    Returns ((pressure, time, time since the injection started), None), or
+    (None, the reason) when the pressure only fell or only rose."""
+    time, pressure, injected = (np.asarray(v, dtype=float) for v in (time, pressure, injected))
+    dry = np.nonzero(injected <= 0)[0]
+    start = int(dry[-1]) if dry.size else 0
+    t, p = time[start:], pressure[start:]
+    keep = np.isfinite(p)
+    t, p = t[keep], p[keep]
+    if p.size < 3:
+        return None, "fewer than 3 pressures after the injection starts"
+    peak = 0
+    for i in range(1, p.size):
+        if p[i] > p[peak]:
+            peak = i
+        elif p[i] < (1 - drop) * p[peak]:
+            if peak == 0:
+                return None, "the pressure never rose after the injection started"
+            return (p[peak], t[peak], t[peak] - time[start]), None
+    return None, "the pressure rose to the end (%.4g MPa)" % (p[peak] / 1e6)

@@ -103,7 +103,10 @@ def main():
         h = f.create_group("history")
         t = np.linspace(0, 1, 50)
         h["time"] = t
-        h["injection_pressure"] = 7e7 + 2e7 * np.exp(-5 * t)
+        # a breakdown: a linear rise to 90 MPa at sample 15, then a decay to 70 MPa
+        rise = t[15]
+        h["injection_pressure"] = np.where(t <= rise, 5e7 + 4e7 * t / rise,
+                                           7e7 + 2e7 * np.exp(-5 * (t - rise)))
         h["injected_volume"] = 1e-3 * t
         h["fracture_volume"] = 0.7e-3 * t
         h["leakoff_volume"] = 0.25e-3 * t

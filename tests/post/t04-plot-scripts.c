@@ -58,6 +58,14 @@ int main(int argc, char **argv)
     CHECK(is_picture("morphology-deformed.png"));
     CHECK(is_picture("boxcount.png"));
     CHECK(is_picture("history.png"));
+    /* the synthetic pressure rises linearly to 90 MPa at t = 15/49 s, then decays */
+    char out[1024];
+    snprintf(command, sizeof command, "/usr/bin/python3 scripts/plot-history %s/synthetic.h5 -o %s",
+             data, data);
+    CHECK(run_capture(command, out, sizeof out) == 0);
+    printf("%s", out);
+    CHECK_MSG(strstr(out, "breakdown 90.00 MPa at 0.3061 s of injection") != NULL,
+              "plot-history finds the breakdown");
 
     /* A study table as scripts/study writes it; one failed run is left out. */
     snprintf(command, sizeof command, "%s/study.csv", data);

@@ -152,8 +152,9 @@ clean:
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
-# The field specimen end to end (a script: prep, run, post; several minutes).
-BENCHES += scripts/bench-field
+# The field and validation specimens end to end (scripts: prep, run, post;
+# several minutes and about 25 minutes).
+BENCHES += scripts/bench-field scripts/bench-validation
 
 # Studies that need the driver (its library and test deck writers).
 BENCHES += $(BUILD)/bench/crack-integration

@@ -22,14 +22,25 @@ double analysis_wall_seconds(void)
     return (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
 }
 
+/* PPCZ_RATE_CHECK_FROM=N (0: no check); -1 for a value that is not one, which
+ * ppcz_analysis_create reports. */
+static int rate_check_from_environment(void)
+{
+    const char *value = getenv("PPCZ_RATE_CHECK_FROM");
+    if (!value)
+        return 8;
+    char *end;
+    long from = strtol(value, &end, 10);
+    return end == value || *end || from < 0 || from > 1000 ? -1 : (int)from;
+}
+
 void ppcz_run_options_default(ppcz_run_options *o)
 {
     memset(o, 0, sizeof *o);
     o->ordering = PPCZ_ORDERING_METIS;
     o->max_cutbacks = 5;
     o->max_iterations = 16;
-    const char *rate = getenv("PPCZ_RATE_CHECK_FROM");
-    o->rate_check_from = rate ? atoi(rate) : 8;
+    o->rate_check_from = rate_check_from_environment();
     o->trace_newton = getenv("PPCZ_TRACE_NEWTON") != NULL;
     const char *reuse = getenv("PPCZ_REUSE_FACTORIZATION");
     o->reuse_factorization = reuse && strcmp(reuse, "1") == 0;
@@ -161,7 +172,12 @@ int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
     a->options = *options;
     a->wall_start = analysis_wall_seconds();
     model->quiet = options->quiet;
-    int status = user_element_library_open(options->uel_plugin, &a->library);
+    int status = 0;
+    if (options->rate_check_from < 0)
+        status = PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_RATE_CHECK_FROM=%s: not an iteration number "
+                           "(0 to 1000; 0 for no convergence-rate check)",
+                           getenv("PPCZ_RATE_CHECK_FROM") ? getenv("PPCZ_RATE_CHECK_FROM") : "");
+    if (status == 0) status = user_element_library_open(options->uel_plugin, &a->library);
     if (status == 0) status = check_procedures(a);
     if (status == 0) status = build_materials(a);
     if (status == 0) status = dof_map_build(a);

@@ -6,6 +6,7 @@
  * 5e-3 of the flux, so the excess is the ratio over 5e-3. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "analysis.h"
 #include "test_report.h"
@@ -83,5 +84,19 @@ int main(void)
     CHECK(!newton_converging_too_slowly(8, 16, 7, 1e6, 1e5));
     CHECK(newton_converging_too_slowly(8, 16, 8, 1e6, 1e5));
     CHECK(!newton_converging_too_slowly(8, 16, 12, 0.9, 1e5));
+    /* PPCZ_RATE_CHECK_FROM: a number moves the check, 0 turns it off, anything
+     * else is marked (-1) for ppcz_analysis_create to report */
+    ppcz_run_options options;
+    const char *values[] = {NULL, "12", "0", "eight", "-3", "8x"};
+    const int expected[] = {8, 12, 0, -1, -1, -1};
+    for (int k = 0; k < 6; k++) {
+        if (values[k])
+            setenv("PPCZ_RATE_CHECK_FROM", values[k], 1);
+        else
+            unsetenv("PPCZ_RATE_CHECK_FROM");
+        ppcz_run_options_default(&options);
+        CHECK_MSG(options.rate_check_from == expected[k], "PPCZ_RATE_CHECK_FROM read");
+    }
+    unsetenv("PPCZ_RATE_CHECK_FROM");
     return test_summary();
 }

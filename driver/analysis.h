@@ -49,13 +49,23 @@ void krylov_workspace_destroy(krylov_workspace *workspace);
 int krylov_gmres(krylov_workspace *workspace, const krylov_operator *op, const double *b,
                  double *x, int max_iterations, double tolerance, double *relative_residual);
 
+/* A single-precision copy of UMFPACK's LU factors (lu_factors.c), applied
+ * as the reuse preconditioner: x = A0^-1 b to single-precision rounding, on
+ * up to two threads, the same bits for any count (the copy too takes up to
+ * two). */
+typedef struct lu_factors lu_factors;
+int lu_factors_copy(void *umfpack_numeric, int n, int threads, lu_factors **factors);
+void lu_factors_destroy(lu_factors *factors);
+void lu_factors_solve(const lu_factors *factors, int threads, const double *b, double *x);
+double lu_factors_parallel_share(const lu_factors *factors); /* of the entries, 0..1 */
+
 typedef struct linear_solver linear_solver;
 /* reuse_factorization: solve by GMRES preconditioned with the LU of an
  * earlier matrix while that is cheaper than a new factorization; its
  * tolerance then holds for each field of row_field (0 or 1 a row; NULL: one
  * field) relative to that field's part of the right-hand side. */
 int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_factorization,
-                         const char *row_field, linear_solver **solver);
+                         const char *row_field, int threads, linear_solver **solver);
 void linear_solver_destroy(linear_solver *solver);
 /* Solve A x = b for a matrix with these values: by a new factorization
  * (symbolic analysis only the first time), or, with reuse, by GMRES on the
@@ -69,9 +79,12 @@ typedef struct linear_solver_stats {
     int krylov_solves, krylov_iterations, krylov_failures; /* reuse: solved, its work, gave up */
     double symbolic_seconds, numeric_seconds, solve_seconds;
     double krylov_seconds; /* GMRES, failed attempts included */
+    int copies;            /* single-precision copies of the factors */
+    double copy_seconds, copy_parallel_share; /* their time; the last one's two-thread share */
     double lu_nonzeros;   /* nnz(L) + nnz(U) of the last factorization */
     double reciprocal_condition; /* UMFPACK's pivot-ratio estimate of the last one */
     const char *ordering; /* "METIS" or "AMD" */
+    const char *preconditioner; /* of the reuse: "single-precision copy" or "UMFPACK solve" */
 } linear_solver_stats;
 void linear_solver_statistics(const linear_solver *solver, linear_solver_stats *stats);
 

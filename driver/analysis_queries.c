@@ -71,12 +71,15 @@ void ppcz_analysis_solver_report(const ppcz_analysis *a, char *line, int size)
     linear_solver_statistics(a->solver, &st);
     snprintf(line, (size_t)size, "linear solver: %d dofs, %d nonzeros, %s ordering, %d "
              "factorizations, LU nonzeros %.3g (fill %.1f), symbolic %.2f s, numeric %.2f s, "
-             "solve %.2f s; reuse %s: %d GMRES solves (%d iterations, %d given up), %.2f s",
+             "solve %.2f s; reuse %s: %d GMRES solves (%d iterations, %d given up), %.2f s, "
+             "preconditioner %s (%d copies, %.2f s, last %.0f %% of it on two threads)",
              a->dof_count, a->pattern.nnz, st.ordering, st.factorizations,
              st.lu_nonzeros, st.lu_nonzeros / (a->pattern.nnz > 0 ? a->pattern.nnz : 1),
              st.symbolic_seconds, st.numeric_seconds, st.solve_seconds,
              a->options.reuse_factorization ? "on" : "off", st.krylov_solves,
-             st.krylov_iterations, st.krylov_failures, st.krylov_seconds);
+             st.krylov_iterations, st.krylov_failures, st.krylov_seconds,
+             st.preconditioner,
+             st.copies, st.copy_seconds, 100 * st.copy_parallel_share);
 }
 
 void analysis_time_report(const ppcz_analysis *a, char *line, int size)
@@ -84,7 +87,7 @@ void analysis_time_report(const ppcz_analysis *a, char *line, int size)
     linear_solver_stats st;
     linear_solver_statistics(a->solver, &st);
     double total = analysis_wall_seconds() - a->wall_start;
-    double factorization = st.symbolic_seconds + st.numeric_seconds;
+    double factorization = st.symbolic_seconds + st.numeric_seconds + st.copy_seconds;
     double solve = st.solve_seconds + st.krylov_seconds;
     double other = total - a->assembly_seconds - factorization - solve;
     double percent = total > 0 ? 100 / total : 0;

@@ -10,6 +10,7 @@
 #include <malloc.h>
 #include <math.h>
 #include <metis.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <umfpack.h>
@@ -40,16 +41,25 @@ struct linear_solver {
     const double *krylov_values; /* the matrix being solved */
     const char *row_field;       /* [n] 0 forces, 1 flows; NULL one field */
     double field_weight[2];      /* 1 / |scaled right-hand side| of each field */
+    /* the preconditioner: the single-precision copy of the factors at hand
+     * (made at their first reuse), or UMFPACK's own solve */
+    int single_precision_copy, threads;
+    lu_factors *copy;
 };
 
 /* GMRES may spend on one solve at most this share of a factorization's time,
- * counted in LU solves; below REUSE_MIN_ITERATIONS it does not try.  The
- * count comes from flops, so that a run does not depend on the machine's
- * load: a GMRES iteration (two triangular solves and a product) runs at
- * about REUSE_SOLVE_SPEED of the factorization's flop rate (measured: 0.40
- * on the 4 cm field deck, 0.55 on the demo deck; docs/solver-study.md). */
+ * counted in preconditioner applications; below REUSE_MIN_ITERATIONS it does
+ * not try.  The count comes from flops, so that a run does not depend on the
+ * machine's load: a GMRES iteration (two triangular solves and a product)
+ * runs at REUSE_SOLVE_SPEED of the factorization's flop rate.  Measured on
+ * the field deck at 2 cm (docs/solver-study.md), one thread: UMFPACK's own
+ * solve 0.45 (0.40 at 4 cm, 0.55 on the demo deck); the single-precision
+ * copy 1.73 times that, its making counted with the factorization, hence
+ * 0.8 (on two threads it is faster still, but the count must not depend on
+ * the thread count). */
 #define REUSE_COST_SHARE 0.5
-#define REUSE_SOLVE_SPEED 0.45
+#define REUSE_SOLVE_SPEED_UMFPACK 0.45
+#define REUSE_SOLVE_SPEED_COPY 0.8
 #define REUSE_MIN_ITERATIONS 4
 #define REUSE_MAX_ITERATIONS 40
 
@@ -148,12 +158,32 @@ done:
     return status;
 }
 
-int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_factorization,
-                         const char *row_field, linear_solver **out)
+/* PPCZ_REUSE_SOLVE=umfpack applies the reused factors with UMFPACK's own
+ * solve instead of the single-precision copy (for comparison). */
+static int reuse_solve_environment(int *single_precision_copy)
 {
+    const char *value = getenv("PPCZ_REUSE_SOLVE");
+    *single_precision_copy = 1;
+    if (!value || !*value || strcmp(value, "single") == 0)
+        return 0;
+    if (strcmp(value, "umfpack") == 0) {
+        *single_precision_copy = 0;
+        return 0;
+    }
+    return PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_REUSE_SOLVE=%s: not 'single' or 'umfpack'", value);
+}
+
+int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_factorization,
+                         const char *row_field, int threads, linear_solver **out)
+{
+    int single_precision_copy;
+    PPCZ_CALL(reuse_solve_environment(&single_precision_copy));
     linear_solver *s = calloc(1, sizeof *s);
     if (!s)
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the solver");
+    s->single_precision_copy = single_precision_copy;
+    s->stats.preconditioner = single_precision_copy ? "single-precision copy" : "UMFPACK solve";
+    s->threads = threads;
     s->pattern = pattern;
     s->ordering = ordering;
     s->reuse = reuse_factorization;
@@ -210,6 +240,7 @@ void linear_solver_destroy(linear_solver *s)
         umfpack_di_free_numeric(&s->numeric);
     if (s->symbolic)
         umfpack_di_free_symbolic(&s->symbolic);
+    lu_factors_destroy(s->copy);
     free(s->column_order);
     free(s->row_scale);
     free(s->column_scale);
@@ -257,6 +288,10 @@ static void reuse_precondition(void *context, const double *v, double *z)
     double *unweighted = s->krylov_scratch;
     for (int i = 0; i < p->n; i++)
         unweighted[i] = v[i] / field_weight(s, i);
+    if (s->copy) {
+        lu_factors_solve(s->copy, s->threads, unweighted, z);
+        return;
+    }
     int status = umfpack_di_solve(UMFPACK_A, p->column_start, p->row, s->scaled, z, unweighted,
                                   s->numeric, s->control, s->info);
     if (status != UMFPACK_OK) /* GMRES then breaks down and the matrix is factored */
@@ -271,10 +306,26 @@ static int solve_by_reuse(linear_solver *s, const double *values, const double *
 {
     const sparse_pattern *p = s->pattern;
     double iteration_flops = 2.0 * (s->factor_lu_nonzeros + p->nnz);
-    double ratio = REUSE_SOLVE_SPEED * s->factor_flops / fmax(iteration_flops, 1.0);
+    double speed = s->single_precision_copy ? REUSE_SOLVE_SPEED_COPY : REUSE_SOLVE_SPEED_UMFPACK;
+    double ratio = speed * s->factor_flops / fmax(iteration_flops, 1.0);
     int budget = (int)fmin(REUSE_COST_SHARE * ratio, REUSE_MAX_ITERATIONS);
     if (budget < REUSE_MIN_ITERATIONS)
         return 0;
+    if (s->single_precision_copy && !s->copy) {
+        double t_copy = analysis_wall_seconds();
+        if (lu_factors_copy(s->numeric, p->n, s->threads, &s->copy) < 0) {
+            /* the copy is an optimization: without it UMFPACK's solve serves */
+            fprintf(stderr, "ppcz-run: warning: %s; the reused factors are applied with "
+                    "UMFPACK's solve from here on\n", ppcz_error_message());
+            ppcz_error_clear();
+            s->single_precision_copy = 0;
+            s->stats.preconditioner = "UMFPACK solve (the copy failed)";
+        } else {
+            s->stats.copies++;
+            s->stats.copy_parallel_share = lu_factors_parallel_share(s->copy);
+        }
+        s->stats.copy_seconds += analysis_wall_seconds() - t_copy;
+    }
     if (!s->krylov) {
         PPCZ_CALL(krylov_workspace_create(p->n, REUSE_MAX_ITERATIONS, &s->krylov));
         s->krylov_scratch = malloc(sizeof(double) * ((size_t)p->n + 1));
@@ -334,6 +385,8 @@ int linear_solver_solve(linear_solver *s, const double *values, const double *b,
     }
     if (s->numeric)
         umfpack_di_free_numeric(&s->numeric);
+    lu_factors_destroy(s->copy); /* of the factors being replaced */
+    s->copy = NULL;
     int status = umfpack_di_numeric(p->column_start, p->row, values, s->symbolic, &s->numeric,
                                     s->control, s->info);
     s->stats.factorizations++;

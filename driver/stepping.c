@@ -188,7 +188,7 @@ int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
     if (status == 0)
         status = linear_solver_create(&a->pattern, options->ordering,
                                       options->reuse_factorization, a->dof_field,
-                                      &a->solver);
+                                      a->threads, &a->solver);
     if (status == 0) {
         a->fracture_volume_initial = volumes_fracture(a, a->x_initial);
         a->bulk_storage_initial = volumes_bulk_storage(a, a->x_initial);

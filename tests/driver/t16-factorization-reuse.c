@@ -3,9 +3,11 @@
  * rank + 1 iterations and leaves x alone when it cannot; the linear solver
  * solves a locally changed convection-diffusion matrix by GMRES without a
  * new factorization, to the forcing asked for, and falls back to a
- * factorization, exact to round-off, when the matrix has changed too much;
+ * factorization, exact to round-off, when the matrix has changed too much
+ * (with the factors applied by UMFPACK and by their single-precision copy);
  * and a PPCZ injection run ends in the same state with reuse as without,
- * with fewer factorizations and its mass balance closed. */
+ * with fewer factorizations and its mass balance closed, and with reuse
+ * gives the same bits on 2 threads as on 1. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -139,8 +141,12 @@ static double relative_residual(const sparse_pattern *p, const double *values, c
     return sqrt(r / s);
 }
 
-static void check_linear_solver(void)
+/* preconditioner: "umfpack" (UMFPACK's solve of the old factors) or
+ * "single" (their single-precision copy, the default) */
+static void check_linear_solver(const char *preconditioner)
 {
+    setenv("PPCZ_REUSE_SOLVE", preconditioner, 1);
+    printf("-- reuse preconditioner: %s --\n", preconditioner);
     int n = GRID * GRID;
     double *scale = malloc(sizeof(double) * (size_t)n), *b = malloc(sizeof(double) * (size_t)n);
     double *x = malloc(sizeof(double) * (size_t)n), *x_direct = malloc(sizeof(double) * (size_t)n);
@@ -164,8 +170,8 @@ static void check_linear_solver(void)
     build_matrix(&p2, &a2, scale);
 
     linear_solver *reuse = NULL, *direct = NULL;
-    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 1, NULL, &reuse) == 0);
-    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 0, NULL, &direct) == 0);
+    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 1, NULL, 1, &reuse) == 0);
+    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 0, NULL, 1, &direct) == 0);
     linear_solver_stats st;
     CHECK(linear_solver_solve(reuse, a0, b, 1e-10, x) == 0);
     linear_solver_statistics(reuse, &st);
@@ -190,7 +196,11 @@ static void check_linear_solver(void)
     printf("the same, forcing 1e-10: %d factorizations, %d GMRES solves, %d iterations\n",
            st.factorizations, st.krylov_solves, st.krylov_iterations - loose_iterations);
     CHECK(st.factorizations == 1 && st.krylov_solves == 2);
-    CHECK(st.krylov_iterations - loose_iterations <= 5);
+    /* exact factors of A0 and a rank-4 change: rank + 1 iterations.  The
+     * single-precision copy adds its rounding (about 1e-7 relative) to the
+     * preconditioned operator, so beyond the rank an iteration gains about
+     * 1e-7, and 1e-10 takes at most two more. */
+    CHECK(st.krylov_iterations - loose_iterations <= (strcmp(preconditioner, "umfpack") ? 7 : 5));
     double difference = 0, size = 0;
     for (int k = 0; k < n; k++) {
         difference = fmax(difference, fabs(x[k] - x_direct[k]));
@@ -201,19 +211,27 @@ static void check_linear_solver(void)
     test_error_bound("GMRES against a new factorization, max relative difference",
                      difference / size, 1e-9);
 
-    /* that took more than half the budget: the next matrix is factored */
+    /* With UMFPACK's solve those 5 iterations were more than half the budget,
+     * so the next matrix is factored at once.  The copy's budget is larger
+     * (its iterations are cheaper): GMRES tries that matrix, changed
+     * everywhere, gives up and factors it. */
+    int umfpack = strcmp(preconditioner, "umfpack") == 0;
     CHECK(linear_solver_solve(reuse, a2, b, 1e-10, x) == 0);
     linear_solver_statistics(reuse, &st);
-    CHECK_MSG(st.factorizations == 2 && st.krylov_failures == 0,
-              "after a GMRES solve past half its budget, the next matrix is factored");
+    int given_up = st.krylov_failures;
+    printf("matrix changed everywhere: %d factorizations, %d GMRES solves, %d given up\n",
+           st.factorizations, st.krylov_solves, given_up);
+    CHECK_MSG(st.factorizations == 2 && given_up == (umfpack ? 0 : 1),
+              umfpack ? "after a GMRES solve past half its budget, the next matrix is factored"
+                      : "GMRES gives up on a matrix changed everywhere, and it is factored");
     test_error_bound("that factorization: relative residual", relative_residual(&p2, a2, x, b),
                      1e-12);
     /* the first matrix on the factors of the last: changed everywhere */
     CHECK(linear_solver_solve(reuse, a0, b, 1e-10, x) == 0);
     linear_solver_statistics(reuse, &st);
-    printf("matrix changed everywhere: %d factorizations, %d GMRES solves, %d given up\n",
+    printf("and back: %d factorizations, %d GMRES solves, %d given up\n",
            st.factorizations, st.krylov_solves, st.krylov_failures);
-    CHECK_MSG(st.factorizations == 3 && st.krylov_failures == 1,
+    CHECK_MSG(st.factorizations == 3 && st.krylov_failures == given_up + 1,
               "GMRES gives up on a matrix changed everywhere, and a factorization solves it");
     test_error_bound("after giving up: relative residual", relative_residual(&p0, a0, x, b),
                      1e-12);
@@ -231,6 +249,7 @@ static void check_linear_solver(void)
     free(b);
     free(x);
     free(x_direct);
+    unsetenv("PPCZ_REUSE_SOLVE");
 }
 
 /* --- a whole PPCZ run with and without reuse --- */
@@ -310,6 +329,22 @@ static void check_run(void)
                      1e-12);
     test_error_bound("mass balance with reuse (relative)", ppcz_volumes_balance_error(&v[1]),
                      1e-6);
+    /* the copy's solve and the assembly on two threads: the same bits */
+    setenv("PPCZ_THREADS", "2", 1);
+    ppcz_model *model_two;
+    ppcz_analysis *two;
+    CHECK(run(deck, 1, &model_two, &two) == 0);
+    if (two) {
+        int same = two->dof_count == b->dof_count &&
+                   two->total_increments == b->total_increments &&
+                   memcmp(two->x_start, b->x_start, sizeof(double) * (size_t)b->dof_count) == 0;
+        printf("with reuse on 2 threads: %d increments, %d iterations; end state %s\n",
+               two->total_increments, two->newton_iterations,
+               same ? "bitwise the same as on 1" : "DIFFERENT from 1 thread");
+        CHECK_MSG(same, "a run with reuse gives the same bits on 1 and 2 threads");
+        ppcz_analysis_destroy(two);
+        ppcz_model_destroy(model_two);
+    }
     for (int k = 0; k < 2; k++) {
         ppcz_analysis_destroy(analysis[k]);
         ppcz_model_destroy(model[k]);
@@ -320,7 +355,8 @@ static void check_run(void)
 int main(void)
 {
     check_gmres();
-    check_linear_solver();
+    check_linear_solver("umfpack");
+    check_linear_solver("single");
     check_run();
     return test_summary();
 }

@@ -1,0 +1,360 @@
+/* lu_factors.c: a single-precision copy of UMFPACK's LU factors and the
+ * triangular solves that apply it as GMRES's preconditioner.
+ *
+ * A reused factorization is applied 10-15 times per Newton iteration,
+ * and every application reads all of L and U: with UMFPACK's own solve
+ * (double precision, one thread) that was 61-63 % of the field run
+ * (docs/solver-study.md).  The copy stores 4-byte values and indices, and
+ * the subtrees of the factors' elimination tree below its top separator are
+ * dealt into two sets that share no entry, solved on two threads; only the
+ * separator is solved on one.  The factors are UMFPACK's; a preconditioned
+ * vector differs from its solve by single-precision rounding, far below
+ * what the stale factors already leave for GMRES to correct.
+ *
+ * The partition does not depend on the thread count, and each thread keeps
+ * its part's loop order, so a solve gives the same bits on 1 or 2 threads. */
+#include "analysis.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <umfpack.h>
+
+#include "ppcz_error.h"
+
+#define PARTS 2            /* independent subtrees solved side by side */
+#define PART_IMBALANCE 0.03 /* split the tree until the parts differ by this share, */
+#define SEPARATOR_MAX 0.25  /* but not past this share on one thread */
+
+struct lu_factors {
+    int n;
+    int *row_permutation, *column_permutation; /* P, Q of P R A Q = L U */
+    double *row_scale; /* R's diagonal, to multiply by (UMFPACK's scaling; 1 if none) */
+    int *l_start, *l_column;                   /* strictly lower L by rows (unit diagonal) */
+    int *u_start, *u_row;                      /* strictly upper U by columns */
+    float *l_value, *u_value;
+    double *u_diagonal;
+    int *order;     /* pivots by part: part 0, part 1, then the separator, each ascending */
+    int part_start[PARTS + 2];
+    double parallel_share; /* share of the entries solved side by side */
+    double *work;
+};
+
+void lu_factors_destroy(lu_factors *f)
+{
+    if (!f)
+        return;
+    free(f->row_permutation);
+    free(f->column_permutation);
+    free(f->row_scale);
+    free(f->l_start);
+    free(f->l_column);
+    free(f->u_start);
+    free(f->u_row);
+    free(f->l_value);
+    free(f->u_value);
+    free(f->u_diagonal);
+    free(f->order);
+    free(f->work);
+    free(f);
+}
+
+/* Values below single precision's normal range would be denormals, which
+ * x86 computes with slowly; against entries of order 1 (the matrix is
+ * equilibrated) they are nothing. */
+static float to_single(double v)
+{
+    return fabs(v) < FLT_MIN ? 0.0f : (float)v;
+}
+
+typedef struct subtree_ref {
+    double weight;
+    int root;
+} subtree_ref;
+
+static int heavier_first(const void *a, const void *b)
+{
+    const subtree_ref *x = a, *y = b;
+    return x->weight < y->weight ? 1 : x->weight > y->weight ? -1 : x->root - y->root;
+}
+
+/* Longest-processing-time dealing of subtrees to the parts (sorts them,
+ * heaviest first); returns the imbalance as a share of the total. */
+static double deal(subtree_ref *subtrees, int count, double total, int *part)
+{
+    qsort(subtrees, (size_t)count, sizeof *subtrees, heavier_first);
+    double load[PARTS] = {0};
+    for (int c = 0; c < count; c++) {
+        int lightest = 0;
+        for (int p = 1; p < PARTS; p++)
+            if (load[p] < load[lightest]) lightest = p;
+        load[lightest] += subtrees[c].weight;
+        if (part)
+            part[subtrees[c].root] = lightest;
+    }
+    double most = load[0], least = load[0];
+    for (int p = 1; p < PARTS; p++) {
+        most = fmax(most, load[p]);
+        least = fmin(least, load[p]);
+    }
+    return total > 0 ? (most - least) / total : 0;
+}
+
+/* Give each pivot a part (0..PARTS-1) or the separator (PARTS).  The tree is
+ * that of L and U together (a pivot's parent is the first later pivot its L
+ * row or U column reaches); its heaviest subtree is split at its root until
+ * the subtrees left can be dealt to the parts evenly.  The result is checked
+ * entry by entry: if any entry of a part reached outside it, every pivot
+ * goes to the separator (correct, one thread). */
+static int partition(lu_factors *f, int *part)
+{
+    const int n = f->n;
+    int *parent = malloc(sizeof(int) * (size_t)n), *child = malloc(sizeof(int) * (size_t)n);
+    int *sibling = malloc(sizeof(int) * (size_t)n);
+    subtree_ref *roots = malloc(sizeof *roots * (size_t)n);
+    double *weight = malloc(sizeof(double) * (size_t)n), *subtree = malloc(sizeof(double) * (size_t)n);
+    if (!parent || !child || !sibling || !roots || !weight || !subtree) {
+        free(parent), free(child), free(sibling), free(roots), free(weight), free(subtree);
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory partitioning the LU factors");
+    }
+    double total = 0;
+    for (int k = 0; k < n; k++) {
+        parent[k] = -1;
+        child[k] = -1;
+        weight[k] = 1 + (f->l_start[k + 1] - f->l_start[k]) + (f->u_start[k + 1] - f->u_start[k]);
+        total += weight[k];
+    }
+    for (int i = 0; i < n; i++)
+        for (int q = f->l_start[i]; q < f->l_start[i + 1]; q++) {
+            int j = f->l_column[q];
+            if (parent[j] < 0 || parent[j] > i) parent[j] = i;
+        }
+    for (int k = 0; k < n; k++)
+        for (int q = f->u_start[k]; q < f->u_start[k + 1]; q++) {
+            int i = f->u_row[q];
+            if (parent[i] < 0 || parent[i] > k) parent[i] = k;
+        }
+    memcpy(subtree, weight, sizeof(double) * (size_t)n);
+    int count = 0;
+    for (int k = 0; k < n; k++) { /* a parent comes after its children */
+        if (parent[k] >= 0)
+            subtree[parent[k]] += subtree[k];
+        else
+            roots[count++] = (subtree_ref){0, k};
+    }
+    for (int c = 0; c < count; c++)
+        roots[c].weight = subtree[roots[c].root];
+    for (int k = n - 1; k >= 0; k--)
+        if (parent[k] >= 0) {
+            sibling[k] = child[parent[k]];
+            child[parent[k]] = k;
+        }
+    for (int k = 0; k < n; k++)
+        part[k] = -1;
+    double separator = 0;
+    while (count > 0 && deal(roots, count, total, NULL) > PART_IMBALANCE &&
+           separator < SEPARATOR_MAX * total) {
+        int heaviest = roots[0].root; /* deal sorted them */
+        if (child[heaviest] < 0)
+            break; /* a leaf: nothing left to split */
+        part[heaviest] = PARTS;
+        separator += weight[heaviest];
+        roots[0] = roots[--count];
+        for (int c = child[heaviest]; c >= 0; c = sibling[c])
+            roots[count++] = (subtree_ref){subtree[c], c};
+    }
+    deal(roots, count, total, part);
+    for (int k = n - 1; k >= 0; k--) /* the rest of a subtree follows its root */
+        if (part[k] < 0)
+            part[k] = parent[k] >= 0 ? part[parent[k]] : PARTS;
+    int independent = 1;
+    for (int i = 0; i < n && independent; i++)
+        for (int q = f->l_start[i]; q < f->l_start[i + 1] && part[i] < PARTS; q++)
+            if (part[f->l_column[q]] != part[i]) independent = 0;
+    for (int k = 0; k < n && independent; k++)
+        for (int q = f->u_start[k]; q < f->u_start[k + 1] && part[k] < PARTS; q++)
+            if (part[f->u_row[q]] != part[k]) independent = 0;
+    double load[PARTS + 1] = {0};
+    for (int k = 0; k < n; k++) {
+        if (!independent)
+            part[k] = PARTS;
+        load[part[k]] += weight[k];
+    }
+    double least = load[0];
+    for (int p = 1; p < PARTS; p++)
+        least = fmin(least, load[p]);
+    f->parallel_share = PARTS * least / total; /* what runs side by side */
+    free(parent), free(child), free(sibling), free(roots), free(weight), free(subtree);
+    return 0;
+}
+
+static int order_by_part(lu_factors *f)
+{
+    int *part = malloc(sizeof(int) * (size_t)f->n);
+    f->order = malloc(sizeof(int) * (size_t)f->n);
+    if (!part || !f->order) {
+        free(part);
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory partitioning the LU factors");
+    }
+    int status = partition(f, part);
+    if (status == 0) {
+        int next[PARTS + 1] = {0};
+        for (int k = 0; k < f->n; k++)
+            next[part[k]]++;
+        f->part_start[0] = 0;
+        for (int p = 0; p <= PARTS; p++) {
+            f->part_start[p + 1] = f->part_start[p] + next[p];
+            next[p] = f->part_start[p];
+        }
+        for (int k = 0; k < f->n; k++)
+            f->order[next[part[k]]++] = k;
+    }
+    free(part);
+    return status;
+}
+
+/* Drop the diagonal of a triangle by rows (L: its 1) or by columns (U: kept
+ * apart), compacting in place, and round its values to single precision. */
+static void drop_diagonal(int n, int *start, int *index, const double *value, float *single)
+{
+    int kept = 0;
+    for (int k = 0; k < n; k++) {
+        int first = start[k], last = start[k + 1];
+        start[k] = kept;
+        for (int q = first; q < last; q++)
+            if (index[q] != k) {
+                index[kept] = index[q];
+                single[kept++] = to_single(value[q]);
+            }
+    }
+    start[n] = kept;
+}
+
+int lu_factors_copy(void *numeric, int n, int threads, lu_factors **out)
+{
+    int l_count, u_count, rows, columns, diagonal_count;
+    int status = umfpack_di_get_lunz(&l_count, &u_count, &rows, &columns, &diagonal_count, numeric);
+    if (status != UMFPACK_OK || rows != n || columns != n)
+        return PPCZ_FAIL(PPCZ_ERR_LIBRARY, "UMFPACK get_lunz: status %d", status);
+    lu_factors *f = calloc(1, sizeof *f);
+    double *l_double = malloc(sizeof(double) * ((size_t)l_count + 1));
+    double *u_double = malloc(sizeof(double) * ((size_t)u_count + 1));
+    if (f) {
+        f->n = n;
+        f->row_permutation = malloc(sizeof(int) * (size_t)n);
+        f->column_permutation = malloc(sizeof(int) * (size_t)n);
+        f->l_start = malloc(sizeof(int) * ((size_t)n + 1));
+        f->u_start = malloc(sizeof(int) * ((size_t)n + 1));
+        f->l_column = malloc(sizeof(int) * ((size_t)l_count + 1));
+        f->u_row = malloc(sizeof(int) * ((size_t)u_count + 1));
+        f->l_value = malloc(sizeof(float) * ((size_t)l_count + 1));
+        f->u_value = malloc(sizeof(float) * ((size_t)u_count + 1));
+        f->u_diagonal = malloc(sizeof(double) * (size_t)n);
+        f->row_scale = malloc(sizeof(double) * (size_t)n);
+        f->work = malloc(sizeof(double) * (size_t)n);
+    }
+    if (!f || !l_double || !u_double || !f->row_permutation || !f->column_permutation ||
+        !f->l_start || !f->u_start || !f->l_column || !f->u_row || !f->l_value ||
+        !f->u_value || !f->u_diagonal || !f->row_scale || !f->work) {
+        free(l_double), free(u_double), lu_factors_destroy(f);
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory copying the LU factors (%d + %d "
+                         "entries)", l_count, u_count);
+    }
+    /* L and U come out of two calls that only read the numeric object, each
+     * on its own thread (the conversion to rows and columns is most of the
+     * copy's time) */
+    int l_status = UMFPACK_OK, u_status = UMFPACK_OK, reciprocal = 1;
+#pragma omp parallel sections num_threads(threads > 1 ? 2 : 1)
+    {
+#pragma omp section
+        {
+            l_status = umfpack_di_get_numeric(f->l_start, f->l_column, l_double, NULL, NULL, NULL,
+                                              f->row_permutation, NULL, NULL, NULL, NULL,
+                                              numeric);
+            if (l_status == UMFPACK_OK)
+                drop_diagonal(n, f->l_start, f->l_column, l_double, f->l_value);
+        }
+#pragma omp section
+        {
+            u_status = umfpack_di_get_numeric(NULL, NULL, NULL, f->u_start, f->u_row, u_double,
+                                              NULL, f->column_permutation, f->u_diagonal,
+                                              &reciprocal, f->row_scale, numeric);
+            if (u_status == UMFPACK_OK)
+                drop_diagonal(n, f->u_start, f->u_row, u_double, f->u_value);
+        }
+    }
+    free(l_double);
+    free(u_double);
+    if (l_status != UMFPACK_OK || u_status != UMFPACK_OK) {
+        lu_factors_destroy(f);
+        return PPCZ_FAIL(PPCZ_ERR_LIBRARY, "UMFPACK get_numeric: status %d",
+                         l_status != UMFPACK_OK ? l_status : u_status);
+    }
+    if (!reciprocal) /* UMFPACK divides by its scale factors: keep what multiplies */
+        for (int i = 0; i < n; i++)
+            f->row_scale[i] = 1.0 / f->row_scale[i];
+    status = order_by_part(f);
+    if (status < 0) {
+        lu_factors_destroy(f);
+        return status;
+    }
+    *out = f;
+    return 0;
+}
+
+double lu_factors_parallel_share(const lu_factors *f)
+{
+    return f->parallel_share;
+}
+
+static void forward(const lu_factors *f, int first, int last, double *y)
+{
+    for (int a = first; a < last; a++) {
+        int i = f->order[a];
+        double sum = y[i];
+        for (int q = f->l_start[i]; q < f->l_start[i + 1]; q++)
+            sum -= f->l_value[q] * y[f->l_column[q]];
+        y[i] = sum;
+    }
+}
+
+static void backward(const lu_factors *f, int first, int last, double *y)
+{
+    for (int a = last - 1; a >= first; a--) {
+        int k = f->order[a];
+        double z = y[k] / f->u_diagonal[k];
+        y[k] = z;
+        for (int q = f->u_start[k]; q < f->u_start[k + 1]; q++)
+            y[f->u_row[q]] -= f->u_value[q] * z;
+    }
+}
+
+void lu_factors_solve(const lu_factors *f, int threads, const double *b, double *x)
+{
+    const int n = f->n;
+    double *y = f->work;
+    for (int k = 0; k < n; k++) {
+        int i = f->row_permutation[k];
+        y[k] = f->row_scale[i] * b[i];
+    }
+    const int *start = f->part_start;
+    if (threads > PARTS)
+        threads = PARTS;
+#pragma omp parallel num_threads(threads > 1 ? threads : 1)
+    {
+#pragma omp for schedule(static, 1)
+        for (int p = 0; p < PARTS; p++)
+            forward(f, start[p], start[p + 1], y);
+#pragma omp single
+        {
+            forward(f, start[PARTS], start[PARTS + 1], y);
+            backward(f, start[PARTS], start[PARTS + 1], y);
+        }
+#pragma omp for schedule(static, 1)
+        for (int p = 0; p < PARTS; p++)
+            backward(f, start[p], start[p + 1], y);
+    }
+    for (int k = 0; k < n; k++)
+        x[f->column_permutation[k]] = y[k];
+}

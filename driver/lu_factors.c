@@ -101,12 +101,59 @@ static double deal(subtree_ref *subtrees, int count, double total, int *part)
     return total > 0 ? (most - least) / total : 0;
 }
 
-/* Give each pivot a part (0..PARTS-1) or the separator (PARTS).  The tree is
- * that of L and U together (a pivot's parent is the first later pivot its L
- * row or U column reaches); its heaviest subtree is split at its root until
- * the subtrees left can be dealt to the parts evenly.  The result is checked
- * entry by entry: if any entry of a part reached outside it, every pivot
- * goes to the separator (correct, one thread). */
+/* A pivot's parent: the first later pivot that its row of L or column of U
+ * reaches.  With diagonal pivots on a symmetric pattern the other entries
+ * of that row and column then lie on the path to the root; with
+ * off-diagonal pivots they need not (the full 14-dof model at 4 cm). */
+static void first_reach_tree(const lu_factors *f, int *parent)
+{
+    for (int k = 0; k < f->n; k++)
+        parent[k] = -1;
+    for (int i = 0; i < f->n; i++)
+        for (int q = f->l_start[i]; q < f->l_start[i + 1]; q++) {
+            int j = f->l_column[q];
+            if (parent[j] < 0 || parent[j] > i) parent[j] = i;
+        }
+    for (int k = 0; k < f->n; k++)
+        for (int q = f->u_start[k]; q < f->u_start[k + 1]; q++) {
+            int i = f->u_row[q];
+            if (parent[i] < 0 || parent[i] > k) parent[i] = k;
+        }
+}
+
+/* The elimination tree of the symmetrized pattern L + L^T + U + U^T (Liu's
+ * algorithm, with path compression in ancestor): its Cholesky factor holds
+ * every entry of L and U, and each of those joins a pivot to an ancestor,
+ * so subtrees share no entry whatever the pivoting. */
+static void symmetrized_tree(const lu_factors *f, int *parent, int *ancestor)
+{
+    for (int k = 0; k < f->n; k++) {
+        parent[k] = ancestor[k] = -1;
+        for (int side = 0; side < 2; side++) {
+            const int *start = side ? f->u_start : f->l_start;
+            const int *index = side ? f->u_row : f->l_column;
+            for (int q = start[k]; q < start[k + 1]; q++) {
+                int r = index[q]; /* < k: L's row k, U's column k */
+                while (ancestor[r] >= 0 && ancestor[r] != k) {
+                    int next = ancestor[r];
+                    ancestor[r] = k;
+                    r = next;
+                }
+                if (ancestor[r] < 0) {
+                    ancestor[r] = k;
+                    parent[r] = k;
+                }
+            }
+        }
+    }
+}
+
+/* Give each pivot a part (0..PARTS-1) or the separator (PARTS): the tree's
+ * heaviest subtree is split at its root until the subtrees left can be
+ * dealt to the parts evenly.  The cut is checked entry by entry; the first
+ * tree is tried first (it is that of the runs in docs/solver-study.md), the
+ * symmetrized one when an entry of a part reaches outside it, and if that
+ * failed too every pivot would go to the separator (correct, one thread). */
 static int partition(lu_factors *f, int *part)
 {
     const int n = f->n;
@@ -120,61 +167,57 @@ static int partition(lu_factors *f, int *part)
     }
     double total = 0;
     for (int k = 0; k < n; k++) {
-        parent[k] = -1;
-        child[k] = -1;
         weight[k] = 1 + (f->l_start[k + 1] - f->l_start[k]) + (f->u_start[k + 1] - f->u_start[k]);
         total += weight[k];
     }
-    for (int i = 0; i < n; i++)
-        for (int q = f->l_start[i]; q < f->l_start[i + 1]; q++) {
-            int j = f->l_column[q];
-            if (parent[j] < 0 || parent[j] > i) parent[j] = i;
-        }
-    for (int k = 0; k < n; k++)
-        for (int q = f->u_start[k]; q < f->u_start[k + 1]; q++) {
-            int i = f->u_row[q];
-            if (parent[i] < 0 || parent[i] > k) parent[i] = k;
-        }
-    memcpy(subtree, weight, sizeof(double) * (size_t)n);
-    int count = 0;
-    for (int k = 0; k < n; k++) { /* a parent comes after its children */
-        if (parent[k] >= 0)
-            subtree[parent[k]] += subtree[k];
+    int independent = 0;
+    for (int tree = 0; tree < 2 && !independent; tree++) {
+        if (tree == 0)
+            first_reach_tree(f, parent);
         else
-            roots[count++] = (subtree_ref){0, k};
-    }
-    for (int c = 0; c < count; c++)
-        roots[c].weight = subtree[roots[c].root];
-    for (int k = n - 1; k >= 0; k--)
-        if (parent[k] >= 0) {
-            sibling[k] = child[parent[k]];
-            child[parent[k]] = k;
+            symmetrized_tree(f, parent, child); /* child: scratch until below */
+        memcpy(subtree, weight, sizeof(double) * (size_t)n);
+        int count = 0;
+        for (int k = 0; k < n; k++) { /* a parent comes after its children */
+            child[k] = -1;
+            if (parent[k] >= 0)
+                subtree[parent[k]] += subtree[k];
+            else
+                roots[count++] = (subtree_ref){0, k};
         }
-    for (int k = 0; k < n; k++)
-        part[k] = -1;
-    double separator = 0;
-    while (count > 0 && deal(roots, count, total, NULL) > PART_IMBALANCE &&
-           separator < SEPARATOR_MAX * total) {
-        int heaviest = roots[0].root; /* deal sorted them */
-        if (child[heaviest] < 0)
-            break; /* a leaf: nothing left to split */
-        part[heaviest] = PARTS;
-        separator += weight[heaviest];
-        roots[0] = roots[--count];
-        for (int c = child[heaviest]; c >= 0; c = sibling[c])
-            roots[count++] = (subtree_ref){subtree[c], c};
+        for (int c = 0; c < count; c++)
+            roots[c].weight = subtree[roots[c].root];
+        for (int k = n - 1; k >= 0; k--)
+            if (parent[k] >= 0) {
+                sibling[k] = child[parent[k]];
+                child[parent[k]] = k;
+            }
+        for (int k = 0; k < n; k++)
+            part[k] = -1;
+        double separator = 0;
+        while (count > 0 && deal(roots, count, total, NULL) > PART_IMBALANCE &&
+               separator < SEPARATOR_MAX * total) {
+            int heaviest = roots[0].root; /* deal sorted them */
+            if (child[heaviest] < 0)
+                break; /* a leaf: nothing left to split */
+            part[heaviest] = PARTS;
+            separator += weight[heaviest];
+            roots[0] = roots[--count];
+            for (int c = child[heaviest]; c >= 0; c = sibling[c])
+                roots[count++] = (subtree_ref){subtree[c], c};
+        }
+        deal(roots, count, total, part);
+        for (int k = n - 1; k >= 0; k--) /* the rest of a subtree follows its root */
+            if (part[k] < 0)
+                part[k] = parent[k] >= 0 ? part[parent[k]] : PARTS;
+        independent = 1;
+        for (int i = 0; i < n && independent; i++)
+            for (int q = f->l_start[i]; q < f->l_start[i + 1] && part[i] < PARTS; q++)
+                if (part[f->l_column[q]] != part[i]) independent = 0;
+        for (int k = 0; k < n && independent; k++)
+            for (int q = f->u_start[k]; q < f->u_start[k + 1] && part[k] < PARTS; q++)
+                if (part[f->u_row[q]] != part[k]) independent = 0;
     }
-    deal(roots, count, total, part);
-    for (int k = n - 1; k >= 0; k--) /* the rest of a subtree follows its root */
-        if (part[k] < 0)
-            part[k] = parent[k] >= 0 ? part[parent[k]] : PARTS;
-    int independent = 1;
-    for (int i = 0; i < n && independent; i++)
-        for (int q = f->l_start[i]; q < f->l_start[i + 1] && part[i] < PARTS; q++)
-            if (part[f->l_column[q]] != part[i]) independent = 0;
-    for (int k = 0; k < n && independent; k++)
-        for (int q = f->u_start[k]; q < f->u_start[k + 1] && part[k] < PARTS; q++)
-            if (part[f->u_row[q]] != part[k]) independent = 0;
     double load[PARTS + 1] = {0};
     for (int k = 0; k < n; k++) {
         if (!independent)

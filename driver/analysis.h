@@ -63,9 +63,12 @@ typedef struct linear_solver linear_solver;
 /* reuse_factorization: solve by GMRES preconditioned with the LU of an
  * earlier matrix while that is cheaper than a new factorization; its
  * tolerance then holds for each field of row_field (0 or 1 a row; NULL: one
- * field) relative to that field's part of the right-hand side. */
+ * field) relative to that field's part of the right-hand side; the old
+ * factors are applied by their single-precision copy on up to `threads`
+ * threads, or (0) by UMFPACK's solve. */
 int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_factorization,
-                         const char *row_field, int threads, linear_solver **solver);
+                         int single_precision_copy, const char *row_field, int threads,
+                         linear_solver **solver);
 void linear_solver_destroy(linear_solver *solver);
 /* Solve A x = b for a matrix with these values: by a new factorization
  * (symbolic analysis only the first time), or, with reuse, by GMRES on the

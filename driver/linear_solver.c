@@ -158,26 +158,10 @@ done:
     return status;
 }
 
-/* PPCZ_REUSE_SOLVE=umfpack applies the reused factors with UMFPACK's own
- * solve instead of the single-precision copy (for comparison). */
-static int reuse_solve_environment(int *single_precision_copy)
-{
-    const char *value = getenv("PPCZ_REUSE_SOLVE");
-    *single_precision_copy = 1;
-    if (!value || !*value || strcmp(value, "single") == 0)
-        return 0;
-    if (strcmp(value, "umfpack") == 0) {
-        *single_precision_copy = 0;
-        return 0;
-    }
-    return PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_REUSE_SOLVE=%s: not 'single' or 'umfpack'", value);
-}
-
 int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_factorization,
-                         const char *row_field, int threads, linear_solver **out)
+                         int single_precision_copy, const char *row_field, int threads,
+                         linear_solver **out)
 {
-    int single_precision_copy;
-    PPCZ_CALL(reuse_solve_environment(&single_precision_copy));
     linear_solver *s = calloc(1, sizeof *s);
     if (!s)
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the solver");

@@ -148,88 +148,101 @@ static void symmetrized_tree(const lu_factors *f, int *parent, int *ancestor)
     }
 }
 
+/* Workspace of a cut, [n] each. */
+typedef struct cut_workspace {
+    int *child, *sibling;
+    subtree_ref *roots;
+    double *weight, *subtree; /* a pivot's entries (plus 1); of its subtree */
+    double total;
+} cut_workspace;
+
 /* Give each pivot a part (0..PARTS-1) or the separator (PARTS): the tree's
  * heaviest subtree is split at its root until the subtrees left can be
- * dealt to the parts evenly.  The cut is checked entry by entry; the first
- * tree is tried first (it is that of the runs in docs/solver-study.md), the
- * symmetrized one when an entry of a part reaches outside it, and if that
- * failed too every pivot would go to the separator (correct, one thread). */
+ * dealt to the parts evenly.  Returns whether every entry of a part stays
+ * in it. */
+static int cut_tree(const lu_factors *f, const int *parent, cut_workspace *w, int *part)
+{
+    const int n = f->n;
+    memcpy(w->subtree, w->weight, sizeof(double) * (size_t)n);
+    int count = 0;
+    for (int k = 0; k < n; k++) { /* a parent comes after its children */
+        w->child[k] = -1;
+        part[k] = -1;
+        if (parent[k] >= 0)
+            w->subtree[parent[k]] += w->subtree[k];
+        else
+            w->roots[count++] = (subtree_ref){0, k};
+    }
+    for (int c = 0; c < count; c++)
+        w->roots[c].weight = w->subtree[w->roots[c].root];
+    for (int k = n - 1; k >= 0; k--)
+        if (parent[k] >= 0) {
+            w->sibling[k] = w->child[parent[k]];
+            w->child[parent[k]] = k;
+        }
+    double separator = 0;
+    while (count > 0 && deal(w->roots, count, w->total, NULL) > PART_IMBALANCE &&
+           separator < SEPARATOR_MAX * w->total) {
+        int heaviest = w->roots[0].root; /* deal sorted them */
+        if (w->child[heaviest] < 0)
+            break; /* a leaf: nothing left to split */
+        part[heaviest] = PARTS;
+        separator += w->weight[heaviest];
+        w->roots[0] = w->roots[--count];
+        for (int c = w->child[heaviest]; c >= 0; c = w->sibling[c])
+            w->roots[count++] = (subtree_ref){w->subtree[c], c};
+    }
+    deal(w->roots, count, w->total, part);
+    for (int k = n - 1; k >= 0; k--) /* the rest of a subtree follows its root */
+        if (part[k] < 0)
+            part[k] = parent[k] >= 0 ? part[parent[k]] : PARTS;
+    for (int i = 0; i < n; i++)
+        for (int q = f->l_start[i]; q < f->l_start[i + 1] && part[i] < PARTS; q++)
+            if (part[f->l_column[q]] != part[i]) return 0;
+    for (int k = 0; k < n; k++)
+        for (int q = f->u_start[k]; q < f->u_start[k + 1] && part[k] < PARTS; q++)
+            if (part[f->u_row[q]] != part[k]) return 0;
+    return 1;
+}
+
+/* Cut the first tree (that of the runs in docs/solver-study.md), else the
+ * symmetrized one; if neither cut were independent every pivot would go to
+ * the separator (correct, one thread). */
 static int partition(lu_factors *f, int *part)
 {
     const int n = f->n;
-    int *parent = malloc(sizeof(int) * (size_t)n), *child = malloc(sizeof(int) * (size_t)n);
-    int *sibling = malloc(sizeof(int) * (size_t)n);
-    subtree_ref *roots = malloc(sizeof *roots * (size_t)n);
-    double *weight = malloc(sizeof(double) * (size_t)n), *subtree = malloc(sizeof(double) * (size_t)n);
-    if (!parent || !child || !sibling || !roots || !weight || !subtree) {
-        free(parent), free(child), free(sibling), free(roots), free(weight), free(subtree);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory partitioning the LU factors");
+    int *parent = malloc(sizeof(int) * (size_t)n);
+    cut_workspace w = {malloc(sizeof(int) * (size_t)n), malloc(sizeof(int) * (size_t)n),
+                       malloc(sizeof(subtree_ref) * (size_t)n),
+                       malloc(sizeof(double) * (size_t)n), malloc(sizeof(double) * (size_t)n), 0};
+    int status = 0;
+    if (!parent || !w.child || !w.sibling || !w.roots || !w.weight || !w.subtree) {
+        status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory partitioning the LU factors");
+        goto done;
     }
-    double total = 0;
     for (int k = 0; k < n; k++) {
-        weight[k] = 1 + (f->l_start[k + 1] - f->l_start[k]) + (f->u_start[k + 1] - f->u_start[k]);
-        total += weight[k];
+        w.weight[k] = 1 + (f->l_start[k + 1] - f->l_start[k]) + (f->u_start[k + 1] - f->u_start[k]);
+        w.total += w.weight[k];
     }
-    int independent = 0;
-    for (int tree = 0; tree < 2 && !independent; tree++) {
-        if (tree == 0)
-            first_reach_tree(f, parent);
-        else
-            symmetrized_tree(f, parent, child); /* child: scratch until below */
-        memcpy(subtree, weight, sizeof(double) * (size_t)n);
-        int count = 0;
-        for (int k = 0; k < n; k++) { /* a parent comes after its children */
-            child[k] = -1;
-            if (parent[k] >= 0)
-                subtree[parent[k]] += subtree[k];
-            else
-                roots[count++] = (subtree_ref){0, k};
-        }
-        for (int c = 0; c < count; c++)
-            roots[c].weight = subtree[roots[c].root];
-        for (int k = n - 1; k >= 0; k--)
-            if (parent[k] >= 0) {
-                sibling[k] = child[parent[k]];
-                child[parent[k]] = k;
-            }
-        for (int k = 0; k < n; k++)
-            part[k] = -1;
-        double separator = 0;
-        while (count > 0 && deal(roots, count, total, NULL) > PART_IMBALANCE &&
-               separator < SEPARATOR_MAX * total) {
-            int heaviest = roots[0].root; /* deal sorted them */
-            if (child[heaviest] < 0)
-                break; /* a leaf: nothing left to split */
-            part[heaviest] = PARTS;
-            separator += weight[heaviest];
-            roots[0] = roots[--count];
-            for (int c = child[heaviest]; c >= 0; c = sibling[c])
-                roots[count++] = (subtree_ref){subtree[c], c};
-        }
-        deal(roots, count, total, part);
-        for (int k = n - 1; k >= 0; k--) /* the rest of a subtree follows its root */
-            if (part[k] < 0)
-                part[k] = parent[k] >= 0 ? part[parent[k]] : PARTS;
-        independent = 1;
-        for (int i = 0; i < n && independent; i++)
-            for (int q = f->l_start[i]; q < f->l_start[i + 1] && part[i] < PARTS; q++)
-                if (part[f->l_column[q]] != part[i]) independent = 0;
-        for (int k = 0; k < n && independent; k++)
-            for (int q = f->u_start[k]; q < f->u_start[k + 1] && part[k] < PARTS; q++)
-                if (part[f->u_row[q]] != part[k]) independent = 0;
+    first_reach_tree(f, parent);
+    int independent = cut_tree(f, parent, &w, part);
+    if (!independent) {
+        symmetrized_tree(f, parent, w.child); /* child: scratch, cut_tree resets it */
+        independent = cut_tree(f, parent, &w, part);
     }
     double load[PARTS + 1] = {0};
     for (int k = 0; k < n; k++) {
         if (!independent)
             part[k] = PARTS;
-        load[part[k]] += weight[k];
+        load[part[k]] += w.weight[k];
     }
     double least = load[0];
     for (int p = 1; p < PARTS; p++)
         least = fmin(least, load[p]);
-    f->parallel_share = PARTS * least / total; /* what runs side by side */
-    free(parent), free(child), free(sibling), free(roots), free(weight), free(subtree);
-    return 0;
+    f->parallel_share = PARTS * least / w.total; /* what runs side by side */
+done:
+    free(parent), free(w.child), free(w.sibling), free(w.roots), free(w.weight), free(w.subtree);
+    return status;
 }
 
 static int order_by_part(lu_factors *f)

@@ -205,6 +205,9 @@ void ppcz_model_warn(ppcz_model *model, const ppcz_source *where, const char *fo
 typedef struct ppcz_analysis ppcz_analysis;
 
 enum ppcz_ordering { PPCZ_ORDERING_METIS = 0, PPCZ_ORDERING_AMD = 1 };
+/* How reused factors are applied (lu_factors.c); -1 marks a bad
+ * PPCZ_REUSE_SOLVE for ppcz_analysis_create to report. */
+enum ppcz_reuse_solve { PPCZ_REUSE_SOLVE_SINGLE = 0, PPCZ_REUSE_SOLVE_UMFPACK = 1 };
 
 typedef struct ppcz_run_options {
     const char *output_path;   /* RESULTS.h5, or NULL for no file */
@@ -212,6 +215,8 @@ typedef struct ppcz_run_options {
     int quiet;
     int ordering;              /* enum ppcz_ordering */
     int reuse_factorization;   /* GMRES on earlier LU factors where cheaper (linear_solver.c) */
+    int reuse_solve;           /* enum ppcz_reuse_solve; default single (PPCZ_REUSE_SOLVE=
+                                * single|umfpack) */
     int max_cutbacks;          /* per increment; default 5 */
     int max_iterations;        /* per attempt; default 16 (Abaqus' I_C) */
     int rate_check_from;       /* iteration of the first convergence-rate check; default 8

@@ -34,6 +34,15 @@ static int rate_check_from_environment(void)
     return end == value || *end || from < 0 || from > 1000 ? -1 : (int)from;
 }
 
+/* PPCZ_REUSE_SOLVE=single (default) or umfpack; -1 for anything else. */
+static int reuse_solve_environment(void)
+{
+    const char *value = getenv("PPCZ_REUSE_SOLVE");
+    if (!value || !*value || strcmp(value, "single") == 0)
+        return PPCZ_REUSE_SOLVE_SINGLE;
+    return strcmp(value, "umfpack") == 0 ? PPCZ_REUSE_SOLVE_UMFPACK : -1;
+}
+
 void ppcz_run_options_default(ppcz_run_options *o)
 {
     memset(o, 0, sizeof *o);
@@ -44,6 +53,7 @@ void ppcz_run_options_default(ppcz_run_options *o)
     o->trace_newton = getenv("PPCZ_TRACE_NEWTON") != NULL;
     const char *reuse = getenv("PPCZ_REUSE_FACTORIZATION");
     o->reuse_factorization = reuse && strcmp(reuse, "1") == 0;
+    o->reuse_solve = reuse_solve_environment();
 }
 
 static int build_materials(ppcz_analysis *a)
@@ -177,6 +187,10 @@ int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
         status = PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_RATE_CHECK_FROM=%s: not an iteration number "
                            "(0 to 1000; 0 for no convergence-rate check)",
                            getenv("PPCZ_RATE_CHECK_FROM") ? getenv("PPCZ_RATE_CHECK_FROM") : "");
+    if (status == 0 && options->reuse_solve != PPCZ_REUSE_SOLVE_SINGLE &&
+        options->reuse_solve != PPCZ_REUSE_SOLVE_UMFPACK)
+        status = PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_REUSE_SOLVE=%s: not 'single' or 'umfpack'",
+                           getenv("PPCZ_REUSE_SOLVE") ? getenv("PPCZ_REUSE_SOLVE") : "");
     if (status == 0) status = user_element_library_open(options->uel_plugin, &a->library);
     if (status == 0) status = check_procedures(a);
     if (status == 0) status = build_materials(a);
@@ -187,8 +201,9 @@ int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
     if (status == 0) status = allocate_state(a);
     if (status == 0)
         status = linear_solver_create(&a->pattern, options->ordering,
-                                      options->reuse_factorization, a->dof_field,
-                                      a->threads, &a->solver);
+                                      options->reuse_factorization,
+                                      options->reuse_solve == PPCZ_REUSE_SOLVE_SINGLE,
+                                      a->dof_field, a->threads, &a->solver);
     if (status == 0) {
         a->fracture_volume_initial = volumes_fracture(a, a->x_initial);
         a->bulk_storage_initial = volumes_bulk_storage(a, a->x_initial);

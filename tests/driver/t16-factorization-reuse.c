@@ -145,7 +145,7 @@ static double relative_residual(const sparse_pattern *p, const double *values, c
  * "single" (their single-precision copy, the default) */
 static void check_linear_solver(const char *preconditioner)
 {
-    setenv("PPCZ_REUSE_SOLVE", preconditioner, 1);
+    int single = strcmp(preconditioner, "single") == 0;
     printf("-- reuse preconditioner: %s --\n", preconditioner);
     int n = GRID * GRID;
     double *scale = malloc(sizeof(double) * (size_t)n), *b = malloc(sizeof(double) * (size_t)n);
@@ -170,8 +170,8 @@ static void check_linear_solver(const char *preconditioner)
     build_matrix(&p2, &a2, scale);
 
     linear_solver *reuse = NULL, *direct = NULL;
-    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 1, NULL, 1, &reuse) == 0);
-    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 0, NULL, 1, &direct) == 0);
+    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 1, single, NULL, 1, &reuse) == 0);
+    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 0, single, NULL, 1, &direct) == 0);
     linear_solver_stats st;
     CHECK(linear_solver_solve(reuse, a0, b, 1e-10, x) == 0);
     linear_solver_statistics(reuse, &st);
@@ -249,7 +249,6 @@ static void check_linear_solver(const char *preconditioner)
     free(b);
     free(x);
     free(x_direct);
-    unsetenv("PPCZ_REUSE_SOLVE");
 }
 
 /* --- a whole PPCZ run with and without reuse --- */

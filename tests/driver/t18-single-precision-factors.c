@@ -13,7 +13,6 @@
 #include <umfpack.h>
 
 #include "analysis.h"
-#include "ppcz_error.h"
 #include "test_report.h"
 
 typedef struct csc {
@@ -167,19 +166,22 @@ int main(void)
     pivoting_matrix(500, &pivots);
     share = check_copy("2x2 blocks with zero diagonals", &pivots, UMFPACK_ORDERING_NONE);
     CHECK(share >= 0);
-    /* the comparison switch: anything but single or umfpack is an input error */
-    sparse_pattern pattern = {grid.n, grid.nnz, grid.start, grid.row, NULL};
-    const char *values[] = {"umfpack", "single", "double", "UMFPACK", " single"};
-    for (int k = 0; k < 5; k++) {
+    /* the comparison switch: single or umfpack; anything else is marked (-1)
+     * for ppcz_analysis_create to report as an input error */
+    const char *values[] = {"umfpack", "single", "", "double", "UMFPACK", " single"};
+    const int expected[] = {PPCZ_REUSE_SOLVE_UMFPACK, PPCZ_REUSE_SOLVE_SINGLE,
+                            PPCZ_REUSE_SOLVE_SINGLE, -1, -1, -1};
+    for (int k = 0; k < 6; k++) {
         setenv("PPCZ_REUSE_SOLVE", values[k], 1);
-        linear_solver *solver = NULL;
-        int status = linear_solver_create(&pattern, PPCZ_ORDERING_AMD, 1, NULL, 1, &solver);
-        printf("PPCZ_REUSE_SOLVE='%s': %s\n", values[k], status == 0 ? "accepted" : ppcz_error_message());
-        CHECK(k < 2 ? status == 0 : status == PPCZ_ERR_INPUT);
-        linear_solver_destroy(solver);
-        ppcz_error_clear();
+        ppcz_run_options options;
+        ppcz_run_options_default(&options);
+        printf("PPCZ_REUSE_SOLVE='%s': %d\n", values[k], options.reuse_solve);
+        CHECK_MSG(options.reuse_solve == expected[k], "PPCZ_REUSE_SOLVE read");
     }
     unsetenv("PPCZ_REUSE_SOLVE");
+    ppcz_run_options options;
+    ppcz_run_options_default(&options);
+    CHECK_MSG(options.reuse_solve == PPCZ_REUSE_SOLVE_SINGLE, "the copy is the default");
     csc_free(&grid);
     csc_free(&chain);
     csc_free(&pivots);

@@ -134,6 +134,8 @@ struct ppcz_analysis {
     /* state: x at the end of the trial increment, x_start at its start */
     double *x, *x_start, *x_initial;
     double *last_change;         /* x_start - x_start of the previous increment */
+    double *repeat_change;       /* x - x_start of an attempt repeated for UTOL */
+    double repeat_dt;            /* its dt; 0: none to start from */
     double last_dt;              /* its time increment; 0 at the start of a step */
     int *svars_start_index;      /* [elements + 1] */
     double *svars, *svars_start;
@@ -205,6 +207,10 @@ int results_close(ppcz_analysis *a, const char *status);
  * *factor), negative on a fatal error. */
 int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,
                      double *factor);
+/* The first guess of an attempt of length dt, into a->x (free dofs; the
+ * loads set the prescribed ones after): with extrapolation, an attempt
+ * repeated for UTOL scaled to dt, else the previous increment at dt's rate. */
+void newton_first_guess(ppcz_analysis *a, const ppcz_step *step, double dt);
 /* The convergence-rate check: 1 if, at iteration it (from check_from on, 0
  * for never), a residual `excess` times the tolerance that fell from `last`
  * at this rate would not reach the tolerance within max_iterations. */

@@ -221,16 +221,33 @@ int newton_converging_too_slowly(int check_from, int max_iterations, int it, dou
     return it + needed > max_iterations;
 }
 
+void newton_first_guess(ppcz_analysis *a, const ppcz_step *step, double dt)
+{
+    int n = a->dof_count;
+    memcpy(a->x, a->x_start, sizeof(double) * (size_t)n);
+    if (!step->extrapolate)
+        return;
+    /* An attempt converged but repeated for UTOL (a fluid front reaching a
+     * node) knows this increment better than the last one does: its change
+     * scaled to the shorter dt took the attempts after a repeat from 3.9 to
+     * 2.6 Newton iterations (field specimen at 2 cm, docs/solver-study.md). */
+    if (a->repeat_dt > 0) {
+        for (int g = 0; g < n; g++)
+            a->x[g] += a->repeat_change[g] * (dt / a->repeat_dt);
+        return;
+    }
+    /* Abaqus' linear extrapolation: the previous increment of this step at
+     * the new rate */
+    if (a->last_dt > 0)
+        for (int g = 0; g < n; g++)
+            a->x[g] += a->last_change[g] * (dt / a->last_dt);
+}
+
 int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,
                      double *factor)
 {
     int n = a->dof_count;
-    memcpy(a->x, a->x_start, sizeof(double) * (size_t)n);
-    /* Abaqus' linear extrapolation: the first guess continues the previous
-     * increment of this step at the new rate (prescribed dofs are set next) */
-    if (step->extrapolate && a->last_dt > 0)
-        for (int g = 0; g < n; g++)
-            a->x[g] += a->last_change[g] * (dt / a->last_dt);
+    newton_first_guess(a, step, dt);
     PPCZ_CALL(loads_apply(a, a->step_time + dt, step->period, step->amplitude_step));
     assembly_context context = {.procedure = step->procedure,
                                 .lflag_procedure = lflag_procedure(step), .dt = dt,

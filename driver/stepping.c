@@ -135,6 +135,7 @@ static int allocate_state(ppcz_analysis *a)
     a->x_start = calloc(n, sizeof(double));
     a->x_initial = calloc(n, sizeof(double));
     a->last_change = calloc(n, sizeof(double));
+    a->repeat_change = calloc(n, sizeof(double));
     a->newton_step = calloc(n, sizeof(double));
     a->internal = calloc(n, sizeof(double));
     a->external = calloc(n, sizeof(double));
@@ -147,7 +148,7 @@ static int allocate_state(ppcz_analysis *a)
     a->energy_start = calloc(8 * (size_t)m->element_count + 1, sizeof(double));
     if (!a->x || !a->x_start || !a->x_initial || !a->internal || !a->external ||
         !a->residual || !a->correction || !a->held || !a->values || !a->svars_start_index ||
-        !a->last_change || !a->newton_step ||
+        !a->last_change || !a->repeat_change || !a->newton_step ||
         !a->energy || !a->energy_start)
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for %d dofs", a->dof_count);
     int total = 0;
@@ -233,7 +234,7 @@ void ppcz_analysis_destroy(ppcz_analysis *a)
     free(a->element_dof_start); free(a->element_dofs);
     free(a->element_scatter_start); free(a->element_scatter);
     free(a->materials); free(a->porosity);
-    free(a->x); free(a->x_start); free(a->x_initial); free(a->last_change);
+    free(a->x); free(a->x_start); free(a->x_initial); free(a->last_change); free(a->repeat_change);
     free(a->newton_step);
     free(a->svars_start_index); free(a->svars); free(a->svars_start);
     free(a->energy); free(a->energy_start);
@@ -333,6 +334,7 @@ static int run_step(ppcz_analysis *a, int s)
     a->step_time = 0;
     a->step_wall_start = analysis_wall_seconds();
     a->last_dt = 0; /* no extrapolation across a step boundary */
+    a->repeat_dt = 0;
     a->increment = 0;
     a->force_scale_sum = a->flow_scale_sum = 0;
     a->scale_count = 0;
@@ -360,11 +362,15 @@ static int run_step(ppcz_analysis *a, int s)
             if (status == 0 && step->utol > 0) {
                 double change = largest_pressure_change(a);
                 if (change > step->utol && dt > step->min_increment * (1 + 1e-9)) {
+                    for (int g = 0; g < a->dof_count; g++)
+                        a->repeat_change[g] = a->x[g] - a->x_start[g];
+                    a->repeat_dt = dt;
                     dt = fmax(dt * fmax(0.25, 0.85 * step->utol / change), step->min_increment);
                     a->utol_repeats++;
                     continue;
                 }
             }
+            a->repeat_dt = 0; /* an attempt that failed is no guess */
             if (status == 0)
                 break;
             cutbacks++;

@@ -7,9 +7,11 @@
  * (docs/solver-study.md).  The copy stores 4-byte values and indices, and
  * the subtrees of the factors' elimination tree below its top separator are
  * dealt into two sets that share no entry, solved on two threads; only the
- * separator is solved on one.  The factors are UMFPACK's; a preconditioned
- * vector differs from its solve by single-precision rounding, far below
- * what the stale factors already leave for GMRES to correct.
+ * separator is solved on one.  Both solves go by rows (dot products); U's
+ * rows lie in memory in the order the backward solve takes them.  The
+ * factors are UMFPACK's; a preconditioned vector differs from its solve by
+ * single-precision rounding, far below what the stale factors already leave
+ * for GMRES to correct.
  *
  * The partition does not depend on the thread count, and each thread keeps
  * its part's loop order, so a solve gives the same bits on 1 or 2 threads. */
@@ -32,8 +34,10 @@ struct lu_factors {
     int *row_permutation, *column_permutation; /* P, Q of P R A Q = L U */
     double *row_scale; /* R's diagonal, to multiply by (UMFPACK's scaling; 1 if none) */
     int *l_start, *l_column;                   /* strictly lower L by rows (unit diagonal) */
-    int *u_start, *u_row;                      /* strictly upper U by columns */
-    float *l_value, *u_value;
+    int *u_start, *u_row;                      /* strictly upper U by columns (partition) */
+    int *ur_start, *ur_end, *ur_column;        /* the same by rows, laid out in the
+                                                  backward solve's order */
+    float *l_value, *u_value, *ur_value;
     double *u_diagonal;
     int *order;     /* pivots by part: part 0, part 1, then the separator, each ascending */
     int part_start[PARTS + 2];
@@ -52,8 +56,12 @@ void lu_factors_destroy(lu_factors *f)
     free(f->l_column);
     free(f->u_start);
     free(f->u_row);
+    free(f->ur_start);
+    free(f->ur_end);
+    free(f->ur_column);
     free(f->l_value);
     free(f->u_value);
+    free(f->ur_value);
     free(f->u_diagonal);
     free(f->order);
     free(f->work);
@@ -287,6 +295,32 @@ static void drop_diagonal(int n, int *start, int *index, const double *value, fl
     start[n] = kept;
 }
 
+/* U by rows from U by columns, each part's rows in memory in the order the
+ * backward solve takes them (descending): it then gathers from solved
+ * unknowns, a dot product a row, and reads its arrays front to back. */
+static void u_by_rows(lu_factors *f)
+{
+    const int n = f->n;
+    int *count = f->ur_end; /* entries of each row, then the fill pointer */
+    memset(count, 0, sizeof(int) * (size_t)n);
+    for (int q = 0; q < f->u_start[n]; q++)
+        count[f->u_row[q]]++;
+    int next = 0;
+    for (int p = 0; p <= PARTS; p++)
+        for (int a = f->part_start[p + 1] - 1; a >= f->part_start[p]; a--) {
+            int i = f->order[a];
+            f->ur_start[i] = next;
+            next += count[i];
+            count[i] = f->ur_start[i];
+        }
+    for (int k = 0; k < n; k++) /* columns ascending: each row's columns sorted */
+        for (int q = f->u_start[k]; q < f->u_start[k + 1]; q++) {
+            int slot = count[f->u_row[q]]++;
+            f->ur_column[slot] = k;
+            f->ur_value[slot] = f->u_value[q];
+        }
+}
+
 int lu_factors_copy(void *numeric, int n, int threads, lu_factors **out)
 {
     int l_count, u_count, rows, columns, diagonal_count;
@@ -306,13 +340,18 @@ int lu_factors_copy(void *numeric, int n, int threads, lu_factors **out)
         f->u_row = malloc(sizeof(int) * ((size_t)u_count + 1));
         f->l_value = malloc(sizeof(float) * ((size_t)l_count + 1));
         f->u_value = malloc(sizeof(float) * ((size_t)u_count + 1));
+        f->ur_start = malloc(sizeof(int) * (size_t)n);
+        f->ur_end = malloc(sizeof(int) * (size_t)n);
+        f->ur_column = malloc(sizeof(int) * ((size_t)u_count + 1));
+        f->ur_value = malloc(sizeof(float) * ((size_t)u_count + 1));
         f->u_diagonal = malloc(sizeof(double) * (size_t)n);
         f->row_scale = malloc(sizeof(double) * (size_t)n);
         f->work = malloc(sizeof(double) * (size_t)n);
     }
     if (!f || !l_double || !u_double || !f->row_permutation || !f->column_permutation ||
         !f->l_start || !f->u_start || !f->l_column || !f->u_row || !f->l_value ||
-        !f->u_value || !f->u_diagonal || !f->row_scale || !f->work) {
+        !f->u_value || !f->ur_start || !f->ur_end || !f->ur_column || !f->ur_value ||
+        !f->u_diagonal || !f->row_scale || !f->work) {
         free(l_double), free(u_double), lu_factors_destroy(f);
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory copying the LU factors (%d + %d "
                          "entries)", l_count, u_count);
@@ -355,6 +394,10 @@ int lu_factors_copy(void *numeric, int n, int threads, lu_factors **out)
         lu_factors_destroy(f);
         return status;
     }
+    u_by_rows(f);
+    free(f->u_start), free(f->u_row), free(f->u_value); /* the partition's; rows serve now */
+    f->u_start = f->u_row = NULL;
+    f->u_value = NULL;
     *out = f;
     return 0;
 }
@@ -375,14 +418,16 @@ static void forward(const lu_factors *f, int first, int last, double *y)
     }
 }
 
+/* A row of a part reaches only its part and the separator, solved before it
+ * (the cut checked every entry). */
 static void backward(const lu_factors *f, int first, int last, double *y)
 {
     for (int a = last - 1; a >= first; a--) {
-        int k = f->order[a];
-        double z = y[k] / f->u_diagonal[k];
-        y[k] = z;
-        for (int q = f->u_start[k]; q < f->u_start[k + 1]; q++)
-            y[f->u_row[q]] -= f->u_value[q] * z;
+        int i = f->order[a];
+        double sum = y[i];
+        for (int q = f->ur_start[i]; q < f->ur_end[i]; q++)
+            sum -= f->ur_value[q] * y[f->ur_column[q]];
+        y[i] = sum / f->u_diagonal[i];
     }
 }
 

@@ -370,7 +370,7 @@ static int run_step(ppcz_analysis *a, int s)
                     continue;
                 }
             }
-            a->repeat_dt = 0; /* an attempt that failed is no guess */
+            a->repeat_dt = 0; /* accepted or failed: nothing to repeat from */
             if (status == 0)
                 break;
             cutbacks++;

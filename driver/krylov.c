@@ -2,9 +2,13 @@
  * system with the LU factors of an earlier Jacobian as the preconditioner.
  * The preconditioned vectors z_k = P v_k are kept (as flexible GMRES does),
  * so the solution costs no extra preconditioner application; Arnoldi uses
- * modified Gram-Schmidt and the least-squares problem Givens rotations. */
+ * modified Gram-Schmidt and the least-squares problem Givens rotations.
+ * The vector operations are OpenBLAS's (vectorized, on the one thread the
+ * solver gives it): the compiler's own loops kept one sum in flight and ran
+ * at a third of their speed. */
 #include "analysis.h"
 
+#include <cblas.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,14 +60,6 @@ void krylov_workspace_destroy(krylov_workspace *w)
     free(w);
 }
 
-static double dot(int n, const double *a, const double *b)
-{
-    double s = 0;
-    for (int i = 0; i < n; i++)
-        s += a[i] * b[i];
-    return s;
-}
-
 int krylov_gmres(krylov_workspace *w, const krylov_operator *op, const double *b, double *x,
                  int max_iterations, double tolerance, double *relative_residual)
 {
@@ -73,7 +69,7 @@ int krylov_gmres(krylov_workspace *w, const krylov_operator *op, const double *b
     if (max_iterations > w->capacity)
         max_iterations = w->capacity;
     const int ld = w->capacity + 1;
-    double beta = sqrt(dot(n, b, b));
+    double beta = sqrt(cblas_ddot(n, b, 1, b, 1));
     *relative_residual = 0;
     if (beta == 0) {
         memset(x, 0, sizeof(double) * vn);
@@ -89,14 +85,12 @@ int krylov_gmres(krylov_workspace *w, const krylov_operator *op, const double *b
         op->multiply(op->context, zk, next);
         for (int i = 0; i <= k; i++) {
             const double *vi = w->v + (size_t)i * vn;
-            hk[i] = dot(n, next, vi);
-            for (int r = 0; r < n; r++)
-                next[r] -= hk[i] * vi[r];
+            hk[i] = cblas_ddot(n, next, 1, vi, 1);
+            cblas_daxpy(n, -hk[i], vi, 1, next, 1);
         }
-        hk[k + 1] = sqrt(dot(n, next, next));
+        hk[k + 1] = sqrt(cblas_ddot(n, next, 1, next, 1));
         if (hk[k + 1] > 0)
-            for (int r = 0; r < n; r++)
-                next[r] /= hk[k + 1];
+            cblas_dscal(n, 1.0 / hk[k + 1], next, 1);
         for (int i = 0; i < k; i++) {
             double t = w->cs[i] * hk[i] + w->sn[i] * hk[i + 1];
             hk[i + 1] = -w->sn[i] * hk[i] + w->cs[i] * hk[i + 1];
@@ -120,11 +114,8 @@ int krylov_gmres(krylov_workspace *w, const krylov_operator *op, const double *b
                 w->y[i] = s / w->h[(size_t)i * (size_t)ld + (size_t)i];
             }
             memset(x, 0, sizeof(double) * vn);
-            for (int j = 0; j <= k; j++) {
-                const double *zj = w->z + (size_t)j * vn;
-                for (int r = 0; r < n; r++)
-                    x[r] += w->y[j] * zj[r];
-            }
+            for (int j = 0; j <= k; j++)
+                cblas_daxpy(n, w->y[j], w->z + (size_t)j * vn, 1, x, 1);
             return k + 1;
         }
     }

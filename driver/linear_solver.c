@@ -37,7 +37,8 @@ struct linear_solver {
     int reuse, refactor_next;
     double factor_flops, factor_lu_nonzeros; /* of the factors at hand */
     krylov_workspace *krylov;
-    double *krylov_scratch;
+    double *krylov_scratch, *product_half; /* [n]: the product's second half of columns */
+    int half_column;                         /* where that half starts (half the nonzeros) */
     const double *krylov_values; /* the matrix being solved */
     const char *row_field;       /* [n] 0 forces, 1 flows; NULL one field */
     double field_weight[2];      /* 1 / |scaled right-hand side| of each field */
@@ -232,6 +233,7 @@ void linear_solver_destroy(linear_solver *s)
     free(s->scaled_rhs);
     krylov_workspace_destroy(s->krylov);
     free(s->krylov_scratch);
+    free(s->product_half);
     free(s);
 }
 
@@ -246,23 +248,37 @@ static double field_weight(const linear_solver *s, int row)
  * rows by the inverse norm of its right-hand side, so that its residual
  * norm is relative to each field's own, not to the largest (the force rows
  * would hide an inexact flow balance). */
-static void reuse_multiply(void *context, const double *z, double *out)
+static void add_columns_times(const linear_solver *s, int first, int last, const double *t,
+                              double *out)
 {
-    linear_solver *s = context;
     const sparse_pattern *p = s->pattern;
-    double *t = s->krylov_scratch;
-    for (int j = 0; j < p->n; j++) {
-        t[j] = s->column_scale[j] * z[j];
-        out[j] = 0;
-    }
-    for (int j = 0; j < p->n; j++) {
+    memset(out, 0, sizeof(double) * (size_t)p->n);
+    for (int j = first; j < last; j++) {
         if (t[j] == 0)
             continue;
         for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++)
             out[p->row[q]] += s->krylov_values[q] * t[j];
     }
+}
+
+/* The product by columns in two halves of the nonzeros, one a thread, each
+ * into its own vector: the same sums on one thread or two. */
+static void reuse_multiply(void *context, const double *z, double *out)
+{
+    linear_solver *s = context;
+    const sparse_pattern *p = s->pattern;
+    double *t = s->krylov_scratch;
+    for (int j = 0; j < p->n; j++)
+        t[j] = s->column_scale[j] * z[j];
+#pragma omp parallel sections num_threads(s->threads > 1 ? 2 : 1)
+    {
+#pragma omp section
+        add_columns_times(s, 0, s->half_column, t, out);
+#pragma omp section
+        add_columns_times(s, s->half_column, p->n, t, s->product_half);
+    }
     for (int i = 0; i < p->n; i++)
-        out[i] *= s->row_scale[i] * field_weight(s, i);
+        out[i] = (out[i] + s->product_half[i]) * s->row_scale[i] * field_weight(s, i);
 }
 
 static void reuse_precondition(void *context, const double *v, double *z)
@@ -313,8 +329,11 @@ static int solve_by_reuse(linear_solver *s, const double *values, const double *
     if (!s->krylov) {
         PPCZ_CALL(krylov_workspace_create(p->n, REUSE_MAX_ITERATIONS, &s->krylov));
         s->krylov_scratch = malloc(sizeof(double) * ((size_t)p->n + 1));
-        if (!s->krylov_scratch)
+        s->product_half = malloc(sizeof(double) * ((size_t)p->n + 1));
+        if (!s->krylov_scratch || !s->product_half)
             return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for the Krylov workspace");
+        while (s->half_column < p->n && 2 * p->column_start[s->half_column] < p->nnz)
+            s->half_column++;
     }
     double t0 = analysis_wall_seconds();
     double norm[2] = {0, 0};

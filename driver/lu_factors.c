@@ -407,14 +407,32 @@ double lu_factors_parallel_share(const lu_factors *f)
     return f->parallel_share;
 }
 
+/* A row of a factor times y, in four partial sums: with one sum each
+ * addition waits for the one before, and that latency, not the memory
+ * traffic, bounded the solve (18.7 -> 12.4 ms a solve at the field model;
+ * two sums were slower, eight no faster).  The order is fixed, so the bits do not
+ * depend on the thread count. */
+static double row_times(const float *value, const int *column, int first, int last,
+                        const double *y)
+{
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    int q = first;
+    for (; q + 3 < last; q += 4) {
+        s0 += value[q] * y[column[q]];
+        s1 += value[q + 1] * y[column[q + 1]];
+        s2 += value[q + 2] * y[column[q + 2]];
+        s3 += value[q + 3] * y[column[q + 3]];
+    }
+    for (; q < last; q++)
+        s0 += value[q] * y[column[q]];
+    return (s0 + s1) + (s2 + s3);
+}
+
 static void forward(const lu_factors *f, int first, int last, double *y)
 {
     for (int a = first; a < last; a++) {
         int i = f->order[a];
-        double sum = y[i];
-        for (int q = f->l_start[i]; q < f->l_start[i + 1]; q++)
-            sum -= f->l_value[q] * y[f->l_column[q]];
-        y[i] = sum;
+        y[i] -= row_times(f->l_value, f->l_column, f->l_start[i], f->l_start[i + 1], y);
     }
 }
 
@@ -424,10 +442,8 @@ static void backward(const lu_factors *f, int first, int last, double *y)
 {
     for (int a = last - 1; a >= first; a--) {
         int i = f->order[a];
-        double sum = y[i];
-        for (int q = f->ur_start[i]; q < f->ur_end[i]; q++)
-            sum -= f->ur_value[q] * y[f->ur_column[q]];
-        y[i] = sum / f->u_diagonal[i];
+        y[i] = (y[i] - row_times(f->ur_value, f->ur_column, f->ur_start[i], f->ur_end[i], y)) /
+               f->u_diagonal[i];
     }
 }
 

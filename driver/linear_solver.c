@@ -55,12 +55,14 @@ struct linear_solver {
  * runs at REUSE_SOLVE_SPEED of the factorization's flop rate.  Measured on
  * the field deck at 2 cm (docs/solver-study.md), one thread: UMFPACK's own
  * solve 0.45 (0.40 at 4 cm, 0.55 on the demo deck); the single-precision
- * copy 1.73 times that, its making counted with the factorization, hence
- * 0.8 (on two threads it is faster still, but the count must not depend on
- * the thread count). */
+ * copy 1.0, its making counted with the factorization: 81 factorizations
+ * and copies in 22.3 s against 6,193 iterations in 28.2 s, at 7.5e8 and
+ * 1.2e7 flops (seventh session; 0.8 before the row products kept four sums
+ * in flight).  On two threads it is faster still, but the count must not
+ * depend on the thread count. */
 #define REUSE_COST_SHARE 0.5
 #define REUSE_SOLVE_SPEED_UMFPACK 0.45
-#define REUSE_SOLVE_SPEED_COPY 0.8
+#define REUSE_SOLVE_SPEED_COPY 1.0
 #define REUSE_MIN_ITERATIONS 4
 #define REUSE_MAX_ITERATIONS 40
 

@@ -270,17 +270,22 @@ static void reuse_multiply(void *context, const double *z, double *out)
     linear_solver *s = context;
     const sparse_pattern *p = s->pattern;
     double *t = s->krylov_scratch;
-    for (int j = 0; j < p->n; j++)
-        t[j] = s->column_scale[j] * z[j];
-#pragma omp parallel sections num_threads(s->threads > 1 ? 2 : 1)
+#pragma omp parallel num_threads(s->threads > 1 ? 2 : 1)
     {
+#pragma omp for schedule(static)
+        for (int j = 0; j < p->n; j++)
+            t[j] = s->column_scale[j] * z[j];
+#pragma omp sections
+        {
 #pragma omp section
-        add_columns_times(s, 0, s->half_column, t, out);
+            add_columns_times(s, 0, s->half_column, t, out);
 #pragma omp section
-        add_columns_times(s, s->half_column, p->n, t, s->product_half);
+            add_columns_times(s, s->half_column, p->n, t, s->product_half);
+        }
+#pragma omp for schedule(static)
+        for (int i = 0; i < p->n; i++)
+            out[i] = (out[i] + s->product_half[i]) * s->row_scale[i] * field_weight(s, i);
     }
-    for (int i = 0; i < p->n; i++)
-        out[i] = (out[i] + s->product_half[i]) * s->row_scale[i] * field_weight(s, i);
 }
 
 static void reuse_precondition(void *context, const double *v, double *z)
@@ -288,6 +293,7 @@ static void reuse_precondition(void *context, const double *v, double *z)
     linear_solver *s = context;
     const sparse_pattern *p = s->pattern;
     double *unweighted = s->krylov_scratch;
+#pragma omp parallel for schedule(static) num_threads(s->threads > 1 ? 2 : 1)
     for (int i = 0; i < p->n; i++)
         unweighted[i] = v[i] / field_weight(s, i);
     if (s->copy) {

@@ -451,15 +451,16 @@ void lu_factors_solve(const lu_factors *f, int threads, const double *b, double 
 {
     const int n = f->n;
     double *y = f->work;
-    for (int k = 0; k < n; k++) {
-        int i = f->row_permutation[k];
-        y[k] = f->row_scale[i] * b[i];
-    }
     const int *start = f->part_start;
     if (threads > PARTS)
         threads = PARTS;
 #pragma omp parallel num_threads(threads > 1 ? threads : 1)
     {
+#pragma omp for schedule(static)
+        for (int k = 0; k < n; k++) {
+            int i = f->row_permutation[k];
+            y[k] = f->row_scale[i] * b[i];
+        }
 #pragma omp for schedule(static, 1)
         for (int p = 0; p < PARTS; p++)
             forward(f, start[p], start[p + 1], y);
@@ -471,7 +472,8 @@ void lu_factors_solve(const lu_factors *f, int threads, const double *b, double 
 #pragma omp for schedule(static, 1)
         for (int p = 0; p < PARTS; p++)
             backward(f, start[p], start[p + 1], y);
+#pragma omp for schedule(static)
+        for (int k = 0; k < n; k++)
+            x[f->column_permutation[k]] = y[k];
     }
-    for (int k = 0; k < n; k++)
-        x[f->column_permutation[k]] = y[k];
 }

@@ -152,8 +152,8 @@ clean:
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
-# The field and validation specimens end to end (scripts: prep, run, post;
-# several minutes and about 25 minutes).
+# The field and validation specimens end to end at the paper's meshes
+# (scripts: prep, run, post; about 15 and 10 minutes).
 BENCHES += scripts/bench-field scripts/bench-validation
 
 # Studies that need the driver (its library and test deck writers).

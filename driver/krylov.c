@@ -4,8 +4,8 @@
  * so the solution costs no extra preconditioner application; Arnoldi uses
  * modified Gram-Schmidt and the least-squares problem Givens rotations.
  * The vector operations are OpenBLAS's (vectorized, on the one thread the
- * solver gives it): the compiler's own loops kept one sum in flight and ran
- * at a third of their speed. */
+ * solver gives it): the compiler's own loops kept one sum in flight and took
+ * twice as long (2.2 against 1.0 ms an iteration at the field model). */
 #include "analysis.h"
 
 #include <cblas.h>

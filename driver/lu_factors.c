@@ -410,8 +410,8 @@ double lu_factors_parallel_share(const lu_factors *f)
 /* A row of a factor times y, in four partial sums: with one sum each
  * addition waits for the one before, and that latency, not the memory
  * traffic, bounded the solve (18.7 -> 12.4 ms a solve at the field model;
- * two sums were slower, eight no faster).  The order is fixed, so the bits do not
- * depend on the thread count. */
+ * two sums were slower, eight no faster).  The order is fixed, so the bits
+ * do not depend on the thread count. */
 static double row_times(const float *value, const int *column, int first, int last,
                         const double *y)
 {

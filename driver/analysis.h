@@ -164,6 +164,14 @@ struct ppcz_analysis {
     int frame_increment;         /* total_increments when the last frame was written */
     double wall_start;
     double step_wall_start; /* for the remaining-time estimate */
+    double wall_earlier;    /* wall seconds of the runs before a restart */
+    double checkpoint_wall; /* when the last checkpoint was written */
+    /* fracture and bulk storage at the start of the current step (a steady or
+     * geostatic step's change is taken out of the balance at its end) */
+    double step_fracture_before, step_bulk_before;
+    /* where a restart resumes: inside step `step`, next dt and easy count */
+    int resumed, resume_easy;
+    double resume_dt;
     double force_scale_sum, flow_scale_sum; int scale_count; /* time-averaged fluxes */
     double pending_force_flux, pending_flow_flux; /* of the increment being accepted */
 };
@@ -186,6 +194,7 @@ typedef struct assembly_context {
 } assembly_context;
 int assembly_evaluate(ppcz_analysis *a, const assembly_context *context, double *pnewdt);
 /* loads.c */
+int loads_allocate(ppcz_analysis *a); /* no load in force */
 int loads_begin_step(ppcz_analysis *a, int step_row);
 /* Fill a->external and the prescribed values into a->x at step time t. */
 int loads_apply(ppcz_analysis *a, double step_time, double period, int amplitude_step);
@@ -201,8 +210,19 @@ void volumes_leakoff_rates(const ppcz_analysis *a, const double *x, double *leak
 int results_open(ppcz_analysis *a, const char *path);
 int results_write_frame(ppcz_analysis *a);
 int results_write_history(ppcz_analysis *a, int iterations, int cutbacks);
-/* Close; status is "complete", "not converged" or NULL to delete the files. */
+/* Close; status is "complete", "not converged", "stopped" or NULL to delete
+ * the files (a file reopened by a restart is kept, its status "failed"). */
 int results_close(ppcz_analysis *a, const char *status);
+/* restart.c: the checkpoint (options.checkpoint_path): all the state an
+ * analysis needs to go on from the end of an accepted increment, with the
+ * next increment's dt and the count of easy increments before it. */
+int restart_write(ppcz_analysis *a, double next_dt, int easy);
+/* Read it into a freshly created analysis of the same model; sets resumed. */
+int restart_read(ppcz_analysis *a);
+/* results_hdf5.c: open an existing RESULTS.h5 to go on from a checkpoint:
+ * the history rows and frames written after it (beyond a->total_increments
+ * and a->frame_count) are dropped. */
+int results_reopen(ppcz_analysis *a, const char *path);
 /* newton.c: one increment attempt: 0 converged, 1 not converged (cut back with
  * *factor), negative on a fatal error. */
 int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,

@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "ppcz_error.h"
 #include "ppcz_uel.h"
@@ -97,4 +98,9 @@ void analysis_time_report(const ppcz_analysis *a, char *line, int size)
              a->assembly_seconds * percent, factorization, factorization * percent,
              solve, solve * percent, other, other * percent, a->threads,
              a->colour_count, a->shared_colours);
+    if (a->wall_earlier > 0) { /* after a restart the report is of this run alone */
+        size_t used = strlen(line);
+        snprintf(line + used, (size_t)size - used, "; this run only, %.2f s before the "
+                 "restart", a->wall_earlier);
+    }
 }

@@ -45,7 +45,7 @@ void loads_free(load_state *l)
     memset(l, 0, sizeof *l);
 }
 
-static int allocate(ppcz_analysis *a)
+int loads_allocate(ppcz_analysis *a)
 {
     load_state *l = &a->loads;
     size_t n = (size_t)a->dof_count + 1, f = 4 * (size_t)a->model->element_count + 1;
@@ -149,7 +149,7 @@ int loads_begin_step(ppcz_analysis *a, int step_row)
 {
     load_state *l = &a->loads;
     if (!l->prescribed)
-        PPCZ_CALL(allocate(a));
+        PPCZ_CALL(loads_allocate(a));
     /* values in force now become the start values of this step */
     for (int g = 0; g < a->dof_count; g++) {
         l->bc_start[g] = a->x[g];

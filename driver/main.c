@@ -1,11 +1,15 @@
 /* main.c: the ppcz-run command line.
  *
  *   ppcz-run DECK.inp [-o RESULTS.h5] [--quiet] [--uel PLUGIN.so] [--ordering metis|amd]
- *            [--reuse-factorization on|off]
+ *            [--reuse-factorization on|off] [--checkpoint SECONDS] [--restart]
  *
  * Exit status: 0 done, 1 bad input (no result file left behind), 2 not
  * converged (the result file holds every frame up to the last good one and
- * its status attribute says "not converged"). */
+ * its status attribute says "not converged"), 3 stopped by SIGTERM or SIGINT
+ * after the increment under way, with RESULTS.restart.h5 to go on from by
+ * --restart (written also every SECONDS of wall time with --checkpoint, for
+ * a run killed outright). */
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,18 +38,39 @@ static void usage(FILE *to)
 {
     fprintf(to, "usage: ppcz-run DECK.inp [-o RESULTS.h5] [--quiet] [--uel PLUGIN.so] "
                 "[--ordering metis|amd]\n"
-                "       [--reuse-factorization on|off]\n"
-                "exit status: 0 done, 1 bad input, 2 not converged\n");
+                "       [--reuse-factorization on|off] [--checkpoint SECONDS] [--restart]\n"
+                "exit status: 0 done, 1 bad input, 2 not converged, 3 stopped (go on with "
+                "--restart)\n");
 }
 
-static char *default_output(const char *deck)
+/* SIGTERM (a batch system's time limit) and SIGINT end the run after the
+ * increment under way, with a checkpoint; a second one kills at once. */
+static void stop_on_signal(int signal_number)
 {
-    const char *dot = strrchr(deck, '.'), *slash = strrchr(deck, '/');
-    size_t stem = dot && (!slash || dot > slash) ? (size_t)(dot - deck) : strlen(deck);
-    char *out = malloc(stem + 4);
+    (void)signal_number;
+    ppcz_request_stop();
+}
+
+static void catch_stop_signals(void)
+{
+    struct sigaction action;
+    memset(&action, 0, sizeof action);
+    action.sa_handler = stop_on_signal;
+    action.sa_flags = SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGTERM, &action, NULL);
+    sigaction(SIGINT, &action, NULL);
+}
+
+/* path with its extension replaced: field.inp -> field.h5 -> field.restart.h5 */
+static char *with_extension(const char *path, const char *extension)
+{
+    const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
+    size_t stem = dot && (!slash || dot > slash) ? (size_t)(dot - path) : strlen(path);
+    char *out = malloc(stem + strlen(extension) + 1);
     if (out) {
-        memcpy(out, deck, stem);
-        strcpy(out + stem, ".h5");
+        memcpy(out, path, stem);
+        strcpy(out + stem, extension);
     }
     return out;
 }
@@ -99,6 +124,16 @@ int main(int argc, char **argv)
                 return 1;
             }
             options.reuse_factorization = strcmp(o, "on") == 0;
+        } else if (strcmp(argv[i], "--checkpoint") == 0 && i + 1 < argc) {
+            char *end;
+            options.checkpoint_seconds = strtod(argv[++i], &end);
+            if (end == argv[i] || *end || !(options.checkpoint_seconds > 0)) {
+                fprintf(stderr, "ppcz-run: --checkpoint %s: not a number of seconds > 0\n",
+                        argv[i]);
+                return 1;
+            }
+        } else if (strcmp(argv[i], "--restart") == 0) {
+            options.restart = 1;
         } else if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             usage(stdout);
             return 0;
@@ -114,27 +149,47 @@ int main(int argc, char **argv)
         usage(stderr);
         return 1;
     }
-    char *output_owned = output ? NULL : default_output(deck);
+    char *output_owned = output ? NULL : with_extension(deck, ".h5");
     options.output_path = output ? output : output_owned;
+    char *checkpoint = options.output_path ? with_extension(options.output_path, ".restart.h5")
+                                           : NULL;
+    if (!options.output_path || !checkpoint) {
+        fprintf(stderr, "ppcz-run: out of memory\n");
+        return 1;
+    }
+    options.checkpoint_path = checkpoint;
+    catch_stop_signals();
     ppcz_model *model = NULL;
     ppcz_analysis *analysis = NULL;
     int status = ppcz_model_read(deck, &model);
     if (status == 0)
         status = ppcz_analysis_create(model, &options, &analysis);
+    if (status == 0 && options.restart && !options.quiet)
+        fprintf(stderr, "ppcz-run: going on from %s: step %d, time %.6g, increment %d\n",
+                checkpoint, ppcz_analysis_step(analysis), ppcz_analysis_time(analysis),
+                ppcz_analysis_increment(analysis));
     if (status == 0)
         status = ppcz_analysis_run(analysis);
     int exit_code = 0;
     if (status < 0) {
         fprintf(stderr, "ppcz-run: %s\n", ppcz_error_message());
         exit_code = status == PPCZ_ERR_NUMERIC ? 2 : 1;
+    } else if (status == PPCZ_RUN_STOPPED) {
+        exit_code = 3;
     }
-    if (analysis && (status == 0 || status == PPCZ_ERR_NUMERIC) && !options.quiet)
+    int ran = status == 0 || status == PPCZ_ERR_NUMERIC || status == PPCZ_RUN_STOPPED;
+    if (analysis && ran && !options.quiet)
         print_mass_balance(analysis);
     if (exit_code == 2 && !options.quiet)
         fprintf(stderr, "ppcz-run: not converged; %s holds the frames up to the last good "
                 "increment\n", options.output_path);
+    if (exit_code == 3)
+        fprintf(stderr, "ppcz-run: stopped at time %.6g; %s holds the frames so far; go on "
+                "with: ppcz-run %s -o %s --restart\n", ppcz_analysis_time(analysis),
+                options.output_path, deck, options.output_path);
     ppcz_analysis_destroy(analysis);
     ppcz_model_destroy(model);
     free(output_owned);
+    free(checkpoint);
     return exit_code;
 }

@@ -222,6 +222,13 @@ typedef struct ppcz_run_options {
     int rate_check_from;       /* iteration of the first convergence-rate check; default 8
                                 * (Abaqus' I_R), 0 for none (PPCZ_RATE_CHECK_FROM=N) */
     int trace_newton;          /* print every iteration's measures (PPCZ_TRACE_NEWTON=1) */
+    /* Checkpoint (restart.c): where the state is written to go on later, or
+     * NULL for none; written every checkpoint_seconds of wall time (0: only
+     * when a stop is requested) after an accepted increment, and removed
+     * when the run completes.  restart: go on from it instead of starting. */
+    const char *checkpoint_path;
+    double checkpoint_seconds;
+    int restart;
     /* Called after each converged increment (tests); may be NULL. */
     void (*on_increment)(const ppcz_analysis *analysis, void *user);
     void *user;
@@ -230,14 +237,20 @@ typedef struct ppcz_run_options {
 void ppcz_run_options_default(ppcz_run_options *options);
 
 /* Results of a run. */
-enum ppcz_run_outcome { PPCZ_RUN_DONE = 0, PPCZ_RUN_BAD_INPUT = 1, PPCZ_RUN_NOT_CONVERGED = 2 };
+enum ppcz_run_outcome { PPCZ_RUN_DONE = 0, PPCZ_RUN_BAD_INPUT = 1, PPCZ_RUN_NOT_CONVERGED = 2,
+                        PPCZ_RUN_STOPPED = 3 };
 
 int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
                          ppcz_analysis **analysis);
 void ppcz_analysis_destroy(ppcz_analysis *analysis);
-/* Run every step.  Returns 0 or a negative PPCZ_ERR_*; PPCZ_ERR_NUMERIC means
- * "not converged" (the last good frame is written). */
+/* Run every step (or, after a restart, the rest).  Returns 0, PPCZ_RUN_STOPPED
+ * when a stop was requested (the checkpoint, if any, and a frame of the
+ * last increment are written), or a negative PPCZ_ERR_*; PPCZ_ERR_NUMERIC
+ * means "not converged" (the last good frame is written). */
 int ppcz_analysis_run(ppcz_analysis *analysis);
+/* Ask every running analysis to stop after its current increment.  Only sets
+ * a flag, so a signal handler may call it. */
+void ppcz_request_stop(void);
 
 /* State of a running or finished analysis. */
 double ppcz_analysis_time(const ppcz_analysis *analysis);        /* total time */

@@ -9,10 +9,12 @@
  *                   SDEG [Ec], OPENING [Ec]   (NaN where a node has no such value)
  *   /history/time, injection_pressure, injected_volume, fracture_volume,
  *            leakoff_volume, wall_seconds (f64), newton_iterations, cutbacks (i32) [M]
- *   root attribute "status": "running", then "complete" or "not converged"
+ *   root attribute "status": "running", then "complete", "not converged",
+ *   "stopped" (a checkpoint to go on from) or, after a restart, "failed"
  *
- * Each frame is flushed (H5Fflush) and the XDMF rewritten (via a temporary
- * file and rename) after it, so a killed run leaves both readable. */
+ * Each history row and frame is flushed (H5Fflush) and the XDMF rewritten
+ * (via a temporary file and rename) after a frame, so a killed run leaves
+ * both readable. */
 #include "analysis.h"
 
 #include <hdf5.h>
@@ -31,6 +33,7 @@ typedef struct results_file {
     int *cohesive_rows;                  /* element rows of the cohesive elements */
     double *frame_times;
     int history_count;
+    int reopened; /* by a restart: never removed, even on bad input */
 } results_file;
 
 #define RESULTS_CHECK(expr, ...) \
@@ -78,11 +81,9 @@ static int write_status(results_file *r, const char *status)
     return s;
 }
 
-static int write_mesh(ppcz_analysis *a, results_file *r)
+/* The bulk and cohesive counts and the element rows of the cohesive ones. */
+static int count_elements(const ppcz_model *m, results_file *r)
 {
-    const ppcz_model *m = a->model;
-    hid_t mesh = H5Gcreate2(r->file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    RESULTS_CHECK(mesh, "%s: cannot create /mesh", r->h5_path);
     int eb = 0, ec = 0;
     for (int i = 0; i < m->element_count; i++) {
         const ppcz_element *e = &m->elements[i];
@@ -93,17 +94,32 @@ static int write_mesh(ppcz_analysis *a, results_file *r)
     }
     r->bulk_count = eb;
     r->cohesive_count = ec;
+    r->cohesive_rows = malloc(sizeof(int) * ((size_t)ec + 1));
+    if (!r->cohesive_rows)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory writing the mesh");
+    ec = 0;
+    for (int i = 0; i < m->element_count; i++)
+        if (m->elements[i].kind == PPCZ_USER && m->elements[i].node_count == 6)
+            r->cohesive_rows[ec++] = i;
+    return 0;
+}
+
+static int write_mesh(ppcz_analysis *a, results_file *r)
+{
+    const ppcz_model *m = a->model;
+    PPCZ_CALL(count_elements(m, r));
+    hid_t mesh = H5Gcreate2(r->file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    RESULTS_CHECK(mesh, "%s: cannot create /mesh", r->h5_path);
+    int eb = r->bulk_count, ec = r->cohesive_count;
     int *bulk = malloc(sizeof(int) * (4 * (size_t)eb + 1));
     int *bulk_ids = malloc(sizeof(int) * ((size_t)eb + 1));
     int *bulk_elset = malloc(sizeof(int) * ((size_t)eb + 1));
     int *coh = malloc(sizeof(int) * (6 * (size_t)ec + 1));
     int *coh_ids = malloc(sizeof(int) * ((size_t)ec + 1));
     int *coh_elset = malloc(sizeof(int) * ((size_t)ec + 1));
-    r->cohesive_rows = malloc(sizeof(int) * ((size_t)ec + 1));
     char *names = calloc((size_t)m->elset_count + 1, PPCZ_NAME_MAX);
     int status = 0;
-    if (!bulk || !bulk_ids || !bulk_elset || !coh || !coh_ids || !coh_elset ||
-        !r->cohesive_rows || !names) {
+    if (!bulk || !bulk_ids || !bulk_elset || !coh || !coh_ids || !coh_elset || !names) {
         status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory writing the mesh");
         goto done;
     }
@@ -119,8 +135,7 @@ static int write_mesh(ppcz_analysis *a, results_file *r)
             for (int k = 0; k < 6; k++)
                 coh[6 * ec + k] = e->nodes[k];
             coh_ids[ec] = e->id;
-            coh_elset[ec] = e->elset;
-            r->cohesive_rows[ec++] = i;
+            coh_elset[ec++] = e->elset;
         }
     }
     for (int s = 0; s < m->elset_count; s++)
@@ -201,7 +216,7 @@ int results_write_history(ppcz_analysis *a, int iterations, int cutbacks)
     double values[HISTORY_COUNT] = {
         a->time, g >= 0 ? a->x_start[g] : NAN, a->injected_volume,
         volumes_fracture(a, a->x_start) - a->fracture_volume_initial, a->leakoff_volume, 0, 0,
-        analysis_wall_seconds() - a->wall_start};
+        a->wall_earlier + analysis_wall_seconds() - a->wall_start};
     for (int i = 0; i < HISTORY_COUNT; i++) {
         if (i == 5)
             PPCZ_CALL(append_history(r, i, H5T_NATIVE_INT, &iterations));
@@ -211,6 +226,9 @@ int results_write_history(ppcz_analysis *a, int iterations, int cutbacks)
             PPCZ_CALL(append_history(r, i, H5T_NATIVE_DOUBLE, &values[i]));
     }
     r->history_count++;
+    /* flushed each increment: a run killed outright leaves a file that a
+     * restart from its last checkpoint can open and cut back */
+    RESULTS_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", r->h5_path);
     return 0;
 }
 
@@ -372,7 +390,8 @@ static char *replace_extension(const char *path, const char *extension)
     return out;
 }
 
-int results_open(ppcz_analysis *a, const char *path)
+/* The results_file with its paths, attached to the analysis. */
+static int results_attach(ppcz_analysis *a, const char *path)
 {
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors come back as statuses */
     results_file *r = calloc(1, sizeof *r);
@@ -386,6 +405,13 @@ int results_open(ppcz_analysis *a, const char *path)
     r->h5_name = strdup(slash ? slash + 1 : path);
     if (!r->h5_path || !r->xdmf_path || !r->h5_name)
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    return 0;
+}
+
+int results_open(ppcz_analysis *a, const char *path)
+{
+    PPCZ_CALL(results_attach(a, path));
+    results_file *r = a->results;
     r->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     RESULTS_CHECK(r->file, "cannot create %s", path);
     PPCZ_CALL(write_status(r, "running"));
@@ -397,12 +423,107 @@ int results_open(ppcz_analysis *a, const char *path)
     return 0;
 }
 
+/* Rows of dataset `name` under `where` (its first dimension), or -1. */
+static long dataset_rows(hid_t where, const char *name)
+{
+    hid_t set = H5Lexists(where, name, H5P_DEFAULT) > 0 ? H5Dopen2(where, name, H5P_DEFAULT)
+                                                        : -1;
+    if (set < 0)
+        return -1;
+    hid_t space = H5Dget_space(set);
+    hsize_t dims[2] = {0, 0};
+    long rows = H5Sget_simple_extent_dims(space, dims, NULL) < 1 ? -1 : (long)dims[0];
+    H5Sclose(space);
+    H5Dclose(set);
+    return rows;
+}
+
+/* Cut every history dataset to `rows`, the increments of the checkpoint. */
+static int trim_history(results_file *r, int rows)
+{
+    for (int i = 0; i < HISTORY_COUNT; i++) {
+        long held = dataset_rows(r->history, history_names[i]);
+        if (held < rows)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: /history/%s holds %ld rows, the checkpoint "
+                             "%d: the results are not those of the checkpoint's run",
+                             r->h5_path, history_names[i], held, rows);
+        hid_t set = H5Dopen2(r->history, history_names[i], H5P_DEFAULT);
+        hsize_t size[1] = {(hsize_t)rows};
+        herr_t status = set < 0 ? -1 : H5Dset_extent(set, size);
+        if (set >= 0)
+            H5Dclose(set);
+        RESULTS_CHECK(status, "%s: cannot cut /history/%s", r->h5_path, history_names[i]);
+    }
+    r->history_count = rows;
+    return 0;
+}
+
+/* Read the times of the checkpoint's frames and drop the later ones. */
+static int trim_frames(results_file *r, int frames)
+{
+    r->frame_times = malloc(sizeof(double) * ((size_t)frames + 1));
+    if (!r->frame_times)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    char name[32];
+    for (int k = 0; k < frames; k++) {
+        snprintf(name, sizeof name, "%06d", k);
+        hid_t group = H5Lexists(r->frames, name, H5P_DEFAULT) > 0
+                          ? H5Gopen2(r->frames, name, H5P_DEFAULT) : -1;
+        hid_t attr = group < 0 ? -1 : H5Aopen(group, "time", H5P_DEFAULT);
+        herr_t status = attr < 0 ? -1 : H5Aread(attr, H5T_NATIVE_DOUBLE, &r->frame_times[k]);
+        if (attr >= 0)
+            H5Aclose(attr);
+        if (group >= 0)
+            H5Gclose(group);
+        if (status < 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: frame /frames/%s of the checkpoint is "
+                             "missing", r->h5_path, name);
+    }
+    for (int k = frames;; k++) {
+        snprintf(name, sizeof name, "%06d", k);
+        if (H5Lexists(r->frames, name, H5P_DEFAULT) <= 0)
+            break;
+        RESULTS_CHECK(H5Ldelete(r->frames, name, H5P_DEFAULT), "%s: cannot drop /frames/%s",
+                      r->h5_path, name);
+    }
+    return 0;
+}
+
+int results_reopen(ppcz_analysis *a, const char *path)
+{
+    PPCZ_CALL(results_attach(a, path));
+    results_file *r = a->results;
+    r->reopened = 1;
+    r->file = H5Fis_hdf5(path) > 0 ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT) : -1;
+    RESULTS_CHECK(r->file, "cannot open %s to go on from the checkpoint", path);
+    PPCZ_CALL(count_elements(a->model, r));
+    hid_t mesh = H5Gopen2(r->file, "mesh", H5P_DEFAULT);
+    RESULTS_CHECK(mesh, "%s: no /mesh: not a ppcz-run result", path);
+    long nodes = dataset_rows(mesh, "nodes"), cohesive = dataset_rows(mesh, "cohesive");
+    H5Gclose(mesh);
+    if (nodes != a->model->node_count || cohesive != r->cohesive_count)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: %ld nodes and %ld cohesive elements, the deck "
+                         "%d and %d: the results are of another model", path, nodes, cohesive,
+                         a->model->node_count, r->cohesive_count);
+    r->frames = H5Gopen2(r->file, "frames", H5P_DEFAULT);
+    r->history = H5Gopen2(r->file, "history", H5P_DEFAULT);
+    RESULTS_CHECK(r->frames < 0 || r->history < 0 ? -1 : 0, "%s: no /frames or /history: not "
+                  "a ppcz-run result", path);
+    PPCZ_CALL(trim_history(r, a->total_increments));
+    PPCZ_CALL(trim_frames(r, a->frame_count));
+    PPCZ_CALL(write_status(r, "running"));
+    RESULTS_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", path);
+    return write_xdmf(a, r);
+}
+
 int results_close(ppcz_analysis *a, const char *status)
 {
     results_file *r = a->results;
     if (!r)
         return 0;
     int result = 0;
+    if (!status && r->reopened)
+        status = "failed"; /* the frames before the restart are still good */
     if (status && r->file >= 0)
         result = write_status(r, status);
     if (r->history >= 0)

@@ -8,12 +8,17 @@
 #include "analysis.h"
 
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "ppcz_error.h"
+
+static volatile sig_atomic_t stop_requested;
+
+void ppcz_request_stop(void) { stop_requested = 1; }
 
 double analysis_wall_seconds(void)
 {
@@ -209,8 +214,17 @@ int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
         a->fracture_volume_initial = volumes_fracture(a, a->x_initial);
         a->bulk_storage_initial = volumes_bulk_storage(a, a->x_initial);
     }
+    if (status == 0 && options->restart) {
+        if (!options->output_path)
+            status = PPCZ_FAIL(PPCZ_ERR_INPUT, "a restart goes on writing a results file; "
+                               "none was given");
+        if (status == 0) status = loads_allocate(a);
+        if (status == 0) status = restart_read(a);
+    }
+    a->checkpoint_wall = a->wall_start;
     if (status == 0 && options->output_path)
-        status = results_open(a, options->output_path);
+        status = options->restart ? results_reopen(a, options->output_path)
+                                  : results_open(a, options->output_path);
     if (status < 0) {
         ppcz_analysis_destroy(a);
         return status;
@@ -257,7 +271,7 @@ static void report_progress(const ppcz_analysis *a, const ppcz_step *step, int i
     if (a->options.quiet)
         return;
     double total = total_period(a->model), done = a->time / total;
-    double now = analysis_wall_seconds(), elapsed = now - a->wall_start;
+    double now = analysis_wall_seconds(), elapsed = a->wall_earlier + now - a->wall_start;
     /* Extrapolate at the current step's pace: a fast geostatic step says
      * nothing about the injection that follows. */
     double later = step->period - a->step_time;
@@ -327,21 +341,40 @@ static double largest_pressure_change(const ppcz_analysis *a)
     return change;
 }
 
-static int run_step(ppcz_analysis *a, int s)
+/* After an accepted increment: a checkpoint when one is due or a stop was
+ * asked for (then with a frame of this last state first). */
+static int checkpoint_if_due(ppcz_analysis *a, double next_dt, int easy)
+{
+    double every = a->options.checkpoint_seconds;
+    int due = every > 0 && analysis_wall_seconds() - a->checkpoint_wall >= every;
+    if (stop_requested && a->results && a->frame_increment != a->total_increments)
+        PPCZ_CALL(results_write_frame(a));
+    if (due || stop_requested)
+        PPCZ_CALL(restart_write(a, next_dt, easy));
+    return stop_requested ? PPCZ_RUN_STOPPED : 0;
+}
+
+/* Step s from its start, or (resume) from where a checkpoint left it. */
+static int run_step(ppcz_analysis *a, int s, int resume)
 {
     const ppcz_step *step = &a->model->steps[s];
-    a->step = s + 1;
-    a->step_time = 0;
-    a->step_wall_start = analysis_wall_seconds();
-    a->last_dt = 0; /* no extrapolation across a step boundary */
-    a->repeat_dt = 0;
-    a->increment = 0;
-    a->force_scale_sum = a->flow_scale_sum = 0;
-    a->scale_count = 0;
-    memset(a->held, 0, (size_t)a->dof_count);
-    PPCZ_CALL(loads_begin_step(a, s));
     double dt = step->initial_increment;
     int easy = 0;
+    if (resume) {
+        dt = a->resume_dt;
+        easy = a->resume_easy;
+    } else {
+        a->step = s + 1;
+        a->step_time = 0;
+        a->step_wall_start = analysis_wall_seconds();
+        a->last_dt = 0; /* no extrapolation across a step boundary */
+        a->increment = 0;
+        a->force_scale_sum = a->flow_scale_sum = 0;
+        a->scale_count = 0;
+        memset(a->held, 0, (size_t)a->dof_count);
+        PPCZ_CALL(loads_begin_step(a, s));
+    }
+    a->repeat_dt = 0;
     const double eps = 1e-12 * step->period;
     while (a->step_time < step->period - eps) {
         if (a->increment >= step->max_increments)
@@ -399,25 +432,38 @@ static int run_step(ppcz_analysis *a, int s)
         } else {
             dt = fmin(used * (easy >= 2 ? 1.5 : 1.0), step->initial_increment);
         }
+        int stopped = checkpoint_if_due(a, dt, easy);
+        if (stopped != 0)
+            return stopped;
     }
     return 0;
 }
 
 int ppcz_analysis_run(ppcz_analysis *a)
 {
-    if (a->results)
+    int first = a->resumed ? a->step - 1 : 0;
+    if (a->results && !a->resumed)
         PPCZ_CALL(results_write_frame(a)); /* frame 0: the initial state */
-    for (int s = 0; s < a->model->step_count; s++) {
+    for (int s = first; s < a->model->step_count; s++) {
         /* Steady and geostatic steps move no tracked volume (their rates are
          * not volumes), so what they change in the fracture and bulk storage is
          * taken out of the balance: it starts anew after each of them. */
         const int tracked = a->model->steps[s].procedure == PPCZ_PROCEDURE_CONSOLIDATION;
-        double fracture_before = tracked ? 0 : volumes_fracture(a, a->x_start);
-        double bulk_before = tracked ? 0 : volumes_bulk_storage(a, a->x_start);
-        int status = run_step(a, s);
+        const int resume = a->resumed && s == first;
+        if (!resume) {
+            a->step_fracture_before = tracked ? 0 : volumes_fracture(a, a->x_start);
+            a->step_bulk_before = tracked ? 0 : volumes_bulk_storage(a, a->x_start);
+        }
+        int status = run_step(a, s, resume);
         if (!tracked && status == 0) {
-            a->fracture_volume_initial += volumes_fracture(a, a->x_start) - fracture_before;
-            a->bulk_storage_initial += volumes_bulk_storage(a, a->x_start) - bulk_before;
+            a->fracture_volume_initial += volumes_fracture(a, a->x_start) - a->step_fracture_before;
+            a->bulk_storage_initial += volumes_bulk_storage(a, a->x_start) - a->step_bulk_before;
+        }
+        if (status == PPCZ_RUN_STOPPED) {
+            stop_requested = 0; /* asked of this run: the next one starts afresh */
+            if (a->results)
+                PPCZ_CALL(results_close(a, "stopped"));
+            return status;
         }
         if (status < 0) {
             if (a->results) {
@@ -434,6 +480,8 @@ int ppcz_analysis_run(ppcz_analysis *a)
     }
     if (a->results)
         PPCZ_CALL(results_close(a, "complete"));
+    /* a finished run has nothing to go on from */
+    if (a->options.checkpoint_path)
+        remove(a->options.checkpoint_path);
     return 0;
 }
-

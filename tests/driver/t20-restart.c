@@ -5,7 +5,8 @@
  * shut-in that follows it (a step boundary in between).  With factorization
  * reuse: the same end state to Newton's tolerance.  A missing checkpoint,
  * one of another deck and a file that is not one are refused with a clear
- * error, and the results file is kept.  ppcz-run stops on SIGTERM with exit
+ * error, and the results file is kept; a deck whose later step changed goes
+ * on.  ppcz-run stops on SIGTERM with exit
  * status 3 and goes on with --restart. */
 #include <hdf5.h>
 #include <math.h>
@@ -284,7 +285,7 @@ static void check_reuse_restart(const char *deck)
     finish(&a);
 }
 
-static void check_refusals(const char *deck, const char *other_deck)
+static void check_refusals(const char *deck, const char *other_deck, const char *longer_deck)
 {
     char h5[512], checkpoint[600], text[64];
     snprintf(h5, sizeof h5, "%s", test_path("restart-refused.h5"));
@@ -306,6 +307,16 @@ static void check_refusals(const char *deck, const char *other_deck)
     status_of(h5, text);
     CHECK_MSG(file_exists(h5) && strcmp(text, "stopped") == 0,
               "a refused restart leaves the results as they were");
+
+    /* a later step changed: allowed (the fingerprint covers the steps up to
+     * the checkpoint's own) */
+    r = run(longer_deck, h5, 0, 1, NULL);
+    status_of(h5, text);
+    printf("a longer shut-in after the checkpoint: status %d, time %g, file \"%s\"\n",
+           r.status, r.analysis ? r.analysis->time : NAN, text);
+    CHECK(r.status == 0 && r.analysis && fabs(r.analysis->time - 1.7) < 1e-12 &&
+          strcmp(text, "complete") == 0);
+    finish(&r);
 
     test_write_file(checkpoint, "not an HDF5 file\n");
     r = run(deck, h5, 0, 1, NULL);
@@ -374,14 +385,15 @@ int main(void)
 {
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     setenv("PPCZ_THREADS", "1", 1);
-    char deck[512], other[512], long_deck[512];
+    char deck[512], other[512], longer[512], long_deck[512];
     snprintf(deck, sizeof deck, "%s", write_deck("restart.inp", 1.0, 0.5));
     /* another injection time: the checkpoint of the first deck is not its own */
     snprintf(other, sizeof other, "%s", write_deck("restart-other.inp", 1.2, 0.5));
+    snprintf(longer, sizeof longer, "%s", write_deck("restart-longer.inp", 1.0, 0.7));
     snprintf(long_deck, sizeof long_deck, "%s", write_deck("restart-long.inp", 1.0, 6.0));
     check_exact_restart(deck);
     check_reuse_restart(deck);
-    check_refusals(deck, other);
+    check_refusals(deck, other, longer);
     check_program(long_deck, 7.0);
     unsetenv("PPCZ_THREADS");
     return test_summary();

@@ -91,8 +91,11 @@ static void write_header(FILE *f, const struct ppcz_scene *s, const struct ppcz_
                 s->mesh_size, (unsigned long long)s->seed);
     if (info->packing) {
         const struct ppcz_packing *p = info->packing;
-        fprintf(f, "** gravels: %d, area fraction %.4f (target %.4f), max deviation from the grading "
-                "%.2f points\n", p->count, p->achieved_fraction, p->target_fraction,
+        char target[48] = "a count asked"; /* target_fraction is 0 then */
+        if (p->target_fraction > 0)
+            snprintf(target, sizeof target, "target %.4f", p->target_fraction);
+        fprintf(f, "** gravels: %d, area fraction %.4f (%s), max deviation from the grading "
+                "%.2f points\n", p->count, p->achieved_fraction, target,
                 100 * p->max_grading_deviation);
         for (int c = 0; c < s->class_count; c++)
             fprintf(f, "**   class %d, %g-%g mm: %d gravels, %.4f of the specimen\n", c + 1,

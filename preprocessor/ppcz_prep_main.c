@@ -36,9 +36,12 @@ static int run(const struct options *o, struct ppcz_scene *s)
     if (!o->geometry) {
         rc = ppcz_packing_create(s, &packing);
         if (rc == 0 && out) {
-            fprintf(out, "packing: %d gravels, area fraction %.4f (target %.4f), %d drawn found no place, "
+            char target[48] = "a count asked"; /* target_fraction is 0 then */
+            if (packing->target_fraction > 0)
+                snprintf(target, sizeof target, "target %.4f", packing->target_fraction);
+            fprintf(out, "packing: %d gravels, area fraction %.4f (%s), %d drawn found no place, "
                     "max deviation from the grading %.2f points, %.2f s\n", packing->count,
-                    packing->achieved_fraction, packing->target_fraction, packing->rejected,
+                    packing->achieved_fraction, target, packing->rejected,
                     100 * packing->max_grading_deviation, packing->seconds);
             for (int c = 0; c < s->class_count; c++)
                 fprintf(out, "  class %d (%g-%g mm): %d gravels, %.4f of the specimen\n", c + 1,

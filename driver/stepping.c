@@ -349,8 +349,13 @@ static int checkpoint_if_due(ppcz_analysis *a, double next_dt, int easy)
     int due = every > 0 && analysis_wall_seconds() - a->checkpoint_wall >= every;
     if (stop_requested && a->results && a->frame_increment != a->total_increments)
         PPCZ_CALL(results_write_frame(a));
-    if (due || stop_requested)
+    if ((due || stop_requested) && a->options.checkpoint_path) {
+        double started = analysis_wall_seconds();
         PPCZ_CALL(restart_write(a, next_dt, easy));
+        if (!a->options.quiet)
+            fprintf(stderr, "ppcz-run: checkpoint %s at time %.6g written in %.2f s\n",
+                    a->options.checkpoint_path, a->time, analysis_wall_seconds() - started);
+    }
     return stop_requested ? PPCZ_RUN_STOPPED : 0;
 }
 

@@ -31,7 +31,7 @@ OBJ     := $(BUILD)/obj
 UEL_LIBS    := -lm
 COMMON_LIBS :=
 DRIVER_LIBS := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5 -lumfpack -lamd -lcholmod -lcolamd \
-               -lsuitesparseconfig -lmetis -lopenblas -lpthread -ldl -lm
+               -lsuitesparseconfig -lopenblas -lpthread -ldl -lm
 PREP_LIBS   := -lgmsh -lmetis -linih -lm
 
 # --- user element library (also the object a user drops into Abaqus) ---

@@ -1,15 +1,20 @@
 /* linear_solver.c: the unsymmetric sparse solve of each Newton iteration:
- * UMFPACK with a METIS nested-dissection (or AMD) column ordering.  The
+ * UMFPACK with a METIS nested-dissection (or AMD) ordering of A + A'.  The
  * pattern never changes, so the ordering and UMFPACK's symbolic analysis are
  * done once and kept; each call refactors numerically, unless the factors of
  * an earlier matrix, as a GMRES preconditioner, solve the new one for less
  * than a factorization costs.  This is the one place that translates UMFPACK
- * and METIS status codes. */
+ * status codes.
+ *
+ * UMFPACK calls METIS itself (UMFPACK_ORDERING_METIS).  The same METIS order
+ * handed to it as a given column order was factored 2.3x slower: its
+ * analysis then found 7,227 frontal-matrix chains where it finds 2,682 on its
+ * own (the field Jacobian at the paper's mesh; same fill and flops), and
+ * each chain starts a new front (docs/solver-study.md). */
 #include "analysis.h"
 
 #include <malloc.h>
 #include <math.h>
-#include <metis.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,7 +31,6 @@ void openblas_set_num_threads(int threads);
 struct linear_solver {
     const sparse_pattern *pattern;
     int ordering;
-    int *column_order;  /* METIS permutation (new -> old), NULL for AMD */
     double *row_scale, *column_scale; /* equilibration of the current matrix */
     double *scaled, *scaled_rhs;      /* D_r A D_c and D_r b */
     void *symbolic, *numeric;
@@ -120,47 +124,6 @@ static void equilibrate(linear_solver *s, const double *values, const double *b)
         s->scaled_rhs[i] = r[i] * b[i];
 }
 
-/* METIS nested dissection on the graph of the (structurally symmetric)
- * pattern without its diagonal. */
-static int metis_order(const sparse_pattern *p, int *order)
-{
-    idx_t n = p->n;
-    idx_t *xadj = malloc(sizeof *xadj * ((size_t)n + 1));
-    idx_t *adjncy = malloc(sizeof *adjncy * ((size_t)p->nnz + 1));
-    idx_t *perm = malloc(sizeof *perm * ((size_t)n + 1));
-    idx_t *iperm = malloc(sizeof *iperm * ((size_t)n + 1));
-    int status = 0;
-    if (!xadj || !adjncy || !perm || !iperm) {
-        status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory ordering the matrix");
-        goto done;
-    }
-    idx_t k = 0;
-    for (idx_t j = 0; j < n; j++) {
-        xadj[j] = k;
-        for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++)
-            if (p->row[q] != j)
-                adjncy[k++] = p->row[q];
-    }
-    xadj[n] = k;
-    idx_t options[METIS_NOPTIONS];
-    METIS_SetDefaultOptions(options);
-    options[METIS_OPTION_NUMBERING] = 0;
-    int metis = METIS_NodeND(&n, xadj, adjncy, NULL, options, perm, iperm);
-    if (metis != METIS_OK) { /* METIS_OK is 1 */
-        status = PPCZ_FAIL(metis == METIS_ERROR_MEMORY ? PPCZ_ERR_NOMEM : PPCZ_ERR_LIBRARY,
-                           "METIS_NodeND failed (status %d) on %d dofs", metis, (int)n);
-        goto done;
-    }
-    for (idx_t j = 0; j < n; j++)
-        order[j] = (int)perm[j];
-done:
-    free(xadj);
-    free(adjncy);
-    free(perm);
-    free(iperm);
-    return status;
-}
-
 int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_factorization,
                          int single_precision_copy, const char *row_field, int threads,
                          linear_solver **out)
@@ -203,18 +166,9 @@ int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_
         linear_solver_destroy(s);
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the solver");
     }
-    s->stats.ordering = ordering == PPCZ_ORDERING_METIS ? "METIS" : "AMD";
-    if (ordering == PPCZ_ORDERING_METIS) {
-        s->column_order = malloc(sizeof(int) * ((size_t)pattern->n + 1));
-        int status = s->column_order ? metis_order(pattern, s->column_order)
-                                     : PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
-        if (status < 0) {
-            linear_solver_destroy(s);
-            return status;
-        }
-    } else {
-        s->control[UMFPACK_ORDERING] = UMFPACK_ORDERING_AMD;
-    }
+    s->control[UMFPACK_ORDERING] = ordering == PPCZ_ORDERING_METIS ? UMFPACK_ORDERING_METIS
+                                                                   : UMFPACK_ORDERING_AMD;
+    s->stats.ordering = ordering == PPCZ_ORDERING_METIS ? "METIS" : "AMD"; /* until used */
     *out = s;
     return 0;
 }
@@ -228,7 +182,6 @@ void linear_solver_destroy(linear_solver *s)
     if (s->symbolic)
         umfpack_di_free_symbolic(&s->symbolic);
     lu_factors_destroy(s->copy);
-    free(s->column_order);
     free(s->row_scale);
     free(s->column_scale);
     free(s->scaled);
@@ -387,10 +340,14 @@ int linear_solver_solve(linear_solver *s, const double *values, const double *b,
     equilibrate(s, values, b);
     values = s->scaled;
     if (!s->symbolic) {
-        int status = umfpack_di_qsymbolic(p->n, p->n, p->column_start, p->row, values,
-                                          s->column_order, &s->symbolic, s->control, s->info);
+        int status = umfpack_di_symbolic(p->n, p->n, p->column_start, p->row, values,
+                                         &s->symbolic, s->control, s->info);
         if (status != UMFPACK_OK)
             return umfpack_failure(status, "symbolic analysis");
+        /* what UMFPACK used: a build without METIS would fall back to AMD */
+        int used = (int)s->info[UMFPACK_ORDERING_USED];
+        s->stats.ordering = used == UMFPACK_ORDERING_METIS ? "METIS"
+                            : used == UMFPACK_ORDERING_AMD ? "AMD" : "other";
         s->stats.symbolic_seconds += analysis_wall_seconds() - t0;
         t0 = analysis_wall_seconds();
     }

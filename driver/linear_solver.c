@@ -140,12 +140,18 @@ int linear_solver_create(const sparse_pattern *pattern, int ordering, int reuse_
     s->row_field = row_field;
     if (!getenv("OPENBLAS_NUM_THREADS"))
         openblas_set_num_threads(1);
-    /* UMFPACK allocates and frees its large numeric workspace on every
-     * factorization; glibc would map and unmap it each time, and the page
-     * faults of the fresh pages cost more than the factorization itself.
-     * Keep such blocks in the heap instead (glibc; a no-op elsewhere). */
-    mallopt(M_MMAP_THRESHOLD, 1 << 30);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    /* UMFPACK allocates and frees its numeric object on every factorization,
+     * and so does the single-precision copy.  Memory touched for the first
+     * time costs about 4 s a GB here (page faults), against 0.05 s for 800 MB
+     * the heap gives back (a scratch test).  So nothing is mapped apart from
+     * the heap and the heap is never trimmed: freed blocks serve the next
+     * factorization.  At 649,645 dofs (1.3e8 LU entries) a factorization took
+     * 8.3-10.5 s and a copy 1.8-2.1 s, against 19-20 s and 15.7-17 s when
+     * blocks above 1 GB were mapped and a trim above 1 GB returned the rest
+     * (docs/solver-study.md); the peak memory was the same, 4.5 GB.  glibc
+     * only; elsewhere a no-op. */
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, -1);
     umfpack_di_defaults(s->control);
     /* The pattern is structurally symmetric (element blocks): the symmetric
      * strategy keeps the fill-reducing ordering for rows and columns alike. */

@@ -13,6 +13,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "analysis.h"
@@ -327,6 +329,32 @@ static void check_refusals(const char *deck, const char *other_deck, const char 
     CHECK(file_exists(h5));
 }
 
+/* Start ppcz-run with a checkpoint every 0.2 s, wait until the first is
+ * written and 0.3 s more, and kill it with SIGKILL.  1 if it was killed. */
+static int kill_after_checkpoint(const char *deck, const char *h5)
+{
+    char checkpoint[600];
+    snprintf(checkpoint, sizeof checkpoint, "%.*s.restart.h5", (int)(strlen(h5) - 3), h5);
+    remove(checkpoint);
+    pid_t pid = fork();
+    if (pid == 0) {
+        if (!freopen("/dev/null", "w", stderr))
+            _exit(127);
+        execl(PPCZ_RUN_PATH, PPCZ_RUN_PATH, deck, "-o", h5, "--quiet", "--checkpoint", "0.2",
+              (char *)NULL);
+        _exit(127);
+    }
+    if (pid < 0)
+        return 0;
+    for (int waited = 0; waited < 2400 && !file_exists(checkpoint); waited++)
+        usleep(50000); /* up to 2 minutes, for slow (sanitizer) builds */
+    usleep(300000);
+    kill(pid, SIGKILL);
+    int status;
+    waitpid(pid, &status, 0);
+    return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
 /* ppcz-run: SIGTERM after its first second (timeout(1) sends it; the deck
  * takes several seconds), then --restart to the end. */
 static void check_program(const char *deck, double end_time)
@@ -361,20 +389,19 @@ static void check_program(const char *deck, double end_time)
     test_error_bound("ppcz-run stopped and continued: mass balance (relative)", fabs(error),
                      1e-12);
     free(time);
-    /* killed outright: it goes on from the last periodic checkpoint */
-    snprintf(command, sizeof command, "timeout -s KILL 1.5 %s %s -o %s --quiet --checkpoint "
-             "0.2 2>/dev/null", PPCZ_RUN_PATH, deck, stop);
-    status = system(command);
-    int killed = status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 137;
+    /* killed outright a little after its first periodic checkpoint: it goes
+     * on from that one */
+    int rows_whole = rows;
+    int killed = kill_after_checkpoint(deck, stop);
     snprintf(arguments, sizeof arguments, "%s -o %s --restart", deck, stop);
     code = test_run_program(arguments, message, sizeof message);
     status_of(stop, text);
     time = history(stop, "time", &rows);
-    printf("ppcz-run killed after 1.5 s (%s), --restart: exit status %d, file \"%s\", %d "
-           "increments, ends at %g\n", killed ? "killed" : "NOT killed", code, text, rows,
+    printf("ppcz-run killed after a checkpoint (%s), --restart: exit status %d, file \"%s\", "
+           "%d increments, ends at %g\n", killed ? "killed" : "NOT killed", code, text, rows,
            time && rows > 0 ? time[rows - 1] : NAN);
     CHECK(killed && code == 0 && strcmp(text, "complete") == 0);
-    CHECK(time && rows > 0 && fabs(time[rows - 1] - end_time) < 1e-12 * end_time);
+    CHECK(time && rows == rows_whole && fabs(time[rows - 1] - end_time) < 1e-12 * end_time);
     free(time);
     snprintf(arguments, sizeof arguments, "%s -o %s --checkpoint -5", deck, stop);
     CHECK(test_run_program(arguments, message, sizeof message) == 1 &&

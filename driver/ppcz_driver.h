@@ -18,7 +18,8 @@
  *   stepping.c        set-up, steps and increments: cutbacks, growth, UTOL, output
  *   analysis_queries.c  what a running analysis can be asked
  *   volumes.c         fracture, leak-off, bulk-storage volumes; the mass balance
- *   results_hdf5.c    RESULTS.h5 (the one HDF5 wrapper) and RESULTS.xdmf
+ *   results_hdf5.c    RESULTS.h5 and RESULTS.xdmf (HDF5 here and in restart.c only)
+ *   restart.c         the checkpoint a stopped run goes on from (--checkpoint, --restart)
  *   user_element.c    the uel_ entry point: linked library or --uel PLUGIN.so
  *   main.c            the ppcz-run command line
  *

@@ -1,5 +1,5 @@
-/* results_hdf5.c: RESULTS.h5 and its RESULTS.xdmf companion (the one place
- * that talks to HDF5).  Layout, read by other code, kept exact:
+/* results_hdf5.c: RESULTS.h5 and its RESULTS.xdmf companion (HDF5 is spoken
+ * here and in restart.c, nowhere else).  Layout, read by other code, kept exact:
  *
  *   /mesh/nodes [N,2] f64, /mesh/node_ids [N] i32
  *   /mesh/bulk [Eb,4] i32 (0-based node rows), /mesh/bulk_ids, /mesh/bulk_elset

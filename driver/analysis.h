@@ -223,6 +223,8 @@ int restart_read(ppcz_analysis *a);
  * the history rows and frames written after it (beyond a->total_increments
  * and a->frame_count) are dropped. */
 int results_reopen(ppcz_analysis *a, const char *path);
+/* path with its extension replaced (malloc'd): field.h5 -> field.xdmf */
+char *path_with_extension(const char *path, const char *extension);
 /* newton.c: one increment attempt: 0 converged, 1 not converged (cut back with
  * *factor), negative on a fatal error. */
 int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,

@@ -62,19 +62,6 @@ static void catch_stop_signals(void)
     sigaction(SIGINT, &action, NULL);
 }
 
-/* path with its extension replaced: field.inp -> field.h5 -> field.restart.h5 */
-static char *with_extension(const char *path, const char *extension)
-{
-    const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
-    size_t stem = dot && (!slash || dot > slash) ? (size_t)(dot - path) : strlen(path);
-    char *out = malloc(stem + strlen(extension) + 1);
-    if (out) {
-        memcpy(out, path, stem);
-        strcpy(out + stem, extension);
-    }
-    return out;
-}
-
 static void print_mass_balance(const ppcz_analysis *analysis)
 {
     ppcz_volumes v;
@@ -149,10 +136,10 @@ int main(int argc, char **argv)
         usage(stderr);
         return 1;
     }
-    char *output_owned = output ? NULL : with_extension(deck, ".h5");
+    char *output_owned = output ? NULL : path_with_extension(deck, ".h5");
     options.output_path = output ? output : output_owned;
-    char *checkpoint = options.output_path ? with_extension(options.output_path, ".restart.h5")
-                                           : NULL;
+    char *checkpoint = options.output_path
+                           ? path_with_extension(options.output_path, ".restart.h5") : NULL;
     if (!options.output_path || !checkpoint) {
         fprintf(stderr, "ppcz-run: out of memory\n");
         return 1;

@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hdf5_write.h"
 #include "ppcz_error.h"
 
 #define CHECKPOINT_FORMAT "ppcz checkpoint 1"
@@ -109,7 +110,7 @@ static void add_array(checkpoint_layout *l, const char *name, hid_t type, void *
 /* Scalars that are not fields of the analysis travel through these. */
 typedef struct checkpoint_extra {
     double next_dt, wall_seconds, step_wall_seconds;
-    int easy, injection_dof, history_count;
+    int easy, injection_dof;
 } checkpoint_extra;
 
 static void describe(ppcz_analysis *a, checkpoint_extra *x, checkpoint_layout *l)
@@ -128,7 +129,6 @@ static void describe(ppcz_analysis *a, checkpoint_extra *x, checkpoint_layout *l
     add_int(l, "scale_count", &a->scale_count);
     add_int(l, "easy_increments", &x->easy);
     add_int(l, "injection_dof", &x->injection_dof);
-    add_int(l, "history_count", &x->history_count);
     add_real(l, "time", &a->time);
     add_real(l, "step_time", &a->step_time);
     add_real(l, "last_dt", &a->last_dt);
@@ -166,45 +166,28 @@ static void describe(ppcz_analysis *a, checkpoint_extra *x, checkpoint_layout *l
     add_array(l, "pressure_amplitude", H5T_NATIVE_INT, ld->pressure_amplitude, faces);
 }
 
-static int scalar_attribute(hid_t file, const char *name, hid_t type, const void *value)
-{
-    hid_t space = H5Screate(H5S_SCALAR);
-    hid_t attr = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-    herr_t status = attr < 0 ? -1 : H5Awrite(attr, type, value);
-    if (attr >= 0)
-        H5Aclose(attr);
-    H5Sclose(space);
-    return status < 0 ? -1 : 0;
-}
-
 static int write_items(hid_t file, const checkpoint_layout *l, const char *format,
-                       const uint64_t *fingerprint)
+                       const uint64_t *fingerprint, const char *path)
 {
     hid_t text = H5Tcopy(H5T_C_S1);
     H5Tset_size(text, 32);
     char formatted[32] = {0};
     snprintf(formatted, sizeof formatted, "%s", format);
-    int bad = scalar_attribute(file, "format", text, formatted);
+    int status = hdf5_write_attribute(file, "format", text, formatted);
     H5Tclose(text);
-    bad |= scalar_attribute(file, "fingerprint", H5T_NATIVE_UINT64, fingerprint);
-    for (int i = 0; i < l->int_count && !bad; i++)
-        bad |= scalar_attribute(file, l->ints[i].name, H5T_NATIVE_INT, l->ints[i].value);
-    for (int i = 0; i < l->real_count && !bad; i++)
-        bad |= scalar_attribute(file, l->reals[i].name, H5T_NATIVE_DOUBLE, l->reals[i].value);
-    for (int i = 0; i < l->array_count && !bad; i++) {
+    if (status == 0)
+        status = hdf5_write_attribute(file, "fingerprint", H5T_NATIVE_UINT64, fingerprint);
+    for (int i = 0; i < l->int_count && status == 0; i++)
+        status = hdf5_write_attribute(file, l->ints[i].name, H5T_NATIVE_INT, l->ints[i].value);
+    for (int i = 0; i < l->real_count && status == 0; i++)
+        status = hdf5_write_attribute(file, l->reals[i].name, H5T_NATIVE_DOUBLE,
+                                      l->reals[i].value);
+    for (int i = 0; i < l->array_count && status == 0; i++) {
         const array_item *item = &l->arrays[i];
         hsize_t dims[1] = {item->count};
-        hid_t space = H5Screate_simple(1, dims, NULL);
-        hid_t set = H5Dcreate2(file, item->name, item->type, space, H5P_DEFAULT, H5P_DEFAULT,
-                               H5P_DEFAULT);
-        bad |= set < 0 || (item->count > 0 &&
-                           H5Dwrite(set, item->type, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                                    item->data) < 0);
-        if (set >= 0)
-            H5Dclose(set);
-        H5Sclose(space);
+        status = hdf5_write_dataset(file, item->name, item->type, 1, dims, item->data, path);
     }
-    return bad ? -1 : 0;
+    return status;
 }
 
 int restart_write(ppcz_analysis *a, double next_dt, int easy)
@@ -214,8 +197,7 @@ int restart_write(ppcz_analysis *a, double next_dt, int easy)
         return 0;
     double now = analysis_wall_seconds();
     checkpoint_extra x = {next_dt, a->wall_earlier + now - a->wall_start,
-                          now - a->step_wall_start, easy, a->loads.injection_dof,
-                          a->total_increments};
+                          now - a->step_wall_start, easy, a->loads.injection_dof};
     checkpoint_layout l;
     describe(a, &x, &l);
     uint64_t fingerprint = model_fingerprint(a, a->step);
@@ -226,7 +208,7 @@ int restart_write(ppcz_analysis *a, double next_dt, int easy)
     snprintf(tmp, length, "%s.tmp", path);
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     hid_t file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    int bad = file < 0 || write_items(file, &l, CHECKPOINT_FORMAT, &fingerprint) < 0;
+    int bad = file < 0 || write_items(file, &l, CHECKPOINT_FORMAT, &fingerprint, tmp) < 0;
     if (file >= 0 && H5Fclose(file) < 0)
         bad = 1;
     if (bad || rename(tmp, path) != 0) {
@@ -327,11 +309,9 @@ int restart_read(ppcz_analysis *a)
     H5Fclose(file);
     if (status < 0)
         return status;
-    if (!(x.next_dt > 0) || x.history_count != a->total_increments ||
-        a->frame_count < 1 || a->total_increments < 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: inconsistent (next dt %g, %d history rows for "
-                         "%d increments, %d frames)", path, x.next_dt, x.history_count,
-                         a->total_increments, a->frame_count);
+    if (!(x.next_dt > 0) || a->frame_count < 1 || a->total_increments < 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: inconsistent (next dt %g, %d increments, %d "
+                         "frames)", path, x.next_dt, a->total_increments, a->frame_count);
     memcpy(a->x, a->x_start, sizeof(double) * (size_t)a->dof_count);
     int nsv = a->svars_start_index[a->model->element_count];
     memcpy(a->svars, a->svars_start, sizeof(double) * (size_t)nsv);

@@ -23,6 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hdf5_write.h"
 #include "ppcz_error.h"
 #include "ppcz_uel.h"
 
@@ -39,8 +40,8 @@ typedef struct results_file {
 #define RESULTS_CHECK(expr, ...) \
     do { if ((expr) < 0) return PPCZ_FAIL(PPCZ_ERR_IO, __VA_ARGS__); } while (0)
 
-static int write_dataset(hid_t where, const char *name, hid_t type, int rank,
-                         const hsize_t *dims, const void *data, const char *path)
+int hdf5_write_dataset(hid_t where, const char *name, hid_t type, int rank,
+                       const hsize_t *dims, const void *data, const char *path)
 {
     hid_t space = H5Screate_simple(rank, dims, NULL);
     hid_t set = space < 0 ? -1 : H5Dcreate2(where, name, type, space, H5P_DEFAULT,
@@ -56,7 +57,7 @@ static int write_dataset(hid_t where, const char *name, hid_t type, int rank,
     return 0;
 }
 
-static int write_attribute(hid_t where, const char *name, hid_t type, const void *value)
+int hdf5_write_attribute(hid_t where, const char *name, hid_t type, const void *value)
 {
     hid_t space = H5Screate(H5S_SCALAR);
     hid_t attr = H5Acreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
@@ -76,7 +77,7 @@ static int write_status(results_file *r, const char *status)
     snprintf(text, sizeof text, "%s", status);
     if (H5Aexists(r->file, "status") > 0)
         H5Adelete(r->file, "status");
-    int s = write_attribute(r->file, "status", type, text);
+    int s = hdf5_write_attribute(r->file, "status", type, text);
     H5Tclose(type);
     return s;
 }
@@ -145,15 +146,15 @@ static int write_mesh(ppcz_analysis *a, results_file *r)
     hsize_t c2[2] = {(hsize_t)ec, 6}, c1[1] = {(hsize_t)ec}, s1[1] = {(hsize_t)m->elset_count};
     hid_t string = H5Tcopy(H5T_C_S1);
     H5Tset_size(string, PPCZ_NAME_MAX);
-    if ((status = write_dataset(mesh, "nodes", H5T_NATIVE_DOUBLE, 2, n2, m->coords, r->h5_path)) ||
-        (status = write_dataset(mesh, "node_ids", H5T_NATIVE_INT, 1, n1, m->node_ids, r->h5_path)) ||
-        (status = write_dataset(mesh, "bulk", H5T_NATIVE_INT, 2, b2, bulk, r->h5_path)) ||
-        (status = write_dataset(mesh, "bulk_ids", H5T_NATIVE_INT, 1, b1, bulk_ids, r->h5_path)) ||
-        (status = write_dataset(mesh, "bulk_elset", H5T_NATIVE_INT, 1, b1, bulk_elset, r->h5_path)) ||
-        (status = write_dataset(mesh, "cohesive", H5T_NATIVE_INT, 2, c2, coh, r->h5_path)) ||
-        (status = write_dataset(mesh, "cohesive_ids", H5T_NATIVE_INT, 1, c1, coh_ids, r->h5_path)) ||
-        (status = write_dataset(mesh, "cohesive_elset", H5T_NATIVE_INT, 1, c1, coh_elset, r->h5_path)) ||
-        (status = write_dataset(mesh, "elset_names", string, 1, s1, names, r->h5_path))) {
+    if ((status = hdf5_write_dataset(mesh, "nodes", H5T_NATIVE_DOUBLE, 2, n2, m->coords, r->h5_path)) ||
+        (status = hdf5_write_dataset(mesh, "node_ids", H5T_NATIVE_INT, 1, n1, m->node_ids, r->h5_path)) ||
+        (status = hdf5_write_dataset(mesh, "bulk", H5T_NATIVE_INT, 2, b2, bulk, r->h5_path)) ||
+        (status = hdf5_write_dataset(mesh, "bulk_ids", H5T_NATIVE_INT, 1, b1, bulk_ids, r->h5_path)) ||
+        (status = hdf5_write_dataset(mesh, "bulk_elset", H5T_NATIVE_INT, 1, b1, bulk_elset, r->h5_path)) ||
+        (status = hdf5_write_dataset(mesh, "cohesive", H5T_NATIVE_INT, 2, c2, coh, r->h5_path)) ||
+        (status = hdf5_write_dataset(mesh, "cohesive_ids", H5T_NATIVE_INT, 1, c1, coh_ids, r->h5_path)) ||
+        (status = hdf5_write_dataset(mesh, "cohesive_elset", H5T_NATIVE_INT, 1, c1, coh_elset, r->h5_path)) ||
+        (status = hdf5_write_dataset(mesh, "elset_names", string, 1, s1, names, r->h5_path))) {
         /* status holds the first failure */
     }
     H5Tclose(string);
@@ -355,14 +356,14 @@ int results_write_frame(ppcz_analysis *a)
         goto done;
     }
     hsize_t n2[2] = {(hsize_t)n, 2}, n1[1] = {(hsize_t)n}, c1[1] = {(hsize_t)ec};
-    if ((status = write_attribute(group, "time", H5T_NATIVE_DOUBLE, &a->time)) ||
-        (status = write_attribute(group, "step", H5T_NATIVE_INT, &a->step)) ||
-        (status = write_attribute(group, "increment", H5T_NATIVE_INT, &a->increment)) ||
-        (status = write_dataset(group, "U", H5T_NATIVE_DOUBLE, 2, n2, u, r->h5_path)) ||
-        (status = write_dataset(group, "POR", H5T_NATIVE_DOUBLE, 1, n1, por, r->h5_path)) ||
-        (status = write_dataset(group, "PF", H5T_NATIVE_DOUBLE, 1, n1, pf, r->h5_path)) ||
-        (status = write_dataset(group, "SDEG", H5T_NATIVE_DOUBLE, 1, c1, sdeg, r->h5_path)) ||
-        (status = write_dataset(group, "OPENING", H5T_NATIVE_DOUBLE, 1, c1, opening, r->h5_path)))
+    if ((status = hdf5_write_attribute(group, "time", H5T_NATIVE_DOUBLE, &a->time)) ||
+        (status = hdf5_write_attribute(group, "step", H5T_NATIVE_INT, &a->step)) ||
+        (status = hdf5_write_attribute(group, "increment", H5T_NATIVE_INT, &a->increment)) ||
+        (status = hdf5_write_dataset(group, "U", H5T_NATIVE_DOUBLE, 2, n2, u, r->h5_path)) ||
+        (status = hdf5_write_dataset(group, "POR", H5T_NATIVE_DOUBLE, 1, n1, por, r->h5_path)) ||
+        (status = hdf5_write_dataset(group, "PF", H5T_NATIVE_DOUBLE, 1, n1, pf, r->h5_path)) ||
+        (status = hdf5_write_dataset(group, "SDEG", H5T_NATIVE_DOUBLE, 1, c1, sdeg, r->h5_path)) ||
+        (status = hdf5_write_dataset(group, "OPENING", H5T_NATIVE_DOUBLE, 1, c1, opening, r->h5_path)))
         goto done;
     r->frame_times[a->frame_count++] = a->time;
     a->frame_increment = a->total_increments;
@@ -378,7 +379,7 @@ done:
     return status;
 }
 
-static char *replace_extension(const char *path, const char *extension)
+char *path_with_extension(const char *path, const char *extension)
 {
     const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
     size_t stem = dot && (!slash || dot > slash) ? (size_t)(dot - path) : strlen(path);
@@ -400,7 +401,7 @@ static int results_attach(ppcz_analysis *a, const char *path)
     a->results = r;
     r->file = r->frames = r->history = -1;
     r->h5_path = strdup(path);
-    r->xdmf_path = replace_extension(path, ".xdmf");
+    r->xdmf_path = path_with_extension(path, ".xdmf");
     const char *slash = strrchr(path, '/');
     r->h5_name = strdup(slash ? slash + 1 : path);
     if (!r->h5_path || !r->xdmf_path || !r->h5_name)

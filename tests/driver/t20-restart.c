@@ -58,9 +58,12 @@ typedef struct run_case {
     int status;
 } run_case;
 
-static run_case run(const char *deck, const char *h5, int reuse, int restart, stop_plan *plan)
+/* A run of deck into h5 (checkpoint h5.restart) through test_run; on_increment
+ * gets user after each increment when given. */
+static run_case run_with(const char *deck, const char *h5, int reuse, int restart,
+                         void (*on_increment)(const ppcz_analysis *, void *), void *user)
 {
-    static char checkpoint[512];
+    static char checkpoint[600];
     snprintf(checkpoint, sizeof checkpoint, "%s.restart", h5);
     ppcz_run_options options;
     ppcz_run_options_default(&options);
@@ -69,16 +72,16 @@ static run_case run(const char *deck, const char *h5, int reuse, int restart, st
     options.output_path = h5;
     options.checkpoint_path = checkpoint;
     options.restart = restart;
-    options.on_increment = plan ? stop_at : NULL;
-    options.user = plan;
-    run_case r = {NULL, NULL, 0};
-    ppcz_error_clear();
-    r.status = ppcz_model_read(deck, &r.model);
-    if (r.status == 0)
-        r.status = ppcz_analysis_create(r.model, &options, &r.analysis);
-    if (r.status == 0)
-        r.status = ppcz_analysis_run(r.analysis);
+    options.on_increment = on_increment;
+    options.user = user;
+    run_case r;
+    r.status = test_run(deck, &options, &r.model, &r.analysis);
     return r;
+}
+
+static run_case run(const char *deck, const char *h5, int reuse, int restart, stop_plan *plan)
+{
+    return run_with(deck, h5, reuse, restart, plan ? stop_at : NULL, plan);
 }
 
 /* on_increment: the first increment of step 2 */
@@ -87,24 +90,6 @@ static void note_step_two(const ppcz_analysis *a, void *user)
     int *first = user;
     if (a->step == 2 && *first == 0)
         *first = a->total_increments;
-}
-
-static run_case run_noting_step_two(const char *deck, const char *h5, int *first)
-{
-    ppcz_run_options options;
-    ppcz_run_options_default(&options);
-    options.quiet = 1;
-    options.output_path = h5;
-    options.on_increment = note_step_two;
-    options.user = first;
-    run_case r = {NULL, NULL, 0};
-    ppcz_error_clear();
-    r.status = ppcz_model_read(deck, &r.model);
-    if (r.status == 0)
-        r.status = ppcz_analysis_create(r.model, &options, &r.analysis);
-    if (r.status == 0)
-        r.status = ppcz_analysis_run(r.analysis);
-    return r;
 }
 
 static void finish(run_case *r)
@@ -184,7 +169,7 @@ static void check_exact_restart(const char *deck)
     snprintf(stop, sizeof stop, "%s", test_path("restart-stopped.h5"));
     snprintf(checkpoint, sizeof checkpoint, "%s.restart", stop);
     int shut_in_first = 0;
-    run_case a = run_noting_step_two(deck, ref, &shut_in_first);
+    run_case a = run_with(deck, ref, 0, 0, note_step_two, &shut_in_first);
     CHECK(a.status == 0);
     if (a.status != 0 || !a.analysis)
         return;

@@ -153,7 +153,7 @@ clean:
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
 # The field and validation specimens end to end at the paper's meshes
-# (scripts: prep, run, post; about 15 and 10 minutes).
+# (scripts: prep, run, post; about 12 and 10 minutes).
 BENCHES += scripts/bench-field scripts/bench-validation
 
 # Studies that need the driver (its library and test deck writers).

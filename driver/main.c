@@ -44,7 +44,9 @@ static void usage(FILE *to)
 }
 
 /* SIGTERM (a batch system's time limit) and SIGINT end the run after the
- * increment under way, with a checkpoint; a second one kills at once. */
+ * increment under way, with a checkpoint.  A second Ctrl-C kills at once;
+ * SIGTERM stays caught, since senders such as timeout(1) deliver it to the
+ * process and to its group, twice (t20 was killed by the second one). */
 static void stop_on_signal(int signal_number)
 {
     (void)signal_number;
@@ -56,9 +58,9 @@ static void catch_stop_signals(void)
     struct sigaction action;
     memset(&action, 0, sizeof action);
     action.sa_handler = stop_on_signal;
-    action.sa_flags = SA_RESETHAND;
     sigemptyset(&action.sa_mask);
     sigaction(SIGTERM, &action, NULL);
+    action.sa_flags = SA_RESETHAND;
     sigaction(SIGINT, &action, NULL);
 }
 

@@ -45,23 +45,42 @@ static void usage(FILE *to)
 
 /* SIGTERM (a batch system's time limit) and SIGINT end the run after the
  * increment under way, with a checkpoint.  A second Ctrl-C kills at once;
- * SIGTERM stays caught, since senders such as timeout(1) deliver it to the
- * process and to its group, twice (t20 was killed by the second one). */
-static void stop_on_signal(int signal_number)
-{
-    (void)signal_number;
-    ppcz_request_stop();
-}
+ * SIGTERM stays caught, since senders such as timeout(1) deliver it twice
+ * (to the process and to its group). */
+static void stop_on_signal(int signal_number);
 
-static void catch_stop_signals(void)
+static void catch_signal(int signal_number, int flags)
 {
     struct sigaction action;
     memset(&action, 0, sizeof action);
     action.sa_handler = stop_on_signal;
+    action.sa_flags = flags;
     sigemptyset(&action.sa_mask);
-    sigaction(SIGTERM, &action, NULL);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, NULL);
+    sigaction(signal_number, &action, NULL);
+}
+
+static void stop_on_signal(int signal_number)
+{
+    ppcz_request_stop();
+    /* METIS (GKlib) traps SIGTERM while UMFPACK has it order, then puts this
+     * handler back with signal(), which on glibc makes it one-shot: the
+     * second SIGTERM killed the run (t20, exit 143).  Re-arm it here
+     * (sigaction is async-signal-safe) and after every increment. */
+    if (signal_number == SIGTERM)
+        catch_signal(SIGTERM, 0);
+}
+
+static void rearm_after_increment(const ppcz_analysis *analysis, void *user)
+{
+    (void)analysis;
+    (void)user;
+    catch_signal(SIGTERM, 0);
+}
+
+static void catch_stop_signals(void)
+{
+    catch_signal(SIGTERM, 0);
+    catch_signal(SIGINT, SA_RESETHAND);
 }
 
 static void print_mass_balance(const ppcz_analysis *analysis)
@@ -147,6 +166,7 @@ int main(int argc, char **argv)
         return 1;
     }
     options.checkpoint_path = checkpoint;
+    options.on_increment = rearm_after_increment;
     catch_stop_signals();
     ppcz_model *model = NULL;
     ppcz_analysis *analysis = NULL;

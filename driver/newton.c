@@ -21,6 +21,7 @@ typedef struct field_measure {
     double stiffness_mean; /* mean |diagonal| of the field's free rows */
     double size_max;       /* largest |value| at the start or prescribed (trusted) */
     int present;
+    int residual_dof;      /* where residual_max is, for the trace */
 } field_measure;
 
 static int is_fixed(const ppcz_analysis *a, int g)
@@ -52,6 +53,7 @@ static void measure(const ppcz_analysis *a, field_measure f[2])
     for (int i = 0; i < 2; i++) {
         f[i].residual_max = f[i].change_max = f[i].size_max = 0;
         f[i].present = 0;
+        f[i].residual_dof = -1;
     }
     for (int g = 0; g < a->dof_count; g++) {
         int k = a->dof_field[g];
@@ -62,7 +64,10 @@ static void measure(const ppcz_analysis *a, field_measure f[2])
             flux_count[k]++;
         }
         if (!is_fixed(a, g)) {
-            f[k].residual_max = fmax(f[k].residual_max, fabs(a->residual[g]));
+            if (fabs(a->residual[g]) > f[k].residual_max) {
+                f[k].residual_max = fabs(a->residual[g]);
+                f[k].residual_dof = g;
+            }
             diagonal_sum[k] += fabs(a->values[a->pattern.diagonal[g]]);
             free_count[k]++;
         }
@@ -97,6 +102,14 @@ static int field_converged(const field_measure *f, double flux_average, double r
            f->correction_max <= c_tol * f->change_max;
 }
 
+/* The deck's node number and Abaqus dof (1, 2 or 8) of equation g. */
+static void dof_label(const ppcz_analysis *a, int g, int *node_id, int *dof)
+{
+    int node = a->dof_node[g];
+    *node_id = a->model->node_ids[node];
+    *dof = a->node_dof[3 * node] == g ? 1 : a->node_dof[3 * node + 1] == g ? 2 : 8;
+}
+
 /* Hold dofs with an empty row or column; report each once per step. */
 static void hold_unstiffened(ppcz_analysis *a)
 {
@@ -118,13 +131,10 @@ static void hold_unstiffened(ppcz_analysis *a)
         if (is_fixed(a, g) || row_max[g] > 0)
             continue;
         a->held[g] = 1;
-        int node = a->dof_node[g], dof = 8;
-        if (a->node_dof[3 * node] == g)
-            dof = 1;
-        else if (a->node_dof[3 * node + 1] == g)
-            dof = 2;
+        int node_id, dof;
+        dof_label(a, g, &node_id, &dof);
         ppcz_model_warn(a->model, NULL, "step %d: node %d dof %d: nothing stiffens it; held at "
-                        "%g", a->step, a->model->node_ids[node], dof, a->x[g]);
+                        "%g", a->step, node_id, dof, a->x[g]);
     }
     free(row_max);
 }
@@ -164,6 +174,22 @@ static void dump_matrix(const ppcz_analysis *a)
         for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++)
             fprintf(f, "%d %d %.17g\n", p->row[q] + 1, j + 1, a->values[q]);
     fclose(f);
+}
+
+/* PPCZ_TRACE_NEWTON: per iteration and field the largest residual and where
+ * it is (node.dof, as Abaqus' message file gives it), the flux it is judged
+ * against, the largest correction and the largest change in the increment. */
+static void trace_iteration(const ppcz_analysis *a, int it, const field_measure f[2],
+                            double force_flux, double flow_flux, double pnewdt)
+{
+    int node[2] = {0, 0}, dof[2] = {0, 0};
+    for (int k = 0; k < 2; k++)
+        if (f[k].residual_dof >= 0)
+            dof_label(a, f[k].residual_dof, &node[k], &dof[k]);
+    fprintf(stderr, "  newton %d: force r %.3e at %d.%d q %.3e c %.3e du %.3e | flow r %.3e at "
+            "%d.%d q %.3e c %.3e dp %.3e | pnewdt %.3g\n", it, f[0].residual_max, node[0],
+            dof[0], force_flux, f[0].correction_max, f[0].change_max, f[1].residual_max,
+            node[1], dof[1], flow_flux, f[1].correction_max, f[1].change_max, pnewdt);
 }
 
 static int lflag_procedure(const ppcz_step *step)
@@ -275,10 +301,7 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
         double force_flux = (a->force_scale_sum + f[0].flux_mean) / (a->scale_count + 1);
         double flow_flux = (a->flow_scale_sum + f[1].flux_mean) / (a->scale_count + 1);
         if (a->options.trace_newton)
-            fprintf(stderr, "  newton %d: force r %.3e q %.3e c %.3e du %.3e | flow r %.3e q %.3e "
-                    "c %.3e dp %.3e | pnewdt %.3g\n", it, f[0].residual_max, force_flux,
-                    f[0].correction_max, f[0].change_max, f[1].residual_max, flow_flux,
-                    f[1].correction_max, f[1].change_max, pnewdt);
+            trace_iteration(a, it, f, force_flux, flow_flux, pnewdt);
         for (int k = 0; k < 2; k++)
             if (!isfinite(f[k].residual_max))
                 return 1;

@@ -75,6 +75,12 @@ static void write_nset_flag(FILE *f, const struct ppcz_model *m, const char *nam
     list_end(&w);
 }
 
+/* Whether the deck gets the well fluid elements on the wellbore wall. */
+static int has_well_fluid(const struct ppcz_model *m)
+{
+    return m->wall_face_count > 0 && m->injection_node >= 0;
+}
+
 static void write_header(FILE *f, const struct ppcz_scene *s, const struct ppcz_model *m,
                          const struct ppcz_deck_info *info)
 {
@@ -102,8 +108,12 @@ static void write_header(FILE *f, const struct ppcz_scene *s, const struct ppcz_
                     1e3 * s->class_min[c], 1e3 * s->class_max[c], p->per_class[c],
                     p->class_area[c] / p->specimen_area);
     }
-    fprintf(f, "** nodes: %d (bulk %d, fracture-fluid %d)\n", m->node_count, m->bulk_node_count,
+    fprintf(f, "** nodes: %d (bulk %d, fracture-fluid %d)", m->node_count, m->bulk_node_count,
             m->node_count - m->bulk_node_count);
+    /* the solver counts their (fixed) dofs too, 3 a node */
+    if (has_well_fluid(m))
+        fprintf(f, "; and %d fixed ghost nodes of the wellbore", 2 * m->wall_face_count);
+    fputc('\n', f);
     fprintf(f, "** quads: %d (matrix %d, gravel %d); interior edges %d\n", m->quad_count,
             phase_count[0], phase_count[1], m->interior_edge_count);
     fprintf(f, "** cohesive elements: %d (matrix %d, gravel %d, interface %d)\n", m->cohesive_count,
@@ -155,12 +165,6 @@ static void initial_stress(const struct ppcz_scene *s, double nu, double out[4])
     out[1] = total[1] + shift;
     out[2] = nu * (out[0] + out[1]); /* plane strain */
     out[3] = total[2];
-}
-
-/* Whether the deck gets the well fluid elements on the wellbore wall. */
-static int has_well_fluid(const struct ppcz_model *m)
-{
-    return m->wall_face_count > 0 && m->injection_node >= 0;
 }
 
 /* In-situ total normal stress on face `face` (0-3: nodes k, k+1) of a quad,

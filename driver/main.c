@@ -9,6 +9,7 @@
  * after the increment under way, with RESULTS.restart.h5 to go on from by
  * --restart (written also every SECONDS of wall time with --checkpoint, for
  * a run killed outright). */
+#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,18 +20,68 @@
 #include "ppcz_driver.h"
 #include "ppcz_error.h"
 
+/* SIGTERM (a batch system's time limit) and SIGINT end the run after the
+ * increment under way, with a checkpoint; a second Ctrl-C kills at once.
+ * They are blocked in every thread and taken by one watcher thread with
+ * sigwait, never by a handler: METIS (GKlib) puts its own SIGTERM handler in
+ * while UMFPACK has it order (a stop asked then became an ordering error),
+ * and gives ours back with signal(), one-shot on glibc (the second of
+ * timeout(1)'s two SIGTERMs killed t20's run, exit 143).  Threads inherit
+ * the mask; OpenBLAS starts its threads as it loads, before main, so the
+ * signals are blocked before the re-exec below. */
+static void stop_signal_set(sigset_t *set)
+{
+    sigemptyset(set);
+    sigaddset(set, SIGTERM);
+    sigaddset(set, SIGINT);
+}
+
+static int stop_signals_blocked(void)
+{
+    sigset_t now;
+    pthread_sigmask(SIG_SETMASK, NULL, &now);
+    return sigismember(&now, SIGTERM) && sigismember(&now, SIGINT);
+}
+
+static void *watch_stop_signals(void *unused)
+{
+    (void)unused;
+    sigset_t set;
+    stop_signal_set(&set);
+    int interrupts = 0;
+    for (;;) {
+        int signal_number;
+        if (sigwait(&set, &signal_number) != 0)
+            continue;
+        if (signal_number == SIGINT && interrupts++ > 0) {
+            signal(SIGINT, SIG_DFL); /* the second Ctrl-C: die of it */
+            sigset_t interrupt;
+            sigemptyset(&interrupt);
+            sigaddset(&interrupt, SIGINT);
+            pthread_sigmask(SIG_UNBLOCK, &interrupt, NULL);
+            raise(SIGINT);
+        }
+        ppcz_request_stop();
+    }
+    return NULL;
+}
+
 /* OpenMP threads that wait at a barrier spin for some 10 ms by default: on a
  * machine whose other cores are busy the assembly then loses a time slice at
  * every colour (the demo deck at 2 threads took 16-44 s, not 7-10 s).
  * Waiting passively costs microseconds a colour.  libgomp reads
  * OMP_WAIT_POLICY only as it loads, before main (a pre-initializer's setenv
  * came too late), so the program starts itself once more with it set; a
- * user's setting is kept. */
-static void wait_passively_by_default(char **argv)
+ * user's setting is kept.  The stop signals are blocked first (above); with
+ * them blocked and the policy set, the program is already the second start. */
+static void restart_prepared(char **argv)
 {
-    if (getenv("OMP_WAIT_POLICY"))
+    if (getenv("OMP_WAIT_POLICY") && stop_signals_blocked())
         return;
-    setenv("OMP_WAIT_POLICY", "passive", 1);
+    sigset_t set;
+    stop_signal_set(&set);
+    pthread_sigmask(SIG_BLOCK, &set, NULL);
+    setenv("OMP_WAIT_POLICY", "passive", 0);
     execv("/proc/self/exe", argv); /* returns only on failure: go on as we are */
 }
 
@@ -43,44 +94,19 @@ static void usage(FILE *to)
                 "--restart)\n");
 }
 
-/* SIGTERM (a batch system's time limit) and SIGINT end the run after the
- * increment under way, with a checkpoint.  A second Ctrl-C kills at once;
- * SIGTERM stays caught, since senders such as timeout(1) deliver it twice
- * (to the process and to its group). */
-static void stop_on_signal(int signal_number);
-
-static void catch_signal(int signal_number, int flags)
+/* The watcher thread; the signals stay blocked even when the re-exec
+ * failed, so that no other thread takes them. */
+static void watch_for_stop(void)
 {
-    struct sigaction action;
-    memset(&action, 0, sizeof action);
-    action.sa_handler = stop_on_signal;
-    action.sa_flags = flags;
-    sigemptyset(&action.sa_mask);
-    sigaction(signal_number, &action, NULL);
-}
-
-static void stop_on_signal(int signal_number)
-{
-    ppcz_request_stop();
-    /* METIS (GKlib) traps SIGTERM while UMFPACK has it order, then puts this
-     * handler back with signal(), which on glibc makes it one-shot: the
-     * second SIGTERM killed the run (t20, exit 143).  Re-arm it here
-     * (sigaction is async-signal-safe) and after every increment. */
-    if (signal_number == SIGTERM)
-        catch_signal(SIGTERM, 0);
-}
-
-static void rearm_after_increment(const ppcz_analysis *analysis, void *user)
-{
-    (void)analysis;
-    (void)user;
-    catch_signal(SIGTERM, 0);
-}
-
-static void catch_stop_signals(void)
-{
-    catch_signal(SIGTERM, 0);
-    catch_signal(SIGINT, SA_RESETHAND);
+    sigset_t set;
+    stop_signal_set(&set);
+    pthread_sigmask(SIG_BLOCK, &set, NULL);
+    pthread_t watcher;
+    if (pthread_create(&watcher, NULL, watch_stop_signals, NULL) == 0)
+        pthread_detach(watcher);
+    else
+        fprintf(stderr, "ppcz-run: warning: no thread to watch for SIGTERM/SIGINT; "
+                "they will not stop the run\n");
 }
 
 static void print_mass_balance(const ppcz_analysis *analysis)
@@ -104,7 +130,7 @@ static void print_mass_balance(const ppcz_analysis *analysis)
 
 int main(int argc, char **argv)
 {
-    wait_passively_by_default(argv);
+    restart_prepared(argv);
     ppcz_run_options options;
     ppcz_run_options_default(&options);
     const char *deck = NULL, *output = NULL;
@@ -166,8 +192,7 @@ int main(int argc, char **argv)
         return 1;
     }
     options.checkpoint_path = checkpoint;
-    options.on_increment = rearm_after_increment;
-    catch_stop_signals();
+    watch_for_stop();
     ppcz_model *model = NULL;
     ppcz_analysis *analysis = NULL;
     int status = ppcz_model_read(deck, &model);

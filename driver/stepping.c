@@ -8,7 +8,7 @@
 #include "analysis.h"
 
 #include <math.h>
-#include <signal.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,7 +16,8 @@
 
 #include "ppcz_error.h"
 
-static volatile sig_atomic_t stop_requested;
+/* set by ppcz-run's signal-watcher thread */
+static atomic_int stop_requested;
 
 void ppcz_request_stop(void) { stop_requested = 1; }
 

@@ -320,6 +320,7 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
         if (newton_converging_too_slowly(a->options.rate_check_from, a->options.max_iterations,
                                          it, excess, last_excess)) {
             a->slow_attempts++;
+            *factor = a->options.slow_cutback;
             return 1;
         }
         last_excess = excess;

@@ -222,6 +222,9 @@ typedef struct ppcz_run_options {
     int max_iterations;        /* per attempt; default 16 (Abaqus' I_C) */
     int rate_check_from;       /* iteration of the first convergence-rate check; default 8
                                 * (Abaqus' I_R), 0 for none (PPCZ_RATE_CHECK_FROM=N) */
+    double slow_cutback;       /* dt factor after an attempt the rate check gave up; default
+                                * 0.25 as after any failure (PPCZ_SLOW_CUTBACK=F, 0 < F < 1;
+                                * Abaqus' D_C is 0.5); -1 for a bad value */
     int trace_newton;          /* print every iteration's measures (PPCZ_TRACE_NEWTON=1) */
     /* Checkpoint (restart.c): where the state is written to go on later, or
      * NULL for none; written every checkpoint_seconds of wall time (0: only

@@ -40,6 +40,17 @@ static int rate_check_from_environment(void)
     return end == value || *end || from < 0 || from > 1000 ? -1 : (int)from;
 }
 
+/* PPCZ_SLOW_CUTBACK=F (0 < F < 1); -1 for a value that is not one. */
+static double slow_cutback_environment(void)
+{
+    const char *value = getenv("PPCZ_SLOW_CUTBACK");
+    if (!value)
+        return 0.25;
+    char *end;
+    double factor = strtod(value, &end);
+    return end == value || *end || !(factor > 0 && factor < 1) ? -1 : factor;
+}
+
 /* PPCZ_REUSE_SOLVE=single (default) or umfpack; -1 for anything else. */
 static int reuse_solve_environment(void)
 {
@@ -56,6 +67,7 @@ void ppcz_run_options_default(ppcz_run_options *o)
     o->max_cutbacks = 5;
     o->max_iterations = 16;
     o->rate_check_from = rate_check_from_environment();
+    o->slow_cutback = slow_cutback_environment();
     o->trace_newton = getenv("PPCZ_TRACE_NEWTON") != NULL;
     const char *reuse = getenv("PPCZ_REUSE_FACTORIZATION");
     o->reuse_factorization = reuse && strcmp(reuse, "1") == 0;
@@ -194,6 +206,9 @@ int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
         status = PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_RATE_CHECK_FROM=%s: not an iteration number "
                            "(0 to 1000; 0 for no convergence-rate check)",
                            getenv("PPCZ_RATE_CHECK_FROM") ? getenv("PPCZ_RATE_CHECK_FROM") : "");
+    if (status == 0 && options->slow_cutback < 0)
+        status = PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_SLOW_CUTBACK=%s: not a factor between 0 and 1",
+                           getenv("PPCZ_SLOW_CUTBACK") ? getenv("PPCZ_SLOW_CUTBACK") : "");
     if (status == 0 && options->reuse_solve != PPCZ_REUSE_SOLVE_SINGLE &&
         options->reuse_solve != PPCZ_REUSE_SOLVE_UMFPACK)
         status = PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_REUSE_SOLVE=%s: not 'single' or 'umfpack'",

@@ -98,5 +98,17 @@ int main(void)
         CHECK_MSG(options.rate_check_from == expected[k], "PPCZ_RATE_CHECK_FROM read");
     }
     unsetenv("PPCZ_RATE_CHECK_FROM");
+    /* PPCZ_SLOW_CUTBACK: a factor strictly between 0 and 1, else marked -1 */
+    const char *factors[] = {NULL, "0.5", "1", "0", "half", "0.5x"};
+    const double expected_factor[] = {0.25, 0.5, -1, -1, -1, -1};
+    for (int k = 0; k < 6; k++) {
+        if (factors[k])
+            setenv("PPCZ_SLOW_CUTBACK", factors[k], 1);
+        else
+            unsetenv("PPCZ_SLOW_CUTBACK");
+        ppcz_run_options_default(&options);
+        CHECK_MSG(options.slow_cutback == expected_factor[k], "PPCZ_SLOW_CUTBACK read");
+    }
+    unsetenv("PPCZ_SLOW_CUTBACK");
     return test_summary();
 }

@@ -56,6 +56,29 @@ static int given_up_at(const double *ratios, int check_from)
     return 0;
 }
 
+/* Six settings of an environment variable (NULL: unset) and the option each
+ * must give. */
+static double read_rate_check_from(const ppcz_run_options *o) { return o->rate_check_from; }
+static double read_slow_cutback(const ppcz_run_options *o) { return o->slow_cutback; }
+
+static void check_environment(const char *name, const char *const values[6],
+                              const double expected[6],
+                              double (*read)(const ppcz_run_options *))
+{
+    for (int k = 0; k < 6; k++) {
+        if (values[k])
+            setenv(name, values[k], 1);
+        else
+            unsetenv(name);
+        ppcz_run_options options;
+        ppcz_run_options_default(&options);
+        char what[96];
+        snprintf(what, sizeof what, "%s=%s read", name, values[k] ? values[k] : "(unset)");
+        CHECK_MSG(read(&options) == expected[k], what);
+    }
+    unsetenv(name);
+}
+
 int main(void)
 {
     int saved = 0;
@@ -86,29 +109,12 @@ int main(void)
     CHECK(!newton_converging_too_slowly(8, 16, 12, 0.9, 1e5));
     /* PPCZ_RATE_CHECK_FROM: a number moves the check, 0 turns it off, anything
      * else is marked (-1) for ppcz_analysis_create to report */
-    ppcz_run_options options;
-    const char *values[] = {NULL, "12", "0", "eight", "-3", "8x"};
-    const int expected[] = {8, 12, 0, -1, -1, -1};
-    for (int k = 0; k < 6; k++) {
-        if (values[k])
-            setenv("PPCZ_RATE_CHECK_FROM", values[k], 1);
-        else
-            unsetenv("PPCZ_RATE_CHECK_FROM");
-        ppcz_run_options_default(&options);
-        CHECK_MSG(options.rate_check_from == expected[k], "PPCZ_RATE_CHECK_FROM read");
-    }
-    unsetenv("PPCZ_RATE_CHECK_FROM");
+    const char *from[] = {NULL, "12", "0", "eight", "-3", "8x"};
+    check_environment("PPCZ_RATE_CHECK_FROM", from, (double[]){8, 12, 0, -1, -1, -1},
+                      read_rate_check_from);
     /* PPCZ_SLOW_CUTBACK: a factor strictly between 0 and 1, else marked -1 */
     const char *factors[] = {NULL, "0.5", "1", "0", "half", "0.5x"};
-    const double expected_factor[] = {0.25, 0.5, -1, -1, -1, -1};
-    for (int k = 0; k < 6; k++) {
-        if (factors[k])
-            setenv("PPCZ_SLOW_CUTBACK", factors[k], 1);
-        else
-            unsetenv("PPCZ_SLOW_CUTBACK");
-        ppcz_run_options_default(&options);
-        CHECK_MSG(options.slow_cutback == expected_factor[k], "PPCZ_SLOW_CUTBACK read");
-    }
-    unsetenv("PPCZ_SLOW_CUTBACK");
+    check_environment("PPCZ_SLOW_CUTBACK", factors, (double[]){0.25, 0.5, -1, -1, -1, -1},
+                      read_slow_cutback);
     return test_summary();
 }

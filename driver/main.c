@@ -74,7 +74,7 @@ static void *watch_stop_signals(void *unused)
  * came too late), so the program starts itself once more with it set; a
  * user's setting is kept.  The stop signals are blocked first (above); with
  * them blocked and the policy set, the program is already the second start. */
-static void restart_prepared(char **argv)
+static void exec_again_prepared(char **argv)
 {
     if (getenv("OMP_WAIT_POLICY") && stop_signals_blocked())
         return;
@@ -130,7 +130,7 @@ static void print_mass_balance(const ppcz_analysis *analysis)
 
 int main(int argc, char **argv)
 {
-    restart_prepared(argv);
+    exec_again_prepared(argv);
     ppcz_run_options options;
     ppcz_run_options_default(&options);
     const char *deck = NULL, *output = NULL;

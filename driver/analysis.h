@@ -238,6 +238,22 @@ void newton_first_guess(ppcz_analysis *a, const ppcz_step *step, double dt);
  * at this rate would not reach the tolerance within max_iterations. */
 int newton_converging_too_slowly(int check_from, int max_iterations, int it, double excess,
                                  double last);
+/* Whether a Newton attempt is getting better, iteration by iteration.  Each
+ * field's largest residual is taken over that field's flux at the first
+ * iteration (`reference`), not the current one, which a diverging trial
+ * state inflates.  A residual worse than the last is stepped back (half the
+ * correction, at most twice in a row); after that, two growths in a row from
+ * iteration 4 on mean the attempt diverges. */
+typedef struct newton_progress {
+    double reference[2]; /* force and flow flux of the first iteration */
+    double last;         /* the last accepted iteration's worst ratio */
+    double worst;        /* this iteration's */
+    int growing, backtracks;
+} newton_progress;
+typedef enum { NEWTON_GOES_ON, NEWTON_STEPS_BACK, NEWTON_DIVERGES } newton_verdict;
+void newton_progress_start(newton_progress *p);
+newton_verdict newton_progress_judge(newton_progress *p, int it, const double residual_max[2],
+                                     const double flux[2]);
 double analysis_wall_seconds(void);
 /* analysis_queries.c: one line on where the wall time went since the
  * analysis was created: assembly, factorization, solve and the rest. */

@@ -269,6 +269,36 @@ void newton_first_guess(ppcz_analysis *a, const ppcz_step *step, double dt)
             a->x[g] += a->last_change[g] * (dt / a->last_dt);
 }
 
+void newton_progress_start(newton_progress *p)
+{
+    *p = (newton_progress){.last = INFINITY};
+}
+
+/* The current fluxes include the trial state's internal forces: in a
+ * diverging attempt they grow with the residual, and a residual grown
+ * 1e4-fold over two iterations looked smaller against them (validation
+ * specimen at 57.7 s of injection, ninth session). */
+newton_verdict newton_progress_judge(newton_progress *p, int it, const double residual_max[2],
+                                     const double flux[2])
+{
+    for (int k = 0; k < 2; k++)
+        if (!(p->reference[k] > 0))
+            p->reference[k] = flux[k];
+    p->worst = fmax(residual_max[0] / fmax(p->reference[0], 1e-300),
+                    residual_max[1] / fmax(p->reference[1], 1e-300));
+    int worse = it > 2 && p->worst > p->last;
+    if (worse && p->backtracks < 2) {
+        p->backtracks++;
+        return NEWTON_STEPS_BACK;
+    }
+    p->backtracks = 0;
+    p->growing = worse ? p->growing + 1 : 0;
+    if (p->growing >= 2 && it >= 4)
+        return NEWTON_DIVERGES;
+    p->last = p->worst;
+    return NEWTON_GOES_ON;
+}
+
 int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,
                      double *factor)
 {
@@ -280,8 +310,9 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
                                 .want_matrix = 1};
     field_measure f[2];
     memset(f, 0, sizeof f);
-    double previous[2] = {INFINITY, INFINITY}, last_excess = INFINITY;
-    int growing = 0, backtracks = 0;
+    double last_excess = INFINITY, last_accuracy = INFINITY;
+    newton_progress progress;
+    newton_progress_start(&progress);
     *factor = 0.25;
     for (int it = 1; it <= a->options.max_iterations; it++) {
         double pnewdt;
@@ -314,8 +345,9 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
             a->pending_flow_flux = f[1].flux_mean;
             return 0;
         }
-        double worst = fmax(f[0].residual_max / fmax(force_flux, 1e-300),
-                            f[1].residual_max / fmax(flow_flux, 1e-300));
+        newton_verdict verdict = newton_progress_judge(
+            &progress, it, (double[2]){f[0].residual_max, f[1].residual_max},
+            (double[2]){force_flux, flow_flux});
         double excess = residual_excess(f, (double[2]){force_flux, flow_flux}, step);
         if (newton_converging_too_slowly(a->options.rate_check_from, a->options.max_iterations,
                                          it, excess, last_excess)) {
@@ -324,13 +356,12 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
             return 1;
         }
         last_excess = excess;
-        double last = fmax(previous[0], previous[1]);
-        /* Line search, only when needed: a correction after the first that
-         * made the residual worse (a cohesive element switching between
-         * loading and softening) is halved, at most twice, before the
-         * iteration goes on from there. */
-        if (it > 2 && worst > last && backtracks < 2) {
-            backtracks++;
+        if (verdict == NEWTON_DIVERGES)
+            return 1;
+        /* Line search, only when needed: a correction that made the residual
+         * worse (a cohesive element switching between loading and softening)
+         * is halved before the iteration goes on from there. */
+        if (verdict == NEWTON_STEPS_BACK) {
             for (int g = 0; g < n; g++) {
                 a->newton_step[g] *= 0.5;
                 a->x[g] -= a->newton_step[g];
@@ -339,19 +370,21 @@ int newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *it
             f[1].correction_max *= 0.5;
             continue;
         }
-        backtracks = 0;
-        /* diverging: the residual grew in two consecutive iterations */
-        growing = it > 2 && worst > last ? growing + 1 : 0;
-        if (growing >= 2 && it >= 4)
-            return 1;
-        previous[0] = f[0].residual_max / fmax(force_flux, 1e-300);
-        previous[1] = f[1].residual_max / fmax(flow_flux, 1e-300);
+        /* The accuracy asked of an iterative solve is measured as the
+         * convergence check measures, against the current fluxes. */
+        double accuracy = fmax(f[0].residual_max / fmax(force_flux, 1e-300),
+                               f[1].residual_max / fmax(flow_flux, 1e-300));
+        double eta = forcing_term(step, accuracy, last_accuracy);
+        last_accuracy = accuracy;
         hold_unstiffened(a);
         fix_rows(a);
         dump_matrix(a);
         int status = linear_solver_solve(a->solver, a->values, a->residual,
-                                         forcing_term(step, worst, last), a->correction);
-        if (status == PPCZ_ERR_NUMERIC) {
+                                         eta, a->correction);
+        /* A trial state far from the start can make a matrix whose pivots
+         * UMFPACK cannot fit in memory; the matrix of the first iteration is
+         * near the last one factored, so running out there is real. */
+        if (status == PPCZ_ERR_NUMERIC || (status == PPCZ_ERR_NOMEM && it > 1)) {
             if (!a->options.quiet)
                 fprintf(stderr, "ppcz-run: %s; cutting back\n", ppcz_error_message());
             ppcz_error_clear();

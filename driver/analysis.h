@@ -156,6 +156,7 @@ struct ppcz_analysis {
 
     /* volumes accumulated over increments */
     double injected_volume, drained_volume, far_field_volume, leakoff_volume;
+    double vented_volume; /* out through held fracture-fluid pressures (an outlet) */
     double fracture_volume_initial, bulk_storage_initial;
 
     /* output */

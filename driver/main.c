@@ -113,9 +113,12 @@ static void print_mass_balance(const ppcz_analysis *analysis)
 {
     ppcz_volumes v;
     ppcz_analysis_volumes(analysis, &v);
+    char vented[64] = "";
+    if (v.vented != 0) /* only decks with a fracture outlet vent */
+        snprintf(vented, sizeof vented, " + vented at the outlet %.6e", v.vented);
     fprintf(stderr, "mass balance (m^3): injected %.6e = fracture %.6e + bulk storage %.6e + "
-            "drained %.6e + leaked to far field %.6e (leak-off from the fracture %.6e); "
-            "relative error %.3e\n", v.injected, v.fracture, v.bulk_storage, v.drained,
+            "drained %.6e%s + leaked to far field %.6e (leak-off from the fracture %.6e); "
+            "relative error %.3e\n", v.injected, v.fracture, v.bulk_storage, v.drained, vented,
             v.far_field, v.leakoff, ppcz_volumes_balance_error(&v));
     fprintf(stderr, "newton iterations %d (%d with the attempts cut back or repeated for UTOL), "
             "cutbacks %d (%d by the convergence-rate check), UTOL repeats %d\n",

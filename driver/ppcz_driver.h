@@ -272,11 +272,13 @@ typedef struct ppcz_volumes {
     double fracture;      /* volume of the cohesive openings now, minus at the start */
     double leakoff;       /* fracture fluid leaked into the formation */
     double bulk_storage;  /* change of fluid stored in the CPE4P bulk */
-    double drained;       /* fluid leaving through prescribed-pressure nodes */
+    double drained;       /* fluid leaving the bulk through prescribed-pressure nodes */
+    double vented;        /* fracture fluid leaving through prescribed-pressure nodes */
     double far_field;     /* leak-off to the fixed formation pressure (10-dof form) */
 } ppcz_volumes;
 void ppcz_analysis_volumes(const ppcz_analysis *analysis, ppcz_volumes *volumes);
-/* (injected - stored - drained - far_field) / injected, or absolute when nothing injected. */
+/* (injected - stored - drained - vented - far_field) / injected, or absolute when nothing
+ * injected. */
 double ppcz_volumes_balance_error(const ppcz_volumes *volumes);
 int ppcz_analysis_newton_iterations(const ppcz_analysis *analysis); /* total */
 int ppcz_analysis_cutbacks(const ppcz_analysis *analysis);          /* total */

@@ -135,6 +135,7 @@ static void describe(ppcz_analysis *a, checkpoint_extra *x, checkpoint_layout *l
     add_real(l, "next_dt", &x->next_dt);
     add_real(l, "injected_volume", &a->injected_volume);
     add_real(l, "drained_volume", &a->drained_volume);
+    add_real(l, "vented_volume", &a->vented_volume);
     add_real(l, "far_field_volume", &a->far_field_volume);
     add_real(l, "leakoff_volume", &a->leakoff_volume);
     add_real(l, "fracture_volume_initial", &a->fracture_volume_initial);
@@ -274,9 +275,16 @@ static int read_items(ppcz_analysis *a, hid_t file, const char *path, checkpoint
     for (int i = 0; i < l.int_count; i++)
         if (read_attribute(file, l.ints[i].name, H5T_NATIVE_INT, l.ints[i].value) < 0)
             return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: no attribute %s", path, l.ints[i].name);
-    for (int i = 0; i < l.real_count; i++)
-        if (read_attribute(file, l.reals[i].name, H5T_NATIVE_DOUBLE, l.reals[i].value) < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: no attribute %s", path, l.reals[i].name);
+    for (int i = 0; i < l.real_count; i++) {
+        if (read_attribute(file, l.reals[i].name, H5T_NATIVE_DOUBLE, l.reals[i].value) == 0)
+            continue;
+        /* checkpoints from before fracture outlets existed vented nothing */
+        if (strcmp(l.reals[i].name, "vented_volume") == 0) {
+            *l.reals[i].value = 0;
+            continue;
+        }
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: no attribute %s", path, l.reals[i].name);
+    }
     uint64_t fingerprint = 0;
     if (read_attribute(file, "fingerprint", H5T_NATIVE_UINT64, &fingerprint) < 0)
         return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: no attribute fingerprint", path);

@@ -8,7 +8,8 @@
  *   /frames/NNNNNN/ (attrs time, step, increment): U [N,2], POR [N], PF [N],
  *                   SDEG [Ec], OPENING [Ec]   (NaN where a node has no such value)
  *   /history/time, injection_pressure, injected_volume, fracture_volume,
- *            leakoff_volume, wall_seconds (f64), newton_iterations, cutbacks (i32) [M]
+ *            leakoff_volume, wall_seconds, vented_volume (f64), newton_iterations,
+ *            cutbacks (i32) [M]
  *   root attribute "status": "running", then "complete", "not converged",
  *   "stopped" (a checkpoint to go on from) or, after a restart, "failed"
  *
@@ -167,26 +168,42 @@ done:
 
 static const char *const history_names[] = {"time", "injection_pressure", "injected_volume",
                                             "fracture_volume", "leakoff_volume",
-                                            "newton_iterations", "cutbacks", "wall_seconds"};
-enum { HISTORY_COUNT = 8 };
+                                            "newton_iterations", "cutbacks", "wall_seconds",
+                                            "vented_volume"};
+enum { HISTORY_COUNT = 9, HISTORY_VENTED = 8 };
+
+/* An empty, growable /history column; `rows` zeros when a restart meets a
+ * file written before the column existed. */
+static int create_history_column(results_file *r, int i, hsize_t rows)
+{
+    hsize_t size[1] = {rows}, unlimited[1] = {H5S_UNLIMITED}, chunk[1] = {256};
+    hid_t type = (i == 5 || i == 6) ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
+    hid_t space = H5Screate_simple(1, size, unlimited);
+    hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(plist, 1, chunk);
+    hid_t set = H5Dcreate2(r->history, history_names[i], type, space, H5P_DEFAULT, plist,
+                           H5P_DEFAULT);
+    H5Pclose(plist);
+    H5Sclose(space);
+    RESULTS_CHECK(set, "%s: cannot create /history/%s", r->h5_path, history_names[i]);
+    herr_t status = 0;
+    if (rows > 0) { /* only the vented volume is added this way: a double */
+        double *zeros = calloc((size_t)rows, sizeof *zeros);
+        status = zeros ? H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, zeros)
+                       : -1;
+        free(zeros);
+    }
+    H5Dclose(set);
+    RESULTS_CHECK(status, "%s: cannot fill /history/%s", r->h5_path, history_names[i]);
+    return 0;
+}
 
 static int create_history(results_file *r)
 {
     r->history = H5Gcreate2(r->file, "history", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     RESULTS_CHECK(r->history, "%s: cannot create /history", r->h5_path);
-    hsize_t zero[1] = {0}, unlimited[1] = {H5S_UNLIMITED}, chunk[1] = {256};
-    for (int i = 0; i < HISTORY_COUNT; i++) {
-        hid_t type = (i == 5 || i == 6) ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
-        hid_t space = H5Screate_simple(1, zero, unlimited);
-        hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
-        H5Pset_chunk(plist, 1, chunk);
-        hid_t set = H5Dcreate2(r->history, history_names[i], type, space, H5P_DEFAULT, plist,
-                               H5P_DEFAULT);
-        H5Pclose(plist);
-        H5Sclose(space);
-        RESULTS_CHECK(set, "%s: cannot create /history/%s", r->h5_path, history_names[i]);
-        H5Dclose(set);
-    }
+    for (int i = 0; i < HISTORY_COUNT; i++)
+        PPCZ_CALL(create_history_column(r, i, 0));
     return 0;
 }
 
@@ -217,7 +234,7 @@ int results_write_history(ppcz_analysis *a, int iterations, int cutbacks)
     double values[HISTORY_COUNT] = {
         a->time, g >= 0 ? a->x_start[g] : NAN, a->injected_volume,
         volumes_fracture(a, a->x_start) - a->fracture_volume_initial, a->leakoff_volume, 0, 0,
-        a->wall_earlier + analysis_wall_seconds() - a->wall_start};
+        a->wall_earlier + analysis_wall_seconds() - a->wall_start, a->vented_volume};
     for (int i = 0; i < HISTORY_COUNT; i++) {
         if (i == 5)
             PPCZ_CALL(append_history(r, i, H5T_NATIVE_INT, &iterations));
@@ -444,6 +461,12 @@ static int trim_history(results_file *r, int rows)
 {
     for (int i = 0; i < HISTORY_COUNT; i++) {
         long held = dataset_rows(r->history, history_names[i]);
+        /* a file from before the outlet column: its runs vented nothing */
+        if (i == HISTORY_VENTED && held < 0 &&
+            H5Lexists(r->history, history_names[i], H5P_DEFAULT) == 0) {
+            PPCZ_CALL(create_history_column(r, i, (hsize_t)rows));
+            continue;
+        }
         if (held < rows)
             return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: /history/%s holds %ld rows, the checkpoint "
                              "%d: the results are not those of the checkpoint's run",

@@ -303,15 +303,21 @@ static void report_progress(const ppcz_analysis *a, const ppcz_step *step, int i
 static int accept_increment(ppcz_analysis *a, const ppcz_step *step, double dt,
                             int iterations, int cutbacks, int last)
 {
-    double injected = 0, drained = 0;
+    double injected = 0, drained = 0, vented = 0;
     for (int g = 0; g < a->dof_count; g++) {
         if (!a->dof_field[g])
             continue;
         injected += a->external[g];
         /* a held pressure's reaction (internal - external) is what flows in
-         * from outside to keep it: the drained volume is its opposite */
-        if (a->loads.prescribed[g] || a->held[g])
-            drained += a->external[g] - a->internal[g];
+         * from outside to keep it: the drained volume is its opposite; at a
+         * fracture-fluid node it leaves the fracture, not the bulk */
+        if (a->loads.prescribed[g] || a->held[g]) {
+            double out = a->external[g] - a->internal[g];
+            if (a->fracture_node[a->dof_node[g]])
+                vented += out;
+            else
+                drained += out;
+        }
     }
     double leakoff, far_field;
     volumes_leakoff_rates(a, a->x, &leakoff, &far_field);
@@ -319,6 +325,7 @@ static int accept_increment(ppcz_analysis *a, const ppcz_step *step, double dt,
     if (step->procedure == PPCZ_PROCEDURE_CONSOLIDATION) {
         a->injected_volume += injected * dt;
         a->drained_volume += drained * dt;
+        a->vented_volume += vented * dt;
         a->leakoff_volume += leakoff * dt;
         a->far_field_volume += far_field * dt;
     }

@@ -138,11 +138,13 @@ void ppcz_analysis_volumes(const ppcz_analysis *a, ppcz_volumes *v)
     v->leakoff = a->leakoff_volume;
     v->bulk_storage = volumes_bulk_storage(a, a->x_start) - a->bulk_storage_initial;
     v->drained = a->drained_volume;
+    v->vented = a->vented_volume;
     v->far_field = a->far_field_volume;
 }
 
 double ppcz_volumes_balance_error(const ppcz_volumes *v)
 {
-    double missing = v->injected - v->fracture - v->bulk_storage - v->drained - v->far_field;
+    double missing = v->injected - v->fracture - v->bulk_storage - v->drained - v->vented -
+                     v->far_field;
     return v->injected != 0 ? missing / v->injected : missing;
 }

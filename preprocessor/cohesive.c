@@ -96,11 +96,18 @@ static void work_free(struct work *w)
 static int vertex_of(const struct ppcz_mesh *m, int corner) { return m->quad[corner]; }
 static int next_corner(int corner) { return (corner & ~3) | ((corner + 1) & 3); }
 
+/* Which sides of the specimen's box a point lies on. */
+static int boundary_flags_at(const double p[2], const double box[4], double tol)
+{
+    return (fabs(p[0] - box[0]) < tol ? PPCZ_ON_LEFT : 0) |
+           (fabs(p[0] - box[2]) < tol ? PPCZ_ON_RIGHT : 0) |
+           (fabs(p[1] - box[1]) < tol ? PPCZ_ON_BOTTOM : 0) |
+           (fabs(p[1] - box[3]) < tol ? PPCZ_ON_TOP : 0);
+}
+
 static int on_box(const struct work *w, int v, double tol)
 {
-    const double *p = &w->mesh->xy[2 * v];
-    return fabs(p[0] - w->box[0]) < tol || fabs(p[0] - w->box[2]) < tol ||
-           fabs(p[1] - w->box[1]) < tol || fabs(p[1] - w->box[3]) < tol;
+    return boundary_flags_at(&w->mesh->xy[2 * v], w->box, tol) != 0;
 }
 
 /* Sort half-edges; pair them into interior edges; collect wall edges. */
@@ -313,11 +320,7 @@ static int build(struct work *w, struct ppcz_model *model)
         model->quad[c] = node;
         model->xy[2 * node] = m->xy[2 * v];
         model->xy[2 * node + 1] = m->xy[2 * v + 1];
-        const double *p = &m->xy[2 * v];
-        model->boundary_flags[node] = (fabs(p[0] - w->box[0]) < tol ? PPCZ_ON_LEFT : 0) |
-                                      (fabs(p[0] - w->box[2]) < tol ? PPCZ_ON_RIGHT : 0) |
-                                      (fabs(p[1] - w->box[1]) < tol ? PPCZ_ON_BOTTOM : 0) |
-                                      (fabs(p[1] - w->box[3]) < tol ? PPCZ_ON_TOP : 0);
+        model->boundary_flags[node] = boundary_flags_at(&m->xy[2 * v], w->box, tol);
     }
     for (int v = 0; v < nv; v++) {
         if (w->middle_of_vertex[v] >= 0 && (w->middle_of_vertex[v] != model->injection_node || v == chosen)) {
@@ -329,6 +332,9 @@ static int build(struct work *w, struct ppcz_model *model)
             model->xy[2 * w->own_middle[v] + 1] = m->xy[2 * v + 1];
         }
     }
+    /* middle nodes too: a fracture that reaches a face can vent there */
+    for (int node = model->bulk_node_count; node < n; node++)
+        model->boundary_flags[node] = boundary_flags_at(&model->xy[2 * node], w->box, tol);
     int k = 0;
     for (int e = 0; e < w->interior_count; e++) {
         const struct interior_edge *ie = &w->interior[e];

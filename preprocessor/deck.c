@@ -75,6 +75,25 @@ static void write_nset_flag(FILE *f, const struct ppcz_model *m, const char *nam
     list_end(&w);
 }
 
+/* The fracture-fluid nodes on the outer boundary (not the injection node):
+ * where a fracture reaching a face vents.  Their count; the set is written
+ * when `write` and there are any. */
+static int fracture_outlet_nodes(FILE *f, const struct ppcz_model *m, int write)
+{
+    int count = 0;
+    for (int v = m->bulk_node_count; v < m->node_count; v++)
+        count += m->boundary_flags[v] != 0 && v != m->injection_node;
+    if (!write || count == 0)
+        return count;
+    struct writer w = {f, 0};
+    fprintf(f, "*NSET, NSET=FRACTURE_OUTLET\n");
+    for (int v = m->bulk_node_count; v < m->node_count; v++)
+        if (m->boundary_flags[v] != 0 && v != m->injection_node)
+            list_item(&w, v + 1);
+    list_end(&w);
+    return count;
+}
+
 /* Whether the deck gets the well fluid elements on the wellbore wall. */
 static int has_well_fluid(const struct ppcz_model *m)
 {
@@ -124,6 +143,9 @@ static void write_header(FILE *f, const struct ppcz_scene *s, const struct ppcz_
                 info->mesh->max_aspect, info->mesh->min_edge, info->mesh->max_edge);
     fprintf(f, "** element form: %d dof (bulk %s); injection node %d\n", s->element_form,
             s->element_form == 14 ? "CPE4P" : "CPE4", m->injection_node + 1);
+    if (s->fracture_outlet)
+        fprintf(f, "** fracture outlet: %d fracture-fluid nodes on the outer boundary held at "
+                "%g Pa\n", fracture_outlet_nodes(f, m, 0), s->pore_pressure);
 }
 
 static double void_ratio(double porosity) { return porosity / (1 - porosity); }
@@ -306,6 +328,7 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
     if (has_well_fluid(m))
         fprintf(f, "*NSET, NSET=WELL_GHOSTS, GENERATE\n%d, %d, 1\n", n + 1,
                 n + 2 * m->wall_face_count);
+    const int outlet = s->fracture_outlet ? fracture_outlet_nodes(f, m, 1) : 0;
     /* Void ratio by node: gravel where every quad at the node is gravel. */
     int *gravel_only = malloc((size_t)(nb ? nb : 1) * sizeof(int));
     if (poro && gravel_only) {
@@ -358,6 +381,9 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
           "BOTTOM, 2, 2\nTOP, 2, 2\n", f);
     if (poro && s->drained_boundary)
         fprintf(f, "OUTER, 8, 8, %.10g\n", s->pore_pressure);
+    /* held from the start, so a fracture reaching a face vents there */
+    if (outlet)
+        fprintf(f, "FRACTURE_OUTLET, 8, 8, %.10g\n", s->pore_pressure);
     /* The specimen is drilled in two steps: the geostatic step holds the
      * wellbore wall at the in-situ stress, so the initial state is in
      * equilibrium; the drilling step then lowers the wall load to the well

@@ -127,6 +127,7 @@ struct ppcz_scene {
     int max_increments;
 
     int drained_boundary;       /* 1: outer boundary pore pressure fixed */
+    int fracture_outlet;        /* 1: fracture fluid at the outer boundary held at p0 */
 };
 
 /* Fill *scene with the documented defaults. */
@@ -235,7 +236,7 @@ struct ppcz_model {
     int wall_middle_count;      /* wall vertices whose middle node is the injection node */
     int wall_face_count;
     int *wall_face;             /* 2 per face on the wellbore wall: quad, local face 0-3 */
-    int *boundary_flags;        /* per node: bits PPCZ_ON_LEFT..PPCZ_ON_TOP */
+    int *boundary_flags;        /* per node (bulk and middle): bits PPCZ_ON_LEFT..PPCZ_ON_TOP */
     double mesh_size;           /* typical edge length, for the penalty rule */
     double seconds;
 };

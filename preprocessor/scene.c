@@ -112,6 +112,7 @@ static const struct scene_key keys[] = {
     {"time", "output_frequency", K_INT, F(output_frequency), 1, 1, 1000000, NULL},
     {"time", "max_increments", K_INT, F(max_increments), 1, 1, 100000000, NULL},
     {"boundary", "drained", K_INT, F(drained_boundary), 1, 0, 1, NULL},
+    {"boundary", "fracture_outlet", K_INT, F(fracture_outlet), 1, 0, 1, NULL},
 };
 #define KEY_COUNT ((int)(sizeof keys / sizeof keys[0]))
 

@@ -1,7 +1,11 @@
 /* t12-coupled-leakoff: injection into a line of 14-dof PPCZ elements in a
  * CPE4P bulk, leaking off into the formation, drained far boundaries: the
  * fluid balance injected = fracture + bulk storage + drained closes to 1e-6,
- * with every part present; and ppcz-run prints the same balance. */
+ * with every part present; and ppcz-run prints the same balance.  With the
+ * fracture fluid held at p0 at the node next to the injection (an outlet, as
+ * boundary.fracture_outlet writes at a specimen's faces) the fluid leaving
+ * there is vented, not drained: injected = fracture + leaked off + vented
+ * on the fracture's side. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,17 +14,57 @@
 #include "test_decks.h"
 #include "test_report.h"
 
-int main(void)
+/* The coupled crack deck; with an outlet at the fluid node next to the injection when asked:
+ * most of the injection then leaves there. */
+static const char *write_deck(const char *name, int outlet)
 {
     static double xs[128], ys[128];
     test_crack c = {.xs = xs, .ys = ys, .path_cells = 8, .bulk_type = "CPE4P", .coupled = 1};
     c.nx = test_graded_lines(0.5, 8, 1.4, 20.0, xs, 128);
     c.ny = test_graded_lines(0.25, 0, 1.4, 20.0, ys, 128);
-    const char *deck = test_path("coupled-leakoff.inp");
+    const char *deck = test_path(name);
     FILE *f = fopen(deck, "w");
     test_write_crack_mesh(f, &c);
+    if (outlet)
+        fprintf(f, "*NSET, NSET=OUTLET\n%d\n*BOUNDARY\nOUTLET, 8, 8, 0.0\n",
+                TEST_FLUID_BASE + 1);
     test_write_coupled_injection(f, 1e12, 5.0, 0.5, 10);
     fclose(f);
+    return deck;
+}
+
+static void check_outlet(void)
+{
+    const char *deck = write_deck("coupled-outlet.inp", 1);
+    ppcz_run_options options;
+    ppcz_run_options_default(&options);
+    options.quiet = 1;
+    ppcz_model *model;
+    ppcz_analysis *analysis;
+    CHECK(test_run(deck, &options, &model, &analysis) == 0);
+    if (analysis) {
+        ppcz_volumes v;
+        ppcz_analysis_volumes(analysis, &v);
+        printf("outlet: injected %.6e = fracture %.6e + bulk storage %.6e + drained %.6e + "
+               "vented %.6e (leak-off %.6e)\n", v.injected, v.fracture, v.bulk_storage,
+               v.drained, v.vented, v.leakoff);
+        CHECK_MSG(v.vented > 0.01 * v.injected, "a part of the injection vents at the outlet");
+        test_error_bound("outlet: mass balance (relative)", ppcz_volumes_balance_error(&v),
+                         1e-6);
+        test_error_bound("outlet: injected = fracture + leaked off + vented (relative)",
+                         (v.injected - v.fracture - v.leakoff - v.vented) / v.injected, 1e-6);
+    }
+    ppcz_analysis_destroy(analysis);
+    ppcz_model_destroy(model);
+    char arguments[1024], message[16384];
+    snprintf(arguments, sizeof arguments, "%s -o %s", deck, test_path("coupled-outlet.h5"));
+    CHECK(test_run_program(arguments, message, sizeof message) == 0);
+    CHECK_MSG(strstr(message, " + vented at the outlet "), "ppcz-run names the vented volume");
+}
+
+int main(void)
+{
+    const char *deck = write_deck("coupled-leakoff.inp", 0);
     ppcz_run_options options;
     ppcz_run_options_default(&options);
     options.quiet = 1;
@@ -34,6 +78,7 @@ int main(void)
                "%.6e)\n", v.injected, v.fracture, v.bulk_storage, v.drained, v.leakoff);
         CHECK(fabs(v.injected - 2.5e-4) < 1e-12);
         CHECK(v.fracture > 0 && v.bulk_storage != 0 && v.leakoff > 0);
+        CHECK_MSG(v.vented == 0, "nothing vents without an outlet");
         test_error_bound("coupled leak-off: mass balance (relative)",
                          ppcz_volumes_balance_error(&v), 1e-6);
     }
@@ -47,5 +92,7 @@ int main(void)
     if (balance)
         test_error_bound("ppcz-run's printed mass balance",
                          atof(balance + strlen("relative error ")), 1e-6);
+    CHECK_MSG(!strstr(message, "vented"), "no vented volume printed without an outlet");
+    check_outlet();
     return test_summary();
 }

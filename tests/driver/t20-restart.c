@@ -6,7 +6,8 @@
  * reuse: the same end state to Newton's tolerance.  A missing checkpoint,
  * one of another deck and a file that is not one are refused with a clear
  * error, and the results file is kept; a deck whose later step changed goes
- * on.  ppcz-run stops on SIGTERM with exit
+ * on, and so do files from before the vented volume.  ppcz-run stops on
+ * SIGTERM with exit
  * status 3 and goes on with --restart. */
 #include <hdf5.h>
 #include <math.h>
@@ -143,9 +144,9 @@ static int same_history(const char *a, const char *b)
 {
     static const char *const names[] = {"time", "injection_pressure", "injected_volume",
                                         "fracture_volume", "leakoff_volume",
-                                        "newton_iterations", "cutbacks"};
+                                        "newton_iterations", "cutbacks", "vented_volume"};
     int same = 1;
-    for (int i = 0; i < 7; i++) {
+    for (int i = 0; i < 8; i++) {
         int na, nb;
         double *va = history(a, names[i], &na), *vb = history(b, names[i], &nb);
         int equal = va && vb && na == nb && na > 0 &&
@@ -232,6 +233,40 @@ static void check_exact_restart(const char *deck)
     CHECK_MSG(same_history(ref, stop), "the history of the continued run is the uninterrupted one");
     CHECK_MSG(!file_exists(checkpoint), "a completed run removes its checkpoint");
     finish(&a);
+}
+
+/* Files written before the vented volume existed: a checkpoint without its
+ * attribute and a results file without its history column go on, with
+ * nothing vented before the restart. */
+static void check_older_files(const char *deck)
+{
+    char stop[512], checkpoint[600];
+    snprintf(stop, sizeof stop, "%s", test_path("restart-older.h5"));
+    snprintf(checkpoint, sizeof checkpoint, "%s.restart", stop);
+    stop_plan plan = {{3, 0}, 0};
+    run_case b = run(deck, stop, 0, 0, &plan);
+    CHECK(b.status == PPCZ_RUN_STOPPED);
+    finish(&b);
+    hid_t file = H5Fopen(checkpoint, H5F_ACC_RDWR, H5P_DEFAULT);
+    herr_t removed = file < 0 ? -1 : H5Adelete(file, "vented_volume");
+    if (file >= 0)
+        H5Fclose(file);
+    file = H5Fopen(stop, H5F_ACC_RDWR, H5P_DEFAULT);
+    herr_t unlinked = file < 0 ? -1 : H5Ldelete(file, "/history/vented_volume", H5P_DEFAULT);
+    if (file >= 0)
+        H5Fclose(file);
+    CHECK_MSG(removed >= 0 && unlinked >= 0, "the vented volume taken out of both files");
+    run_case c = run(deck, stop, 0, 1, NULL);
+    int rows = 0, time_rows = 0, zeros = 1;
+    double *vented = history(stop, "vented_volume", &rows);
+    free(history(stop, "time", &time_rows));
+    for (int i = 0; vented && i < rows; i++)
+        zeros &= vented[i] == 0;
+    printf("older files continued: status %d, vented_volume %d rows of %d, %s\n", c.status, rows,
+           time_rows, zeros ? "all zero" : "NOT ZERO");
+    CHECK(c.status == 0 && vented && rows == time_rows && rows > 3 && zeros);
+    free(vented);
+    finish(&c);
 }
 
 static void check_reuse_restart(const char *deck)
@@ -405,6 +440,7 @@ int main(void)
     snprintf(long_deck, sizeof long_deck, "%s", write_deck("restart-long.inp", 1.0, 6.0));
     check_exact_restart(deck);
     check_reuse_restart(deck);
+    check_older_files(deck);
     check_refusals(deck, other, longer);
     check_program(long_deck, 7.0);
     unsetenv("PPCZ_THREADS");

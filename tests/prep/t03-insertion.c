@@ -126,6 +126,21 @@ static void use_histogram(const struct ppcz_model *m, int hist[8])
     }
 }
 
+/* Middle nodes flagged on the box's sides: how many, and whether each
+ * flagged one lies on the box and each unflagged one does not. */
+static int flagged_middle_nodes(const struct ppcz_model *m, double half_width, int *right)
+{
+    int count = 0;
+    *right = 1;
+    for (int v = m->bulk_node_count; v < m->node_count; v++) {
+        double x = m->xy[2 * v], y = m->xy[2 * v + 1];
+        int on_box = fabs(fabs(x) - half_width) < 1e-12 || fabs(fabs(y) - half_width) < 1e-12;
+        *right &= (m->boundary_flags[v] != 0) == on_box;
+        count += m->boundary_flags[v] != 0;
+    }
+    return count;
+}
+
 int main(void)
 {
     struct ppcz_scene s;
@@ -154,6 +169,9 @@ int main(void)
         check_invariants("4x4 global", m, 1);
         use_histogram(m, hist);
         CHECK(hist[4] == 9 && hist[1] == 12);
+        /* the 12 boundary ends are where a fracture outlet vents */
+        int right = 0;
+        CHECK(flagged_middle_nodes(m, 0.5 * s.width, &right) == 12 && right);
     }
     ppcz_model_destroy(m);
 
@@ -165,6 +183,8 @@ int main(void)
         check_invariants("6x6 global renumbered", m, 1);
         use_histogram(m, hist);
         CHECK(hist[4] == 25 && hist[1] == 20);
+        int right = 0; /* the flags follow the renumbering */
+        CHECK(flagged_middle_nodes(m, 0.5 * s.width, &right) == 20 && right);
     }
     ppcz_model_destroy(m);
 

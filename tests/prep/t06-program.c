@@ -146,7 +146,32 @@ int main(void)
     free(sch);
     char *plain = read_text(DIR "t06-d.inp", NULL);
     CHECK(plain && !strstr(plain, "I PROPERTIES"));
+    CHECK(plain && !strstr(plain, "FRACTURE_OUTLET"));
     free(plain);
+
+    /* A fracture outlet: the fracture-fluid nodes on the outer boundary, as
+     * many as the header says, held at p0 from the geostatic step on. */
+    CHECK(run(DIR "t06.ini -o " DIR "t06-o.inp --set boundary.fracture_outlet=1") == 0);
+    char *o = read_text(DIR "t06-o.inp", NULL);
+    long outlet = o ? header_number(o, "** fracture outlet: ") : -1;
+    const char *set = o ? strstr(o, "*NSET, NSET=FRACTURE_OUTLET\n") : NULL;
+    long listed = 0, first = 0;
+    for (const char *line = set ? strchr(set, '\n') + 1 : ""; *line && *line != '*';
+         line = strchr(line, '\n') + 1)
+        for (const char *c = line; *c && *c != '\n'; c++)
+            if (isdigit((unsigned char)*c) && (c == line || !isdigit((unsigned char)c[-1]))) {
+                listed++;
+                first = first ? first : strtol(c, NULL, 10);
+            }
+    long bulk = o ? header_number(o, "(bulk ") : -1;
+    printf("fracture outlet: %ld nodes in the header, %ld listed, first %ld (bulk nodes %ld)\n",
+           outlet, listed, first, bulk);
+    /* 0.1 m at 2 mm: 49 interior grid lines end on each of the 4 sides */
+    CHECK(outlet == 4 * 49 && listed == outlet && first > bulk);
+    const char *geostatic = o ? strstr(o, "*STEP, NAME=GEOSTATIC") : NULL;
+    const char *held = o ? strstr(o, "FRACTURE_OUTLET, 8, 8, 1000000\n") : NULL;
+    CHECK(geostatic && held && held > geostatic && held < strstr(geostatic, "*END STEP"));
+    free(o);
 
     /* Bad scenes: non-zero exit, the line named, no deck left behind. */
     CHECK(write_text(DIR "t06-bad.ini", "[domain]\nwidth_m = 0.1\nhieght_m = 0.1\n") == 0);

@@ -33,9 +33,14 @@ static const char *write_deck(const char *name, int outlet)
     return deck;
 }
 
-static void check_outlet(void)
+/* Run the deck in process and through ppcz-run; check both balances and
+ * what each says of the vented volume. */
+static void check_case(const char *name, int outlet)
 {
-    const char *deck = write_deck("coupled-outlet.inp", 1);
+    char inp[64], h5[64];
+    snprintf(inp, sizeof inp, "%s.inp", name);
+    snprintf(h5, sizeof h5, "%s.h5", name);
+    const char *deck = write_deck(inp, outlet);
     ppcz_run_options options;
     ppcz_run_options_default(&options);
     options.quiet = 1;
@@ -45,54 +50,39 @@ static void check_outlet(void)
     if (analysis) {
         ppcz_volumes v;
         ppcz_analysis_volumes(analysis, &v);
-        printf("outlet: injected %.6e = fracture %.6e + bulk storage %.6e + drained %.6e + "
-               "vented %.6e (leak-off %.6e)\n", v.injected, v.fracture, v.bulk_storage,
+        printf("%s: injected %.6e = fracture %.6e + bulk storage %.6e + drained %.6e + vented "
+               "%.6e (leak-off %.6e)\n", name, v.injected, v.fracture, v.bulk_storage,
                v.drained, v.vented, v.leakoff);
-        CHECK_MSG(v.vented > 0.01 * v.injected, "a part of the injection vents at the outlet");
-        test_error_bound("outlet: mass balance (relative)", ppcz_volumes_balance_error(&v),
-                         1e-6);
-        test_error_bound("outlet: injected = fracture + leaked off + vented (relative)",
-                         (v.injected - v.fracture - v.leakoff - v.vented) / v.injected, 1e-6);
-    }
-    ppcz_analysis_destroy(analysis);
-    ppcz_model_destroy(model);
-    char arguments[1024], message[16384];
-    snprintf(arguments, sizeof arguments, "%s -o %s", deck, test_path("coupled-outlet.h5"));
-    CHECK(test_run_program(arguments, message, sizeof message) == 0);
-    CHECK_MSG(strstr(message, " + vented at the outlet "), "ppcz-run names the vented volume");
-}
-
-int main(void)
-{
-    const char *deck = write_deck("coupled-leakoff.inp", 0);
-    ppcz_run_options options;
-    ppcz_run_options_default(&options);
-    options.quiet = 1;
-    ppcz_model *model;
-    ppcz_analysis *analysis;
-    CHECK(test_run(deck, &options, &model, &analysis) == 0);
-    if (analysis) {
-        ppcz_volumes v;
-        ppcz_analysis_volumes(analysis, &v);
-        printf("injected %.6e = fracture %.6e + bulk storage %.6e + drained %.6e (leak-off "
-               "%.6e)\n", v.injected, v.fracture, v.bulk_storage, v.drained, v.leakoff);
         CHECK(fabs(v.injected - 2.5e-4) < 1e-12);
         CHECK(v.fracture > 0 && v.bulk_storage != 0 && v.leakoff > 0);
-        CHECK_MSG(v.vented == 0, "nothing vents without an outlet");
-        test_error_bound("coupled leak-off: mass balance (relative)",
-                         ppcz_volumes_balance_error(&v), 1e-6);
+        if (outlet) {
+            CHECK_MSG(v.vented > 0.01 * v.injected, "a part of the injection vents at the outlet");
+            test_error_bound("outlet: injected = fracture + leaked off + vented (relative)",
+                             (v.injected - v.fracture - v.leakoff - v.vented) / v.injected, 1e-6);
+        } else {
+            CHECK_MSG(v.vented == 0, "nothing vents without an outlet");
+        }
+        char what[96];
+        snprintf(what, sizeof what, "%s: mass balance (relative)", name);
+        test_error_bound(what, ppcz_volumes_balance_error(&v), 1e-6);
     }
     ppcz_analysis_destroy(analysis);
     ppcz_model_destroy(model);
     char arguments[1024], message[16384];
-    snprintf(arguments, sizeof arguments, "%s -o %s", deck, test_path("coupled-leakoff.h5"));
+    snprintf(arguments, sizeof arguments, "%s -o %s", deck, test_path(h5));
     CHECK(test_run_program(arguments, message, sizeof message) == 0);
     const char *balance = strstr(message, "relative error ");
     CHECK(balance != NULL);
     if (balance)
         test_error_bound("ppcz-run's printed mass balance",
                          atof(balance + strlen("relative error ")), 1e-6);
-    CHECK_MSG(!strstr(message, "vented"), "no vented volume printed without an outlet");
-    check_outlet();
+    CHECK_MSG((strstr(message, " + vented at the outlet ") != NULL) == outlet,
+              "ppcz-run names the vented volume when there is an outlet, only then");
+}
+
+int main(void)
+{
+    check_case("coupled-leakoff", 0);
+    check_case("coupled-outlet", 1);
     return test_summary();
 }

@@ -452,6 +452,12 @@ int ppcz_scene_validate(const struct ppcz_scene *s)
                  s->insertion != PPCZ_INSERT_NONE),
                PPCZ_ERR_INPUT, "%s: injection at the wellbore, but the scene has no wellbore "
                "(set injection.location = point)", ppcz_scene_origin(s, "injection", "location"));
+    /* a pressure-controlled injection holds every fracture-fluid node at the
+     * injection pressure, which would override the outlet's p0 */
+    PPCZ_CHECK(!(s->fracture_outlet && s->injection_mode == PPCZ_INJECT_PRESSURE),
+               PPCZ_ERR_INPUT, "%s: a fracture outlet needs injection.mode = rate (the pressure "
+               "mode holds all the fracture fluid at the injection pressure)",
+               ppcz_scene_origin(s, "boundary", "fracture_outlet"));
     for (int i = 0; i < s->inclusion_count; i++) {
         const double *a = s->inclusion[i];
         PPCZ_CHECK(fabs(a[0]) + a[2] / 2 <= s->width / 2 && fabs(a[1]) + a[2] / 2 <= s->height / 2,

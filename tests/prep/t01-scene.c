@@ -101,5 +101,12 @@ int main(void)
     ppcz_error_clear();
     CHECK(ppcz_scene_set(&s, "nonsense") < 0);
     CHECK(message_has("expected section.key=value"));
+    /* A fracture outlet with a pressure-controlled injection: refused by
+     * the outlet's line (the pressure would hold the outlet nodes too). */
+    CHECK(read_scene("[injection]\nlocation = point\nmode = pressure\n[boundary]\n"
+                     "fracture_outlet = 1\n", &s) != 0);
+    CHECK(message_has("t01.ini:5: boundary.fracture_outlet") && message_has("injection.mode = rate"));
+    CHECK(read_scene("[injection]\nlocation = point\n[boundary]\nfracture_outlet = 1\n", &s) == 0 &&
+          s.fracture_outlet == 1);
     return test_summary();
 }

@@ -75,22 +75,18 @@ static void write_nset_flag(FILE *f, const struct ppcz_model *m, const char *nam
     list_end(&w);
 }
 
-/* The fracture-fluid nodes on the outer boundary (not the injection node):
- * where a fracture reaching a face vents.  Their count; the set is written
- * when `write` and there are any. */
-static int fracture_outlet_nodes(FILE *f, const struct ppcz_model *m, int write)
+/* A fracture-fluid node on the outer boundary (not the injection node):
+ * where a fracture reaching a face vents. */
+static int is_fracture_outlet(const struct ppcz_model *m, int v)
+{
+    return v >= m->bulk_node_count && m->boundary_flags[v] != 0 && v != m->injection_node;
+}
+
+static int fracture_outlet_count(const struct ppcz_model *m)
 {
     int count = 0;
     for (int v = m->bulk_node_count; v < m->node_count; v++)
-        count += m->boundary_flags[v] != 0 && v != m->injection_node;
-    if (!write || count == 0)
-        return count;
-    struct writer w = {f, 0};
-    fprintf(f, "*NSET, NSET=FRACTURE_OUTLET\n");
-    for (int v = m->bulk_node_count; v < m->node_count; v++)
-        if (m->boundary_flags[v] != 0 && v != m->injection_node)
-            list_item(&w, v + 1);
-    list_end(&w);
+        count += is_fracture_outlet(m, v);
     return count;
 }
 
@@ -145,7 +141,7 @@ static void write_header(FILE *f, const struct ppcz_scene *s, const struct ppcz_
             s->element_form == 14 ? "CPE4P" : "CPE4", m->injection_node + 1);
     if (s->fracture_outlet)
         fprintf(f, "** fracture outlet: %d fracture-fluid nodes on the outer boundary held at "
-                "%g Pa\n", fracture_outlet_nodes(f, m, 0), s->pore_pressure);
+                "%g Pa\n", fracture_outlet_count(m), s->pore_pressure);
 }
 
 static double void_ratio(double porosity) { return porosity / (1 - porosity); }
@@ -328,7 +324,15 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
     if (has_well_fluid(m))
         fprintf(f, "*NSET, NSET=WELL_GHOSTS, GENERATE\n%d, %d, 1\n", n + 1,
                 n + 2 * m->wall_face_count);
-    const int outlet = s->fracture_outlet ? fracture_outlet_nodes(f, m, 1) : 0;
+    const int outlet = s->fracture_outlet && fracture_outlet_count(m) > 0;
+    if (outlet) {
+        struct writer w = {f, 0};
+        fputs("*NSET, NSET=FRACTURE_OUTLET\n", f);
+        for (int v = m->bulk_node_count; v < m->node_count; v++)
+            if (is_fracture_outlet(m, v))
+                list_item(&w, v + 1);
+        list_end(&w);
+    }
     /* Void ratio by node: gravel where every quad at the node is gravel. */
     int *gravel_only = malloc((size_t)(nb ? nb : 1) * sizeof(int));
     if (poro && gravel_only) {

@@ -72,7 +72,8 @@ static uint64_t model_fingerprint(const ppcz_analysis *a, int steps)
 
 /* The scalars, by name: the same table writes and reads them. */
 typedef struct int_item { const char *name; int *value; } int_item;
-typedef struct real_item { const char *name; double *value; } real_item;
+/* added_later: checkpoints of older builds lack it; it reads as 0 there */
+typedef struct real_item { const char *name; double *value; int added_later; } real_item;
 typedef struct array_item {
     const char *name;
     hid_t type;       /* H5T_NATIVE_DOUBLE, _INT or _CHAR */
@@ -98,7 +99,13 @@ static void add_int(checkpoint_layout *l, const char *name, int *value)
 static void add_real(checkpoint_layout *l, const char *name, double *value)
 {
     if (l->real_count < LAYOUT_CAPACITY)
-        l->reals[l->real_count++] = (real_item){name, value};
+        l->reals[l->real_count++] = (real_item){name, value, 0};
+}
+static void add_later_real(checkpoint_layout *l, const char *name, double *value)
+{
+    add_real(l, name, value);
+    if (l->real_count > 0 && l->reals[l->real_count - 1].value == value)
+        l->reals[l->real_count - 1].added_later = 1;
 }
 static void add_array(checkpoint_layout *l, const char *name, hid_t type, void *data,
                       size_t count)
@@ -135,7 +142,7 @@ static void describe(ppcz_analysis *a, checkpoint_extra *x, checkpoint_layout *l
     add_real(l, "next_dt", &x->next_dt);
     add_real(l, "injected_volume", &a->injected_volume);
     add_real(l, "drained_volume", &a->drained_volume);
-    add_real(l, "vented_volume", &a->vented_volume);
+    add_later_real(l, "vented_volume", &a->vented_volume); /* tenth session: no outlet before */
     add_real(l, "far_field_volume", &a->far_field_volume);
     add_real(l, "leakoff_volume", &a->leakoff_volume);
     add_real(l, "fracture_volume_initial", &a->fracture_volume_initial);
@@ -278,8 +285,7 @@ static int read_items(ppcz_analysis *a, hid_t file, const char *path, checkpoint
     for (int i = 0; i < l.real_count; i++) {
         if (read_attribute(file, l.reals[i].name, H5T_NATIVE_DOUBLE, l.reals[i].value) == 0)
             continue;
-        /* checkpoints from before fracture outlets existed vented nothing */
-        if (strcmp(l.reals[i].name, "vented_volume") == 0) {
+        if (l.reals[i].added_later) {
             *l.reals[i].value = 0;
             continue;
         }

@@ -1,4 +1,5 @@
-# ppcz: one GNU Makefile for the whole tree.
+# ppcz: one GNU Makefile for the whole tree; each module keeps its own rules
+# in MODULE/module.mk (sources, library, tests, benchmarks, include paths).
 #   make            build libraries and programs
 #   make check      build and run every test (installs missing packages first)
 #   make demo       build, generate the demo deck, run it, post-process it
@@ -24,57 +25,40 @@ CC      := gcc
 FC      := gfortran
 CFLAGS  := -std=c11 -D_DEFAULT_SOURCE -g $(OPTFLAGS) -Wall -Wextra -fPIC -MMD -MP
 FFLAGS  := -g $(OPTFLAGS) -Wall -std=legacy
-CPPFLAGS := -Icommon -Iuel -Idriver -Ipreprocessor -Itests -I/usr/include/suitesparse -I/usr/include/hdf5/serial
+# Every module sees common/; the rest is added per module in its module.mk.
+CPPFLAGS := -Icommon
 OBJ     := $(BUILD)/obj
 
-# Everything a test or program links from the system, per module.
-UEL_LIBS    := -lm
-COMMON_LIBS :=
-DRIVER_LIBS := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5 -lumfpack -lamd -lcholmod -lcolamd \
-               -lsuitesparseconfig -lopenblas -lpthread -ldl -lm
-PREP_LIBS   := -lgmsh -lmetis -linih -lm
+# System libraries: from pkg-config where Debian ships a .pc file (HDF5,
+# OpenBLAS, inih); SuiteSparse 5, METIS and gmsh ship none.  The programs'
+# packages come from scripts/install-deps, which `make check` and `make demo`
+# run before the recursive make that builds (so pkg-config is there by then).
+pkg = $(shell pkg-config $(1) $(2) 2>/dev/null)
+HDF5_CFLAGS     := $(call pkg,--cflags,hdf5-serial)
+HDF5_LIBS       := $(call pkg,--libs,hdf5-serial)
+OPENBLAS_LIBS   := $(or $(call pkg,--libs,openblas),-lopenblas)
+INIH_LIBS       := $(or $(call pkg,--libs,inih),-linih)
+SUITESPARSE_CFLAGS := -I/usr/include/suitesparse
+UMFPACK_LIBS    := -lumfpack -lamd -lcholmod -lcolamd -lsuitesparseconfig $(OPENBLAS_LIBS)
 
-# --- user element library (also the object a user drops into Abaqus) ---
-UEL_SRC := $(wildcard uel/*.c)
-UEL_OBJ := $(UEL_SRC:%.c=$(OBJ)/%.o)
-UEL_A   := $(BUILD)/lib/libppcz_uel.a
-UEL_SO  := $(BUILD)/lib/libppcz_uel.so
+LIBRARIES :=
+PROGRAMS  :=
+TESTS     :=
+TEST_HELPERS :=
+BENCHES   :=
 
-# --- shared error convention and small utilities of the programs ---
+# --- shared error convention, clock, allocator hook of the programs ---
 COMMON_SRC := $(wildcard common/*.c)
 COMMON_OBJ := $(COMMON_SRC:%.c=$(OBJ)/%.o)
 COMMON_A   := $(BUILD)/lib/libppcz_common.a
-
-TEST_REPORT_OBJ := $(OBJ)/tests/test_report.o
-
-PROGRAMS :=
-TESTS    :=
-BENCHES  :=
-
-all: $(UEL_A) $(UEL_SO) $(COMMON_A)
-
-$(UEL_A): $(UEL_OBJ)
-	@mkdir -p $(@D)
-	$(Q)ar rcs $@ $^
-$(UEL_SO): $(UEL_OBJ)
-	@mkdir -p $(@D)
-	$(Q)$(CC) -shared $(LDFLAGS) -o $@ $^ $(UEL_LIBS)
-# The same sources built for Abaqus: fatal errors go to STDB_ABQERR + XIT.
-# One relocatable object to pass as `abaqus job=... user=ppcz_uel_abaqus.o`.
-UEL_ABAQUS_OBJ := $(UEL_SRC:%.c=$(OBJ)/abaqus/%.o)
-UEL_ABAQUS     := $(BUILD)/lib/ppcz_uel_abaqus.o
-$(OBJ)/abaqus/%.o: %.c
-	@mkdir -p $(@D)
-	@echo "  CC    $< (Abaqus)"
-	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -DPPCZ_ABAQUS -c -o $@ $<
-$(UEL_ABAQUS): $(UEL_ABAQUS_OBJ)
-	@mkdir -p $(@D)
-	$(Q)ld -r -o $@ $^
-abaqus-object: $(UEL_ABAQUS)
-
+LIBRARIES  += $(COMMON_A)
 $(COMMON_A): $(COMMON_OBJ)
 	@mkdir -p $(@D)
 	$(Q)ar rcs $@ $^
+
+# The tests' report helper (tests/test_report.h): every test sees tests/.
+TEST_REPORT_OBJ := $(OBJ)/tests/test_report.o
+$(OBJ)/tests/%.o: CPPFLAGS += -Itests
 
 $(OBJ)/%.o: %.c
 	@mkdir -p $(@D)
@@ -85,38 +69,13 @@ $(OBJ)/%.o: %.f
 	@echo "  FC    $<"
 	$(Q)$(FC) $(FFLAGS) -c -o $@ $<
 
-# --- unit tests of the user element: tests/uel/tNN-*.c, one program each ---
-UEL_TEST_SRC := $(wildcard tests/uel/t[0-9][0-9]-*.c)
-UEL_TESTS    := $(UEL_TEST_SRC:tests/uel/%.c=$(BUILD)/tests/uel/%)
-TESTS        += $(UEL_TESTS)
-UEL_HARNESS_OBJ := $(OBJ)/tests/uel/uel_harness.o
-$(BUILD)/tests/uel/%: $(OBJ)/tests/uel/%.o $(UEL_HARNESS_OBJ) $(TEST_REPORT_OBJ) $(UEL_A)
-	@mkdir -p $(@D)
-	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(UEL_LIBS)
+# Each module's rules.  Everything below reads the lists they fill, so the
+# aggregate targets come after them (a prerequisite list is expanded when its
+# rule is read).
+include uel/module.mk driver/module.mk preprocessor/module.mk postprocessor/module.mk \
+        tests/module.mk
 
-# The Fortran host: an Abaqus-style caller of uel_, declared as Abaqus declares UEL.
-FORTRAN_HOST := $(BUILD)/tests/uel/fortran-host
-TEST_HELPERS += $(FORTRAN_HOST)
-$(FORTRAN_HOST): $(OBJ)/tests/uel/fortran_host.o $(UEL_A)
-	@mkdir -p $(@D)
-	$(Q)$(FC) $(LDFLAGS) -o $@ $^ $(UEL_LIBS)
-
-# The Abaqus error path, with stand-ins for STDB_ABQERR and XIT.
-ABAQUS_ERROR_HOST := $(BUILD)/tests/uel/abaqus-error-host
-TEST_HELPERS += $(ABAQUS_ERROR_HOST)
-$(ABAQUS_ERROR_HOST): $(OBJ)/tests/uel/abaqus_error_host.o $(OBJ)/tests/uel/abaqus_stand_ins.o $(UEL_ABAQUS)
-	@mkdir -p $(@D)
-	$(Q)$(FC) $(LDFLAGS) -o $@ $^ $(UEL_LIBS)
-
-BENCHES += $(BUILD)/bench/uel-bench
-$(BUILD)/bench/uel-bench: $(OBJ)/tests/bench/uel_bench.o $(UEL_A)
-	@mkdir -p $(@D)
-	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(UEL_LIBS)
-
-# Each further module owns its build rules in its own fragment.
--include driver/module.mk preprocessor/module.mk postprocessor/module.mk
-
-all: $(PROGRAMS)
+all: $(LIBRARIES) $(PROGRAMS)
 
 deps:
 	$(Q)scripts/install-deps
@@ -127,14 +86,7 @@ check: deps
 	$(Q)$(MAKE) --no-print-directory test-programs
 	$(Q)scripts/run-tests $(TESTS)
 
-uel-test-programs: $(UEL_A) $(UEL_TESTS) $(FORTRAN_HOST) $(ABAQUS_ERROR_HOST)
-
-# The element's unit tests alone: what CI also runs under ASAN=1.
-check-uel: deps
-	$(Q)$(MAKE) --no-print-directory uel-test-programs
-	$(Q)scripts/run-tests $(UEL_TESTS)
-
-bench-programs: all $(BENCHES)
+bench-programs: all $(filter $(BUILD)/%,$(BENCHES))
 
 bench: deps
 	$(Q)$(MAKE) --no-print-directory bench-programs
@@ -147,18 +99,7 @@ demo: deps
 clean:
 	rm -rf build
 
-.PHONY: abaqus-object all check check-uel test-programs uel-test-programs bench-programs bench demo clean deps
+.PHONY: all check test-programs bench-programs bench demo clean deps
 .SECONDARY:
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
-
-# The field and validation specimens end to end at the paper's meshes
-# (scripts: prep, run, post; about 12 and 10 minutes).
-BENCHES += scripts/bench-field scripts/bench-validation
-
-# Studies that need the driver (its library and test deck writers).
-BENCHES += $(BUILD)/bench/crack-integration
-$(BUILD)/bench/crack-integration: $(OBJ)/tests/bench/crack_integration.o $(OBJ)/tests/driver/test_decks.o \
-                                  $(DRIVER_A) $(UEL_A) $(COMMON_A)
-	@mkdir -p $(@D)
-	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(DRIVER_LIBS)

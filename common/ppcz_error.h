@@ -3,7 +3,8 @@
  * A function that can fail returns int: 0 on success, a negative PPCZ_ERR_* on
  * failure, after recording one message that names the entity at fault
  * ("deck.inp:812: *ELASTIC needs 2 values, got 1").  Callers propagate with
- * PPCZ_CALL; the program's main prints ppcz_error_message() and exits non-zero.
+ * PPCZ_CALL (or, in a function with a cleanup exit, PPCZ_CALL_GOTO and
+ * PPCZ_CHECK_GOTO); the program's main prints ppcz_error_message() and exits non-zero.
  * Each library's own convention (gmsh ierr, METIS_OK, HDF5 negative ids,
  * UMFPACK status) is translated into this one at a single place. */
 #ifndef PPCZ_ERROR_H
@@ -32,5 +33,13 @@ void ppcz_error_clear(void);
     do { if (!(cond)) return PPCZ_FAIL((status), __VA_ARGS__); } while (0)
 #define PPCZ_CALL(expr) \
     do { int ppcz_call_status_ = (expr); if (ppcz_call_status_ < 0) return ppcz_call_status_; } while (0)
+
+/* The same for a function that owns memory: it declares `int status = 0;`,
+ * has one cleanup exit labelled `done:` that frees what it holds (and, when
+ * status < 0, what it was building), and returns status from there. */
+#define PPCZ_CHECK_GOTO(cond, code, ...) \
+    do { if (!(cond)) { status = PPCZ_FAIL((code), __VA_ARGS__); goto done; } } while (0)
+#define PPCZ_CALL_GOTO(expr) \
+    do { status = (expr); if (status < 0) goto done; } while (0)
 
 #endif

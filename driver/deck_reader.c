@@ -513,6 +513,52 @@ static int read_elgen(deck_lines *lines, ppcz_model *model, deck_card *card)
     return deck_each_data(lines, card, elgen_data, &c);
 }
 
+/* *PARAMETER data lines: `name = number`. */
+static int parameter_data(const deck_card *card, void *context)
+{
+    ppcz_model *model = context;
+    if (card->field_count != 1)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *PARAMETER takes one name = value a line",
+                         WHERE(card));
+    const char *text = card->fields[0];
+    const char *equals = strchr(text, '=');
+    if (!equals)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *PARAMETER line '%.40s' is not name = value",
+                         WHERE(card), text);
+    const char *start = text, *end = equals;
+    while (*start == ' ' || *start == '\t')
+        start++;
+    while (end > start && (end[-1] == ' ' || end[-1] == '\t'))
+        end--;
+    int length = (int)(end - start);
+    if (length <= 0 || length >= PPCZ_NAME_MAX)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *PARAMETER needs a name of 1-%d characters",
+                         WHERE(card), PPCZ_NAME_MAX - 1);
+    char *tail;
+    double value = strtod(equals + 1, &tail);
+    while (*tail == ' ' || *tail == '\t')
+        tail++;
+    if (tail == equals + 1 || *tail != '\0' || !isfinite(value))
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *PARAMETER %.*s: '%s' is not a finite number "
+                         "(ppcz-run reads numbers, not expressions)", WHERE(card), length,
+                         start, equals + 1);
+    PPCZ_CALL(MODEL_GROW(model->parameters, model->parameter_capacity,
+                         model->parameter_count + 1));
+    ppcz_parameter *p = &model->parameters[model->parameter_count];
+    for (int i = 0; i < model->parameter_count; i++)
+        if ((int)strlen(model->parameters[i].name) == length &&
+            strncmp(model->parameters[i].name, start, (size_t)length) == 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *PARAMETER %.*s is defined twice (first "
+                             "at line %d)", WHERE(card), length, start,
+                             model->parameters[i].where.line);
+    memcpy(p->name, start, (size_t)length);
+    p->name[length] = '\0';
+    p->value = value;
+    p->where = card->where;
+    model->parameter_count++;
+    return 0;
+}
+
 int deck_read_model(deck_lines *lines, ppcz_model *model)
 {
     deck_card *card = malloc(sizeof *card);
@@ -533,6 +579,8 @@ int deck_read_model(deck_lines *lines, ppcz_model *model)
         const char *k = card->keyword;
         if (strcmp(k, "HEADING") == 0)
             status = deck_each_data(lines, card, skip_data, NULL);
+        else if (strcmp(k, "PARAMETER") == 0)
+            status = deck_each_data(lines, card, parameter_data, model);
         else if (strcmp(k, "NODE") == 0)
             status = read_node(lines, model, card);
         else if (strcmp(k, "ELEMENT") == 0)

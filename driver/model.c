@@ -54,6 +54,7 @@ void ppcz_model_destroy(ppcz_model *model)
         free(model->amplitudes[i].value);
     }
     free(model->amplitudes);
+    free(model->parameters);
     free(model->initials);
     for (int i = 0; i < model->step_count; i++)
         free(model->steps[i].loads);
@@ -243,4 +244,12 @@ int ppcz_model_read(const char *path, ppcz_model **model)
     }
     *model = m;
     return 0;
+}
+
+const ppcz_parameter *ppcz_model_parameter(const ppcz_model *model, const char *name)
+{
+    for (int i = 0; i < model->parameter_count; i++)
+        if (strcmp(model->parameters[i].name, name) == 0)
+            return &model->parameters[i];
+    return NULL;
 }

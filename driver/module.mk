@@ -1,6 +1,13 @@
 # driver/module.mk: ppcz-run, its library, its tests and its benchmark.
 # Included by the root Makefile, which provides BUILD, OBJ, UEL_A, COMMON_A,
-# TEST_REPORT_OBJ and DRIVER_LIBS.
+# TEST_REPORT_OBJ and the system libraries' flags.
+
+DRIVER_CPPFLAGS := -Iuel -Idriver $(HDF5_CFLAGS) $(SUITESPARSE_CFLAGS)
+DRIVER_LIBS     := $(HDF5_LIBS) $(UMFPACK_LIBS) -lpthread -ldl -lm
+# The driver's tests and the benchmarks built on it see its headers too.
+DRIVER_TEST_CPPFLAGS := $(DRIVER_CPPFLAGS) -Itests/driver
+$(OBJ)/driver/%.o: CPPFLAGS += $(DRIVER_CPPFLAGS)
+$(OBJ)/tests/driver/%.o: CPPFLAGS += $(DRIVER_TEST_CPPFLAGS)
 
 DRIVER_SRC  := $(filter-out driver/main.c,$(wildcard driver/*.c))
 DRIVER_OBJ  := $(DRIVER_SRC:%.c=$(OBJ)/%.o)

@@ -104,6 +104,14 @@ typedef struct ppcz_element {
     ppcz_source where;
 } ppcz_element;
 
+/* A *PARAMETER value: `name = number` (Abaqus takes any Python expression;
+ * ppcz-run reads plain numbers, which is what ppcz-prep writes). */
+typedef struct ppcz_parameter {
+    char name[PPCZ_NAME_MAX]; /* as written (Abaqus parameter names are case-sensitive) */
+    double value;
+    ppcz_source where;
+} ppcz_parameter;
+
 typedef struct ppcz_amplitude {
     char name[PPCZ_NAME_MAX];
     double *time, *value; int count;
@@ -172,6 +180,7 @@ typedef struct ppcz_model {
     ppcz_user_type *user_types; int user_type_count, user_type_capacity;
     ppcz_user_property *user_properties; int user_property_count, user_property_capacity;
     ppcz_amplitude *amplitudes; int amplitude_count, amplitude_capacity;
+    ppcz_parameter *parameters; int parameter_count, parameter_capacity;
     ppcz_initial *initials; int initial_count, initial_capacity;
     ppcz_step *steps; int step_count, step_capacity;
     /* Dof 8 ties and simple equations: node rows tied to a master (u_i = u_master). */
@@ -194,6 +203,8 @@ int ppcz_model_node_row(const ppcz_model *model, int id);    /* -1 if absent */
 int ppcz_model_element_row(const ppcz_model *model, int id); /* -1 if absent */
 ppcz_set *ppcz_model_nset(const ppcz_model *model, const char *name);
 ppcz_set *ppcz_model_elset(const ppcz_model *model, const char *name);
+/* A *PARAMETER by name, or NULL. */
+const ppcz_parameter *ppcz_model_parameter(const ppcz_model *model, const char *name);
 /* Node rows (or element rows) a load target names: a label or a set. */
 int ppcz_model_target_nodes(const ppcz_model *model, const char *target,
                             const ppcz_source *where, int **rows, int *count);

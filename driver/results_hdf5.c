@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "hdf5_write.h"
+#include "ppcz_deck_names.h"
 #include "ppcz_error.h"
 #include "ppcz_uel.h"
 
@@ -106,6 +107,32 @@ static int count_elements(const ppcz_model *m, results_file *r)
     return 0;
 }
 
+/* The wellbore's centre and radius, when the deck gives them (ppcz-prep's
+ * *PARAMETER block): the post-processor splits the wings there. */
+static int write_wellbore(const ppcz_model *m, hid_t mesh, const results_file *r)
+{
+    const ppcz_parameter *x = ppcz_model_parameter(m, PPCZ_PARAM_WELLBORE_X);
+    const ppcz_parameter *y = ppcz_model_parameter(m, PPCZ_PARAM_WELLBORE_Y);
+    const ppcz_parameter *radius = ppcz_model_parameter(m, PPCZ_PARAM_WELLBORE_RADIUS);
+    if (!x || !y)
+        return 0;
+    double centre[2] = {x->value, y->value};
+    hsize_t two[1] = {2};
+    hid_t space = H5Screate_simple(1, two, NULL);
+    hid_t attribute = space < 0 ? -1 : H5Acreate2(mesh, PPCZ_RESULTS_WELLBORE, H5T_NATIVE_DOUBLE,
+                                                  space, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t written = attribute < 0 ? -1 : H5Awrite(attribute, H5T_NATIVE_DOUBLE, centre);
+    if (attribute >= 0)
+        H5Aclose(attribute);
+    if (space >= 0)
+        H5Sclose(space);
+    RESULTS_CHECK(written, "%s: cannot write the wellbore's centre", r->h5_path);
+    if (radius)
+        PPCZ_CALL(hdf5_write_attribute(mesh, PPCZ_RESULTS_WELLBORE_RADIUS, H5T_NATIVE_DOUBLE,
+                                       &radius->value));
+    return 0;
+}
+
 static int write_mesh(ppcz_analysis *a, results_file *r)
 {
     const ppcz_model *m = a->model;
@@ -159,6 +186,8 @@ static int write_mesh(ppcz_analysis *a, results_file *r)
         /* status holds the first failure */
     }
     H5Tclose(string);
+    if (status == 0)
+        status = write_wellbore(m, mesh, r);
 done:
     H5Gclose(mesh);
     free(bulk); free(bulk_ids); free(bulk_elset);

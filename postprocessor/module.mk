@@ -1,13 +1,15 @@
 # postprocessor/module.mk: ppcz-post (fracture morphology of a ppcz-run result)
 # and its tests tests/post/tNN-*.c.  Included by the root Makefile.
 
-CPPFLAGS += -Ipostprocessor
+POST_CPPFLAGS := -Iuel -Ipostprocessor $(HDF5_CFLAGS)
+$(OBJ)/postprocessor/%.o: CPPFLAGS += $(POST_CPPFLAGS)
+$(OBJ)/tests/post/%.o: CPPFLAGS += $(POST_CPPFLAGS)
 
 POST_SRC  := $(filter-out postprocessor/ppcz_post_main.c,$(wildcard postprocessor/*.c))
 POST_OBJ  := $(POST_SRC:%.c=$(OBJ)/%.o)
 POST_A    := $(BUILD)/lib/libppcz_post.a
 POST_BIN  := $(BUILD)/bin/ppcz-post
-POST_LIBS := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5 -lm
+POST_LIBS := $(HDF5_LIBS) -lm
 
 PROGRAMS += $(POST_BIN)
 

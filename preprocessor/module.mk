@@ -1,4 +1,9 @@
 # preprocessor/module.mk: ppcz-prep, its library and its tests (tests/prep/tNN-*.c).
+PREP_CPPFLAGS := -Iuel -Ipreprocessor
+PREP_LIBS     := -lgmsh -lmetis $(INIH_LIBS) -lm
+$(OBJ)/preprocessor/%.o: CPPFLAGS += $(PREP_CPPFLAGS)
+$(OBJ)/tests/prep/%.o: CPPFLAGS += $(PREP_CPPFLAGS)
+
 PREP_SRC  := $(filter-out preprocessor/ppcz_prep_main.c,$(wildcard preprocessor/*.c))
 PREP_OBJ  := $(PREP_SRC:%.c=$(OBJ)/%.o)
 PREP_A    := $(BUILD)/lib/libppcz_prep.a

@@ -22,7 +22,7 @@ struct damage_trial {
     double d_shear;  /* d damage / d delta_s */
 };
 
-static int damage_from_separation(const struct ppcz_material *m, const double separation[2],
+static int damage_from_separation(const struct uel_material *m, const double separation[2],
                                   struct damage_trial *trial)
 {
     const double kn = m->normal_stiffness, ks = m->shear_stiffness;
@@ -72,8 +72,8 @@ static int damage_from_separation(const struct ppcz_material *m, const double se
     return UEL_OK;
 }
 
-void cohesive_law_traction(const struct ppcz_material *m, const double separation[2],
-                           double damage, double traction[2], double *elastic_energy)
+void uel_cohesive_law_traction(const struct uel_material *m, const double separation[2],
+                               double damage, double traction[2], double *elastic_energy)
 {
     const double kn = m->normal_stiffness, ks = m->shear_stiffness;
     const double dn = separation[0], ds = separation[1];
@@ -84,9 +84,9 @@ void cohesive_law_traction(const struct ppcz_material *m, const double separatio
                     + 0.5 * kn * closed * closed;
 }
 
-int cohesive_law_evaluate(const struct ppcz_material *m, const double separation[2],
-                          const struct cohesive_state *start, double dtime,
-                          struct cohesive_response *r)
+int uel_cohesive_law_evaluate(const struct uel_material *m, const double separation[2],
+                              const struct uel_cohesive_state *start, double dtime,
+                              struct uel_cohesive_response *r)
 {
     struct damage_trial trial;
     if (damage_from_separation(m, separation, &trial) != UEL_OK)
@@ -117,7 +117,7 @@ int cohesive_law_evaluate(const struct ppcz_material *m, const double separation
 
     const double kn = m->normal_stiffness, ks = m->shear_stiffness;
     const double dn = separation[0], ds = separation[1];
-    cohesive_law_traction(m, separation, acting, r->traction, &r->elastic_energy);
+    uel_cohesive_law_traction(m, separation, acting, r->traction, &r->elastic_energy);
     if (dn >= 0) {
         r->tangent[0][0] = (1 - acting) * kn - kn * dn * dd_n;
         r->tangent[0][1] = -kn * dn * dd_s;

@@ -12,8 +12,8 @@
 
 #include "uel_private.h"
 
-void fracture_flow_flux(const struct ppcz_material *m, double width, double gradient,
-                        struct fracture_flux *out)
+void uel_fracture_flow_flux(const struct uel_material *m, double width, double gradient,
+                            struct uel_fracture_flux *out)
 {
     const double n = m->power_index;
     if (n == 1.0) {

@@ -12,6 +12,10 @@ LIBRARIES += $(UEL_A) $(UEL_SO)
 # What sees the element's public header: the element itself and its tests.
 $(OBJ)/uel/%.o $(OBJ)/abaqus/uel/%.o $(OBJ)/tests/uel/%.o $(OBJ)/tests/bench/%.o: \
     CPPFLAGS += -Iuel
+# Only the entry points marked PPCZ_UEL_EXPORT in ppcz_uel.h (uel_,
+# ppcz_uel_last_error, ppcz_uel_clear_error) leave the shared library; the
+# internal uel_* functions stay global in libppcz_uel.a for the unit tests.
+$(OBJ)/uel/%.o $(OBJ)/abaqus/uel/%.o: CFLAGS += -fvisibility=hidden
 
 $(UEL_A): $(UEL_OBJ)
 	@mkdir -p $(@D)
@@ -22,6 +26,9 @@ $(UEL_SO): $(UEL_OBJ)
 
 # The same sources built for Abaqus: fatal errors go to STDB_ABQERR + XIT.
 # One relocatable object to pass as `abaqus job=... user=ppcz_uel_abaqus.o`.
+# Hidden visibility does not keep a static link from seeing the internal
+# functions, so after `ld -r` every hidden symbol is made local: the object
+# defines no global symbol but the exported entry points.
 UEL_ABAQUS_OBJ := $(UEL_SRC:%.c=$(OBJ)/abaqus/%.o)
 UEL_ABAQUS     := $(BUILD)/lib/ppcz_uel_abaqus.o
 $(OBJ)/abaqus/%.o: %.c
@@ -30,7 +37,9 @@ $(OBJ)/abaqus/%.o: %.c
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -DPPCZ_ABAQUS -c -o $@ $<
 $(UEL_ABAQUS): $(UEL_ABAQUS_OBJ)
 	@mkdir -p $(@D)
-	$(Q)ld -r -o $@ $^
+	$(Q)ld -r -o $@.partial $^
+	$(Q)objcopy --localize-hidden $@.partial $@
+	$(Q)rm -f $@.partial
 abaqus-object: $(UEL_ABAQUS)
 
 UEL_TEST_SRC := $(wildcard tests/uel/t[0-9][0-9]-*.c)

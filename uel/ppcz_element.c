@@ -159,158 +159,238 @@ static double mean_opening(const struct dof_layout *l, const struct midplane *g,
     return mean;
 }
 
-int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, double *amatrx,
-                          double *svars, double *energy, char *why, size_t why_size)
-{
-    const struct ppcz_material *m = call->material;
-    const int nd = call->ndofel;
+/* What stays fixed over the integration points of one call. */
+struct element_frame {
+    const struct uel_material *m;
+    const struct uel_element_call *call;
     struct dof_layout l;
     struct midplane g;
-    layout_for(nd, &l);
-    if (midplane_of(call->coords, call->mcrd, &g, why, why_size) != UEL_OK)
+    double u_old[MAX_DOF];      /* start-of-increment values, U - DU */
+    double pf5, pf6;            /* fracture-fluid pressures at nodes 5, 6 */
+    double gradient;            /* dp_f/ds */
+    double dpsi_ds[2];          /* derivatives of the p_f shape functions */
+    double rate_factor;         /* 1/DTIME with storage, else 0 */
+    int element_channel;        /* conductance from the element's mean opening */
+    double channel;             /* that mean opening */
+    double d_channel[MAX_DOF];  /* its derivative by U */
+};
+
+/* One integration point: shape values, area weight, separations. */
+struct element_point {
+    double psi[2];              /* N1, N2 along the element */
+    double ds;                  /* area weight: weight * L/2 * thickness */
+    struct jump_operator b;
+    double separation[2], separation_old[2];
+    double pf;                  /* p_f at the point */
+};
+
+/* The element's sums: internal vector, Jacobian (column-major nd x nd) and
+ * the energy bookkeeping. */
+struct element_sums {
+    int nd;
+    double internal[MAX_DOF];
+    double k[MAX_DOF * MAX_DOF];
+    double elastic_energy, work_increment, elastic_old;
+};
+#define K(s, i, j) ((s)->k[(i) + (j) * (s)->nd])
+
+static void point_at(const struct element_frame *e, double xi, double weight,
+                     struct element_point *p)
+{
+    const double n1 = 0.5 * (1 - xi), n2 = 0.5 * (1 + xi);
+    p->psi[0] = n1;
+    p->psi[1] = n2;
+    p->ds = weight * 0.5 * e->g.length * e->m->thickness;
+    jump_operator_at(&e->l, &e->g, xi, &p->b);
+    separation_of(&e->l, &e->g, xi, e->call->u, p->separation);
+    separation_of(&e->l, &e->g, xi, e->u_old, p->separation_old);
+    p->pf = n1 * e->pf5 + n2 * e->pf6;
+}
+
+/* Work and energy bookkeeping (trapezoidal work on the increment). */
+static void add_energy(const struct element_frame *e, const struct element_point *p,
+                       const struct uel_cohesive_state *start,
+                       const struct uel_cohesive_response *r, struct element_sums *s)
+{
+    double traction_old[2], energy_old;
+    uel_cohesive_law_traction(e->m, p->separation_old, start->viscous_damage, traction_old,
+                              &energy_old);
+    for (int i = 0; i < 2; i++)
+        s->work_increment += p->ds * 0.5 * (traction_old[i] + r->traction[i]) *
+                             (p->separation[i] - p->separation_old[i]);
+    s->elastic_energy += p->ds * r->elastic_energy;
+    s->elastic_old += p->ds * energy_old;
+}
+
+/* Mechanical rows: faces carry traction - p_f (normal). */
+static void add_mechanical_rows(const struct element_frame *e, const struct element_point *p,
+                                const struct uel_cohesive_response *r, struct element_sums *s)
+{
+    const struct jump_operator *b = &p->b;
+    const double ds = p->ds;
+    const double face_traction[2] = {r->traction[0] - p->pf, r->traction[1]};
+    for (int a = 0; a < 8; a++) {
+        const int row = b->dof[a];
+        s->internal[row] += ds * (b->row[0][a] * face_traction[0] + b->row[1][a] * face_traction[1]);
+        for (int c = 0; c < 8; c++) {
+            double kac = 0.0;
+            for (int i = 0; i < 2; i++)
+                for (int j = 0; j < 2; j++)
+                    kac += b->row[i][a] * r->tangent[i][j] * b->row[j][c];
+            K(s, row, b->dof[c]) += ds * kac;
+        }
+        for (int f = 0; f < 2; f++)
+            K(s, row, e->l.fluid[f]) -= ds * b->row[0][a] * p->psi[f];
+    }
+}
+
+/* The leaked volume arrives at the faces' corner pore-pressure nodes
+ * (14-dof form): the leak-off terms of the corners' flow rows. */
+static void add_leakoff_to_corners(const struct element_frame *e, const struct element_point *p,
+                                   double leak_top, double leak_bottom, struct element_sums *s)
+{
+    const struct uel_material *m = e->m;
+    const struct dof_layout *l = &e->l;
+    const double ds = p->ds, *psi = p->psi;
+    const int top[2] = {l->pore_pressure[3], l->pore_pressure[2]};
+    const int bottom[2] = {l->pore_pressure[0], l->pore_pressure[1]};
+    for (int c = 0; c < 2; c++) {
+        s->internal[top[c]] -= ds * psi[c] * leak_top;
+        s->internal[bottom[c]] -= ds * psi[c] * leak_bottom;
+        for (int h = 0; h < 2; h++) {
+            K(s, top[c], l->fluid[h]) -= ds * psi[c] * m->leakoff_top * psi[h];
+            K(s, bottom[c], l->fluid[h]) -= ds * psi[c] * m->leakoff_bottom * psi[h];
+            K(s, top[c], top[h]) += ds * psi[c] * m->leakoff_top * psi[h];
+            K(s, bottom[c], bottom[h]) += ds * psi[c] * m->leakoff_bottom * psi[h];
+            K(s, l->fluid[h], top[c]) -= ds * psi[h] * m->leakoff_top * psi[c];
+            K(s, l->fluid[h], bottom[c]) -= ds * psi[h] * m->leakoff_bottom * psi[c];
+        }
+    }
+}
+
+/* Flow rows.  The stored width is the signed normal opening: in contact it is
+ * the penalty's (small, negative) interpenetration, whose change is the
+ * compliance that lets a pressurized closed element take fluid before it
+ * opens; with <delta_n> a closed element would store nothing and an injection
+ * into intact elements would leave the pressure undetermined.  The flow width
+ * is <delta_n> + g0. */
+static void add_flow_rows(const struct element_frame *e, const struct element_point *p,
+                          struct element_sums *s)
+{
+    const struct uel_material *m = e->m;
+    const struct dof_layout *l = &e->l;
+    const struct jump_operator *b = &p->b;
+    const double ds = p->ds, *psi = p->psi, *dpsi_ds = e->dpsi_ds;
+    const double *u = e->call->u;
+    const double open = p->separation[0] > 0 ? p->separation[0] : 0.0;
+    const double d_open = p->separation[0] > 0 ? 1.0 : 0.0;
+    const double storage_rate = e->rate_factor * (p->separation[0] - p->separation_old[0]);
+    struct uel_fracture_flux q;
+    uel_fracture_flow_flux(m, (e->element_channel ? e->channel : open) + m->initial_gap,
+                           e->gradient, &q);
+
+    double p_top = m->formation_pressure, p_bottom = m->formation_pressure;
+    if (l->pore_pressure[0] >= 0) {
+        p_top = psi[0] * u[l->pore_pressure[3]] + psi[1] * u[l->pore_pressure[2]];
+        p_bottom = psi[0] * u[l->pore_pressure[0]] + psi[1] * u[l->pore_pressure[1]];
+    }
+    const double leak_top = m->leakoff_top * (p->pf - p_top);
+    const double leak_bottom = m->leakoff_bottom * (p->pf - p_bottom);
+
+    for (int f = 0; f < 2; f++) {
+        const int row = l->fluid[f];
+        s->internal[row] += ds * (psi[f] * (storage_rate + leak_top + leak_bottom) -
+                                  dpsi_ds[f] * q.flux);
+        /* opening: storage rate and conductivity */
+        for (int c = 0; c < 8; c++)
+            K(s, row, b->dof[c]) += ds * psi[f] * e->rate_factor * b->row[0][c];
+        if (e->element_channel)
+            for (int c = 0; c < s->nd; c++)
+                K(s, row, c) -= ds * dpsi_ds[f] * q.d_width * e->d_channel[c];
+        else
+            for (int c = 0; c < 8; c++)
+                K(s, row, b->dof[c]) -= ds * dpsi_ds[f] * q.d_width * d_open * b->row[0][c];
+        for (int h = 0; h < 2; h++)
+            K(s, row, l->fluid[h]) += ds * (psi[f] * (m->leakoff_top + m->leakoff_bottom) * psi[h] -
+                                            dpsi_ds[f] * q.d_gradient * dpsi_ds[h]);
+    }
+    if (l->pore_pressure[0] >= 0)
+        add_leakoff_to_corners(e, p, leak_top, leak_bottom, s);
+}
+#undef K
+
+/* The frame of one call: layout, midplane, old values, pressure gradient. */
+static int frame_of(const struct uel_element_call *call, const double xi[2], int npoints,
+                    struct element_frame *e, char *why, size_t why_size)
+{
+    const int nd = call->ndofel;
+    e->m = call->material;
+    e->call = call;
+    layout_for(nd, &e->l);
+    if (midplane_of(call->coords, call->mcrd, &e->g, why, why_size) != UEL_OK)
+        return UEL_FATAL;
+    for (int i = 0; i < nd; i++)
+        e->u_old[i] = call->u[i] - call->du[i];
+    e->pf5 = call->u[e->l.fluid[0]];
+    e->pf6 = call->u[e->l.fluid[1]];
+    e->gradient = (e->pf6 - e->pf5) / e->g.length;
+    e->dpsi_ds[0] = -1.0 / e->g.length;
+    e->dpsi_ds[1] = 1.0 / e->g.length;
+    e->rate_factor = call->transient && call->dtime > 0 ? 1.0 / call->dtime : 0.0;
+    e->element_channel = e->m->conductance == PPCZ_CONDUCTANCE_ELEMENT;
+    e->channel = e->element_channel
+                     ? mean_opening(&e->l, &e->g, xi, npoints, call->u, nd, e->d_channel)
+                     : 0.0;
+    return UEL_OK;
+}
+
+int uel_element_evaluate(const struct uel_element_call *call, double *rhs, double *amatrx,
+                         double *svars, double *energy, char *why, size_t why_size)
+{
+    const int nd = call->ndofel;
+    double xi[2], weight[2];
+    const int npoints = points_of(call->material->integration, xi, weight);
+    struct element_frame e;
+    if (frame_of(call, xi, npoints, &e, why, why_size) != UEL_OK)
         return UEL_FATAL;
 
-    double u_old[MAX_DOF], internal[MAX_DOF] = {0};
-    double k[MAX_DOF * MAX_DOF] = {0}; /* column-major nd x nd */
-    for (int i = 0; i < nd; i++)
-        u_old[i] = call->u[i] - call->du[i];
-
-    double xi[2], weight[2];
-    int npoints = points_of(m->integration, xi, weight);
-    const double pf5 = call->u[l.fluid[0]], pf6 = call->u[l.fluid[1]];
-    const double gradient = (pf6 - pf5) / g.length;
-    const double dpsi_ds[2] = {-1.0 / g.length, 1.0 / g.length};
-    const double rate_factor = call->transient && call->dtime > 0 ? 1.0 / call->dtime : 0.0;
-    double elastic_energy = 0.0, work_increment = 0.0, elastic_old = 0.0;
-    const int element_channel = m->conductance == PPCZ_CONDUCTANCE_ELEMENT;
-    double d_channel[MAX_DOF];
-    const double channel =
-        element_channel ? mean_opening(&l, &g, xi, npoints, call->u, nd, d_channel) : 0.0;
-
-#define K(i, j) k[(i) + (j) * nd]
+    struct element_sums s = {.nd = nd};
     for (int ip = 0; ip < npoints; ip++) {
-        const double n1 = 0.5 * (1 - xi[ip]), n2 = 0.5 * (1 + xi[ip]);
-        const double psi[2] = {n1, n2};
-        const double ds = weight[ip] * 0.5 * g.length * m->thickness; /* area weight */
-        struct jump_operator b;
-        jump_operator_at(&l, &g, xi[ip], &b);
-
-        double separation[2], separation_old[2];
-        separation_of(&l, &g, xi[ip], call->u, separation);
-        separation_of(&l, &g, xi[ip], u_old, separation_old);
-
+        struct element_point p;
+        point_at(&e, xi[ip], weight[ip], &p);
         double *point_svars = svars + PPCZ_SVARS_PER_POINT * ip;
-        struct cohesive_state start = {point_svars[PPCZ_SVAR_DAMAGE],
-                                       point_svars[PPCZ_SVAR_MAX_SEPARATION],
-                                       point_svars[PPCZ_SVAR_VISCOUS_DAMAGE]};
-        struct cohesive_response r;
-        if (cohesive_law_evaluate(m, separation, &start, call->dtime, &r) != UEL_OK) {
+        struct uel_cohesive_state start = {point_svars[PPCZ_SVAR_DAMAGE],
+                                           point_svars[PPCZ_SVAR_MAX_SEPARATION],
+                                           point_svars[PPCZ_SVAR_VISCOUS_DAMAGE]};
+        struct uel_cohesive_response r;
+        if (uel_cohesive_law_evaluate(e.m, p.separation, &start, call->dtime, &r) != UEL_OK) {
             snprintf(why, why_size,
                      "mixed-mode softening snaps back at integration point %d: raise the "
                      "penalty stiffness or the fracture energies", ip + 1);
             return UEL_FATAL;
         }
-
-        /* Work and energy bookkeeping (trapezoidal work on the increment). */
-        double traction_old[2], energy_old;
-        cohesive_law_traction(m, separation_old, start.viscous_damage, traction_old, &energy_old);
-        for (int i = 0; i < 2; i++)
-            work_increment += ds * 0.5 * (traction_old[i] + r.traction[i]) *
-                              (separation[i] - separation_old[i]);
-        elastic_energy += ds * r.elastic_energy;
-        elastic_old += ds * energy_old;
-
-        /* Mechanical rows: faces carry traction - p_f (normal). */
-        const double pf = n1 * pf5 + n2 * pf6;
-        const double face_traction[2] = {r.traction[0] - pf, r.traction[1]};
-        for (int a = 0; a < 8; a++) {
-            const int row = b.dof[a];
-            internal[row] += ds * (b.row[0][a] * face_traction[0] + b.row[1][a] * face_traction[1]);
-            for (int c = 0; c < 8; c++) {
-                double kac = 0.0;
-                for (int i = 0; i < 2; i++)
-                    for (int j = 0; j < 2; j++)
-                        kac += b.row[i][a] * r.tangent[i][j] * b.row[j][c];
-                K(row, b.dof[c]) += ds * kac;
-            }
-            for (int f = 0; f < 2; f++)
-                K(row, l.fluid[f]) -= ds * b.row[0][a] * psi[f];
-        }
-
-        /* Flow rows.  The stored width is the signed normal opening: in contact
-         * it is the penalty's (small, negative) interpenetration, whose change is
-         * the compliance that lets a pressurized closed element take fluid before
-         * it opens; with <delta_n> a closed element would store nothing and an
-         * injection into intact elements would leave the pressure undetermined.
-         * The flow width is <delta_n> + g0. */
-        const double open = separation[0] > 0 ? separation[0] : 0.0;
-        const double d_open = separation[0] > 0 ? 1.0 : 0.0;
-        const double storage_rate = rate_factor * (separation[0] - separation_old[0]);
-        struct fracture_flux q;
-        fracture_flow_flux(m, (element_channel ? channel : open) + m->initial_gap, gradient, &q);
-
-        double p_top = m->formation_pressure, p_bottom = m->formation_pressure;
-        if (l.pore_pressure[0] >= 0) {
-            p_top = n1 * call->u[l.pore_pressure[3]] + n2 * call->u[l.pore_pressure[2]];
-            p_bottom = n1 * call->u[l.pore_pressure[0]] + n2 * call->u[l.pore_pressure[1]];
-        }
-        const double leak_top = m->leakoff_top * (pf - p_top);
-        const double leak_bottom = m->leakoff_bottom * (pf - p_bottom);
-
-        for (int f = 0; f < 2; f++) {
-            const int row = l.fluid[f];
-            internal[row] += ds * (psi[f] * (storage_rate + leak_top + leak_bottom) -
-                                   dpsi_ds[f] * q.flux);
-            /* opening: storage rate and conductivity */
-            for (int c = 0; c < 8; c++)
-                K(row, b.dof[c]) += ds * psi[f] * rate_factor * b.row[0][c];
-            if (element_channel)
-                for (int c = 0; c < nd; c++)
-                    K(row, c) -= ds * dpsi_ds[f] * q.d_width * d_channel[c];
-            else
-                for (int c = 0; c < 8; c++)
-                    K(row, b.dof[c]) -= ds * dpsi_ds[f] * q.d_width * d_open * b.row[0][c];
-            for (int h = 0; h < 2; h++)
-                K(row, l.fluid[h]) += ds * (psi[f] * (m->leakoff_top + m->leakoff_bottom) * psi[h] -
-                                            dpsi_ds[f] * q.d_gradient * dpsi_ds[h]);
-        }
-        if (l.pore_pressure[0] >= 0) {
-            /* The leaked volume arrives at the faces' corner pore-pressure nodes. */
-            const int top[2] = {l.pore_pressure[3], l.pore_pressure[2]};
-            const int bottom[2] = {l.pore_pressure[0], l.pore_pressure[1]};
-            for (int e = 0; e < 2; e++) {
-                internal[top[e]] -= ds * psi[e] * leak_top;
-                internal[bottom[e]] -= ds * psi[e] * leak_bottom;
-                for (int h = 0; h < 2; h++) {
-                    K(top[e], l.fluid[h]) -= ds * psi[e] * m->leakoff_top * psi[h];
-                    K(bottom[e], l.fluid[h]) -= ds * psi[e] * m->leakoff_bottom * psi[h];
-                    K(top[e], top[h]) += ds * psi[e] * m->leakoff_top * psi[h];
-                    K(bottom[e], bottom[h]) += ds * psi[e] * m->leakoff_bottom * psi[h];
-                    K(l.fluid[h], top[e]) -= ds * psi[h] * m->leakoff_top * psi[e];
-                    K(l.fluid[h], bottom[e]) -= ds * psi[h] * m->leakoff_bottom * psi[e];
-                }
-            }
-        }
+        add_energy(&e, &p, &start, &r, &s);
+        add_mechanical_rows(&e, &p, &r, &s);
+        add_flow_rows(&e, &p, &s);
 
         point_svars[PPCZ_SVAR_DAMAGE] = r.state.damage;
         point_svars[PPCZ_SVAR_MAX_SEPARATION] = r.state.max_separation;
         point_svars[PPCZ_SVAR_VISCOUS_DAMAGE] = r.state.viscous_damage;
-        point_svars[PPCZ_SVAR_OPENING] = separation[0];
+        point_svars[PPCZ_SVAR_OPENING] = p.separation[0];
     }
-#undef K
 
     for (int i = 0; i < nd; i++)
-        if (!isfinite(internal[i])) {
+        if (!isfinite(s.internal[i])) {
             snprintf(why, why_size, "non-finite residual in row %d", i + 1);
             return UEL_CUTBACK;
         }
     if (call->want_residual)
         for (int i = 0; i < nd; i++)
-            rhs[i] = -internal[i];
+            rhs[i] = -s.internal[i];
     if (call->want_jacobian)
-        memcpy(amatrx, k, sizeof(double) * (size_t)(nd * nd));
+        memcpy(amatrx, s.k, sizeof(double) * (size_t)(nd * nd));
     /* Dissipation = work done on the springs minus what they store now. */
-    energy[PPCZ_ENERGY_DISSIPATED] += work_increment - (elastic_energy - elastic_old);
-    energy[PPCZ_ENERGY_ELASTIC] = elastic_energy;
+    energy[PPCZ_ENERGY_DISSIPATED] += s.work_increment - (s.elastic_energy - s.elastic_old);
+    energy[PPCZ_ENERGY_ELASTIC] = s.elastic_energy;
     return UEL_OK;
 }

@@ -3,8 +3,10 @@
  *
  * The library exports `uel_`, the symbol gfortran and ifort give the Fortran
  * subroutine UEL, with the full Abaqus argument list: every argument by
- * reference, reals double, integers int, arrays column-major.  The same object
- * links into Abaqus/Standard (see docs/uel.md) and into ppcz-run.
+ * reference, reals double, integers int, arrays column-major; and, for C
+ * hosts, ppcz_uel_last_error and ppcz_uel_clear_error.  Nothing else is
+ * exported.  The same code links into Abaqus/Standard (see docs/uel.md) and
+ * into ppcz-run.
  *
  * Element (6 nodes, as COH2D4P):
  *
@@ -44,12 +46,21 @@
 extern "C" {
 #endif
 
+/* The library is compiled with -fvisibility=hidden; the entry points below
+ * are the only symbols it exports (docs/uel.md, "Exported symbols"). */
+#if defined(__GNUC__) || defined(__clang__)
+#define PPCZ_UEL_EXPORT __attribute__((visibility("default")))
+#else
+#define PPCZ_UEL_EXPORT
+#endif
+
 /* The Abaqus UEL.  Dimensions: RHS(MLVARX,NRHS) AMATRX(NDOFEL,NDOFEL)
  * SVARS(NSVARS) ENERGY(8) PROPS(NPROPS) JPROPS(NJPROP) COORDS(MCRD,NNODE)
  * U(NDOFEL) DU(MLVARX,*) V(NDOFEL) A(NDOFEL) TIME(2) PARAMS(*)
  * JDLTYP(MDLOAD,*) ADLMAG(MDLOAD,*) DDLMAG(MDLOAD,*) PREDEF(2,NPREDF,NNODE)
  * LFLAGS(*).  Outputs: RHS, AMATRX, SVARS, ENERGY, PNEWDT; SVARS and ENERGY
  * arrive holding their start-of-increment values. */
+PPCZ_UEL_EXPORT
 void uel_(double *rhs, double *amatrx, double *svars, double *energy,
           const int *ndofel, const int *nrhs, const int *nsvars,
           const double *props, const int *nprops, const double *coords,
@@ -140,8 +151,8 @@ enum ppcz_uel_request {
 
 /* The last fatal error of this thread's uel_ calls: 0 and "" when none.
  * The message names the element (JELEM) and the offending value. */
-int ppcz_uel_last_error(const char **message);
-void ppcz_uel_clear_error(void);
+PPCZ_UEL_EXPORT int ppcz_uel_last_error(const char **message);
+PPCZ_UEL_EXPORT void ppcz_uel_clear_error(void);
 
 #ifdef __cplusplus
 }

@@ -39,6 +39,56 @@ static void clear_outputs(double *rhs, double *amatrx, int ndofel, int mlvarx)
     memset(amatrx, 0, sizeof(double) * (size_t)(ndofel * ndofel));
 }
 
+/* The call's shape and request, checked against what the element supports.
+ * Leaves why[] empty when all is well, else explains the first problem. */
+static void check_call(int nd, int nnode, int mcrd, int nsvars, int mlvarx, int nrhs,
+                       const int *lflags, int known_procedure, const double *coords,
+                       double dtime, char *why, size_t why_size)
+{
+    const int request = lflags[2];
+    if (nd != 14 && nd != 10)
+        snprintf(why, why_size, "NDOFEL = %d: the PPCZ element has 14 (pore-pressure "
+                 "bulk) or 10 (impermeable bulk) degrees of freedom", nd);
+    else if (nnode != 6)
+        snprintf(why, why_size, "NNODE = %d: the PPCZ element has 6 nodes", nnode);
+    else if (mcrd < 2)
+        snprintf(why, why_size, "MCRD = %d: the element needs 2 coordinates", mcrd);
+    else if (nsvars < PPCZ_SVARS_COUNT)
+        snprintf(why, why_size, "NSVARS = %d: the element keeps %d state variables",
+                 nsvars, PPCZ_SVARS_COUNT);
+    else if (mlvarx < nd || nrhs != 1)
+        snprintf(why, why_size, "MLVARX = %d, NRHS = %d: one right-hand side of at least "
+                 "NDOFEL rows expected (no Riks)", mlvarx, nrhs);
+    else if (!known_procedure)
+        snprintf(why, why_size, "LFLAGS(1) = %d: procedure not supported (1, 2, 61, 62, "
+                 "63, 64, 65)", lflags[0]);
+    else if (lflags[1] != 0)
+        snprintf(why, why_size, "LFLAGS(2) = %d: NLGEOM is not supported; the element "
+                 "is geometrically linear", lflags[1]);
+    else if (request != PPCZ_REQUEST_RESIDUAL_AND_JACOBIAN && request != PPCZ_REQUEST_JACOBIAN &&
+             request != PPCZ_REQUEST_MASS && request != PPCZ_REQUEST_RESIDUAL)
+        snprintf(why, why_size, "LFLAGS(3) = %d: request not supported (1, 2, 4, 5)",
+                 request);
+    else if (!all_finite(coords, mcrd * 6))
+        snprintf(why, why_size, "non-finite nodal coordinates");
+    else if (!(dtime >= 0))
+        snprintf(why, why_size, "DTIME = %g: a time increment must not be negative", dtime);
+}
+
+/* Ask the host for a smaller increment (never a larger one than it offered). */
+static void ask_cutback(double *pnewdt)
+{
+    if (*pnewdt > PPCZ_UEL_CUTBACK)
+        *pnewdt = PPCZ_UEL_CUTBACK;
+}
+
+/* Record a fatal error: the reason for ppcz_uel_last_error, PNEWDT < 0. */
+static void fail(int jelem, const char *why, double *pnewdt)
+{
+    uel_record_error(jelem, why);
+    *pnewdt = PPCZ_UEL_FATAL;
+}
+
 void uel_(double *rhs, double *amatrx, double *svars, double *energy,
           const int *ndofel, const int *nrhs, const int *nsvars,
           const double *props, const int *nprops, const double *coords,
@@ -61,52 +111,24 @@ void uel_(double *rhs, double *amatrx, double *svars, double *energy,
     int known = 0;
     const int transient = procedure_is_transient(lflags[0], &known);
     const int request = lflags[2];
-    if (nd != 14 && nd != 10)
-        snprintf(why, sizeof why, "NDOFEL = %d: the PPCZ element has 14 (pore-pressure "
-                 "bulk) or 10 (impermeable bulk) degrees of freedom", nd);
-    else if (*nnode != 6)
-        snprintf(why, sizeof why, "NNODE = %d: the PPCZ element has 6 nodes", *nnode);
-    else if (*mcrd < 2)
-        snprintf(why, sizeof why, "MCRD = %d: the element needs 2 coordinates", *mcrd);
-    else if (*nsvars < PPCZ_SVARS_COUNT)
-        snprintf(why, sizeof why, "NSVARS = %d: the element keeps %d state variables",
-                 *nsvars, PPCZ_SVARS_COUNT);
-    else if (*mlvarx < nd || *nrhs != 1)
-        snprintf(why, sizeof why, "MLVARX = %d, NRHS = %d: one right-hand side of at least "
-                 "NDOFEL rows expected (no Riks)", *mlvarx, *nrhs);
-    else if (!known)
-        snprintf(why, sizeof why, "LFLAGS(1) = %d: procedure not supported (1, 2, 61, 62, "
-                 "63, 64, 65)", lflags[0]);
-    else if (lflags[1] != 0)
-        snprintf(why, sizeof why, "LFLAGS(2) = %d: NLGEOM is not supported; the element "
-                 "is geometrically linear", lflags[1]);
-    else if (request != PPCZ_REQUEST_RESIDUAL_AND_JACOBIAN && request != PPCZ_REQUEST_JACOBIAN &&
-             request != PPCZ_REQUEST_MASS && request != PPCZ_REQUEST_RESIDUAL)
-        snprintf(why, sizeof why, "LFLAGS(3) = %d: request not supported (1, 2, 4, 5)",
-                 request);
-    else if (!all_finite(coords, *mcrd * 6))
-        snprintf(why, sizeof why, "non-finite nodal coordinates");
-    else if (!(*dtime >= 0))
-        snprintf(why, sizeof why, "DTIME = %g: a time increment must not be negative", *dtime);
-
-    struct ppcz_material material;
+    check_call(nd, *nnode, *mcrd, *nsvars, *mlvarx, *nrhs, lflags, known, coords, *dtime, why,
+               sizeof why);
+    struct uel_material material;
     if (!why[0])
         uel_read_material(props, *nprops, jprops, *njprop, &material, why, sizeof why);
     if (why[0]) {
-        uel_record_error(*jelem, why);
-        *pnewdt = PPCZ_UEL_FATAL;
+        fail(*jelem, why, pnewdt);
         return;
     }
     if (request == PPCZ_REQUEST_MASS)
         return; /* zero mass: the outputs are already cleared */
 
     if (!all_finite(u, nd) || !all_finite(du, nd) || !all_finite(svars, PPCZ_SVARS_COUNT)) {
-        if (*pnewdt > PPCZ_UEL_CUTBACK)
-            *pnewdt = PPCZ_UEL_CUTBACK;
+        ask_cutback(pnewdt);
         return;
     }
 
-    struct ppcz_element_call call = {
+    struct uel_element_call call = {
         .material = &material, .coords = coords, .mcrd = *mcrd, .ndofel = nd,
         .u = u, .du = du, .dtime = *dtime, .transient = transient,
         .want_residual = request != PPCZ_REQUEST_JACOBIAN,
@@ -116,18 +138,16 @@ void uel_(double *rhs, double *amatrx, double *svars, double *energy,
     double svars_new[PPCZ_SVARS_COUNT], energy_new[8];
     memcpy(svars_new, svars, sizeof svars_new);
     memcpy(energy_new, energy, sizeof energy_new);
-    int status = ppcz_element_evaluate(&call, rhs, amatrx, svars_new, energy_new, why,
-                                       sizeof why);
+    int status = uel_element_evaluate(&call, rhs, amatrx, svars_new, energy_new, why,
+                                      sizeof why);
     if (status == UEL_OK) {
         memcpy(svars, svars_new, sizeof svars_new);
         memcpy(energy, energy_new, sizeof energy_new);
-    } else if (status == UEL_CUTBACK) {
-        clear_outputs(rhs, amatrx, nd, *mlvarx);
-        if (*pnewdt > PPCZ_UEL_CUTBACK)
-            *pnewdt = PPCZ_UEL_CUTBACK;
-    } else {
-        clear_outputs(rhs, amatrx, nd, *mlvarx);
-        uel_record_error(*jelem, why);
-        *pnewdt = PPCZ_UEL_FATAL;
+        return;
     }
+    clear_outputs(rhs, amatrx, nd, *mlvarx);
+    if (status == UEL_CUTBACK)
+        ask_cutback(pnewdt);
+    else
+        fail(*jelem, why, pnewdt);
 }

@@ -1,6 +1,12 @@
 /* uel_private.h: the pieces of the PPCZ element behind uel_: material
  * properties, the cohesive law at a point, the fracture-fluid flux law, and
- * the element kernel.  All are pure: no allocation, no printing, no exit. */
+ * the element kernel.  All are pure: no allocation, no printing, no exit.
+ *
+ * Included by uel/ only (the element's unit tests use the public header).
+ * Every name here carries the uel_ prefix.  The library is compiled with
+ * -fvisibility=hidden: these functions are global in libppcz_uel.a but not
+ * exported by libppcz_uel.so, and they are made local in the Abaqus object;
+ * only what ppcz_uel.h marks PPCZ_UEL_EXPORT leaves the library. */
 #ifndef PPCZ_UEL_PRIVATE_H
 #define PPCZ_UEL_PRIVATE_H
 
@@ -16,7 +22,7 @@ enum uel_status {
 };
 
 /* The element's properties, read once from PROPS/JPROPS. */
-struct ppcz_material {
+struct uel_material {
     double normal_stiffness;      /* Kn (Pa/m) */
     double shear_stiffness;       /* Ks (Pa/m) */
     double normal_strength;       /* tn0 (Pa) */
@@ -40,20 +46,20 @@ struct ppcz_material {
 /* Read and validate PROPS and JPROPS.  On failure writes the reason into
  * why[why_size] and returns UEL_FATAL. */
 int uel_read_material(const double *props, int nprops, const int *jprops, int njprop,
-                      struct ppcz_material *material, char *why, size_t why_size);
+                      struct uel_material *material, char *why, size_t why_size);
 
 /* Damage state at one integration point, as kept in SVARS. */
-struct cohesive_state {
+struct uel_cohesive_state {
     double damage;          /* inviscid damage, irreversible */
     double max_separation;  /* largest effective separation reached */
     double viscous_damage;  /* regularized damage the tractions use */
 };
 
 /* Local separation and traction order: [0] normal, [1] shear. */
-struct cohesive_response {
+struct uel_cohesive_response {
     double traction[2];
     double tangent[2][2];     /* d traction[i] / d separation[j] */
-    struct cohesive_state state;
+    struct uel_cohesive_state state;
     double elastic_energy;    /* per unit area (J/m^2) */
 };
 
@@ -61,32 +67,32 @@ struct cohesive_response {
  * softening, irreversibility, penalty contact and viscous regularization.
  * `dtime` drives the regularization only.  Returns UEL_OK, or UEL_FATAL when
  * the properties give a snap-back (softening steeper than unloading). */
-int cohesive_law_evaluate(const struct ppcz_material *material, const double separation[2],
-                          const struct cohesive_state *start, double dtime,
-                          struct cohesive_response *response);
+int uel_cohesive_law_evaluate(const struct uel_material *material, const double separation[2],
+                              const struct uel_cohesive_state *start, double dtime,
+                              struct uel_cohesive_response *response);
 
 /* Traction and recoverable energy for a given separation and (viscous)
  * damage, with no evolution: the start-of-increment side of the work sum. */
-void cohesive_law_traction(const struct ppcz_material *material, const double separation[2],
-                           double damage, double traction[2], double *elastic_energy);
+void uel_cohesive_law_traction(const struct uel_material *material, const double separation[2],
+                               double damage, double traction[2], double *elastic_energy);
 
 /* Tangential volume flux per unit out-of-plane length along the fracture,
  * q = -k_t(w, G) G with G = dp_f/ds, and its derivatives. */
-struct fracture_flux {
+struct uel_fracture_flux {
     double flux;           /* q (m^2/s) */
     double d_width;        /* dq/dw */
     double d_gradient;     /* dq/dG */
 };
-void fracture_flow_flux(const struct ppcz_material *material, double width, double gradient,
-                        struct fracture_flux *out);
+void uel_fracture_flow_flux(const struct uel_material *material, double width, double gradient,
+                            struct uel_fracture_flux *out);
 
 /* Below this pressure gradient (Pa/m) the power-law flux is continued
  * linearly, so the conductivity of a stagnant fracture is not zero. */
 #define PPCZ_POWER_LAW_GRADIENT_FLOOR 1.0
 
 /* One call of the element: everything uel_ unpacked and checked. */
-struct ppcz_element_call {
-    const struct ppcz_material *material;
+struct uel_element_call {
+    const struct uel_material *material;
     const double *coords;   /* COORDS(MCRD, 6), column-major, mcrd leading */
     int mcrd;
     int ndofel;             /* 14 or 10 */
@@ -102,8 +108,8 @@ struct ppcz_element_call {
  * end state into svars and energy.  rhs and amatrx are fully written when
  * requested.  Returns UEL_OK, UEL_FATAL (degenerate or inverted geometry,
  * snap-back) or UEL_CUTBACK (a non-finite result); why[] explains. */
-int ppcz_element_evaluate(const struct ppcz_element_call *call, double *rhs, double *amatrx,
-                          double *svars, double *energy, char *why, size_t why_size);
+int uel_element_evaluate(const struct uel_element_call *call, double *rhs, double *amatrx,
+                         double *svars, double *energy, char *why, size_t why_size);
 
 /* The thread's last fatal error, recorded by uel_. */
 void uel_record_error(int jelem, const char *why);

@@ -11,8 +11,8 @@ static int reject(char *why, size_t why_size, const char *format, int index, dou
     return UEL_FATAL;
 }
 
-int uel_read_material(const double *props, int nprops, const int *jprops, int njprop,
-                      struct ppcz_material *m, char *why, size_t why_size)
+/* NPROPS and the ranges of the values, before any is used. */
+static int check_props(const double *props, int nprops, char *why, size_t why_size)
 {
     if (nprops < PPCZ_PROP_MIN_COUNT || nprops > PPCZ_PROP_MAX_COUNT) {
         snprintf(why, why_size, "NPROPS = %d: the PPCZ element takes 14 to 16 properties",
@@ -37,29 +37,13 @@ int uel_read_material(const double *props, int nprops, const int *jprops, int nj
         if (props[non_negative[k]] < 0)
             return reject(why, why_size, "PROPS(%d) = %g must not be negative",
                           non_negative[k] + 1, props[non_negative[k]]);
+    return UEL_OK;
+}
 
-    m->normal_stiffness = props[PPCZ_PROP_KN];
-    m->shear_stiffness = props[PPCZ_PROP_KS];
-    m->normal_strength = props[PPCZ_PROP_TN0];
-    m->shear_strength = props[PPCZ_PROP_TS0];
-    m->mode1_energy = props[PPCZ_PROP_GIC];
-    m->mode2_energy = props[PPCZ_PROP_GIIC];
-    m->bk_exponent = props[PPCZ_PROP_BK_ETA];
-    m->viscosity = props[PPCZ_PROP_MU];
-    m->power_index = props[PPCZ_PROP_N_POWER];
-    m->leakoff_top = props[PPCZ_PROP_CT];
-    m->leakoff_bottom = props[PPCZ_PROP_CB];
-    m->initial_gap = props[PPCZ_PROP_GAP0];
-    m->viscous_time = props[PPCZ_PROP_ZETA];
-    m->thickness = props[PPCZ_PROP_THICK];
-    m->formation_pressure = nprops > PPCZ_PROP_P_FAR ? props[PPCZ_PROP_P_FAR] : 0.0;
-    m->max_damage = nprops > PPCZ_PROP_DMAX ? props[PPCZ_PROP_DMAX] : 1.0;
-    if (!(m->max_damage > 0 && m->max_damage <= 1))
-        return reject(why, why_size, "PROPS(%d) = Dmax = %g must lie in (0, 1]",
-                      PPCZ_PROP_DMAX + 1, m->max_damage);
-
-    /* A linear softening branch exists only if the elastic energy at
-     * initiation is below the fracture energy: otherwise the law snaps back. */
+/* A linear softening branch exists only if the elastic energy at initiation
+ * is below the fracture energy: otherwise the law snaps back. */
+static int check_softening(const struct uel_material *m, char *why, size_t why_size)
+{
     double mode1_elastic = m->normal_strength * m->normal_strength / (2 * m->normal_stiffness);
     double mode2_elastic = m->shear_strength * m->shear_strength / (2 * m->shear_stiffness);
     if (mode1_elastic >= m->mode1_energy)
@@ -70,7 +54,13 @@ int uel_read_material(const double *props, int nprops, const int *jprops, int nj
         return reject(why, why_size,
                       "PROPS(%d): GIIc = %g J/m^2 is below ts0^2/(2 Ks): the softening "
                       "snaps back; raise Ks or GIIc", PPCZ_PROP_GIIC + 1, m->mode2_energy);
+    return UEL_OK;
+}
 
+/* JPROPS(1) integration scheme and JPROPS(2) conductance rule, each optional. */
+static int read_jprops(const int *jprops, int njprop, struct uel_material *m, char *why,
+                       size_t why_size)
+{
     m->integration = PPCZ_INTEGRATION_NODAL;
     if (njprop > 0 && jprops) {
         int scheme = jprops[PPCZ_JPROP_INTEGRATION];
@@ -92,4 +82,33 @@ int uel_read_material(const double *props, int nprops, const int *jprops, int nj
                           "or 2 (element opening)", PPCZ_JPROP_CONDUCTANCE + 1, (double)rule);
     }
     return UEL_OK;
+}
+
+int uel_read_material(const double *props, int nprops, const int *jprops, int njprop,
+                      struct uel_material *m, char *why, size_t why_size)
+{
+    if (check_props(props, nprops, why, why_size) != UEL_OK)
+        return UEL_FATAL;
+    m->normal_stiffness = props[PPCZ_PROP_KN];
+    m->shear_stiffness = props[PPCZ_PROP_KS];
+    m->normal_strength = props[PPCZ_PROP_TN0];
+    m->shear_strength = props[PPCZ_PROP_TS0];
+    m->mode1_energy = props[PPCZ_PROP_GIC];
+    m->mode2_energy = props[PPCZ_PROP_GIIC];
+    m->bk_exponent = props[PPCZ_PROP_BK_ETA];
+    m->viscosity = props[PPCZ_PROP_MU];
+    m->power_index = props[PPCZ_PROP_N_POWER];
+    m->leakoff_top = props[PPCZ_PROP_CT];
+    m->leakoff_bottom = props[PPCZ_PROP_CB];
+    m->initial_gap = props[PPCZ_PROP_GAP0];
+    m->viscous_time = props[PPCZ_PROP_ZETA];
+    m->thickness = props[PPCZ_PROP_THICK];
+    m->formation_pressure = nprops > PPCZ_PROP_P_FAR ? props[PPCZ_PROP_P_FAR] : 0.0;
+    m->max_damage = nprops > PPCZ_PROP_DMAX ? props[PPCZ_PROP_DMAX] : 1.0;
+    if (!(m->max_damage > 0 && m->max_damage <= 1))
+        return reject(why, why_size, "PROPS(%d) = Dmax = %g must lie in (0, 1]",
+                      PPCZ_PROP_DMAX + 1, m->max_damage);
+    if (check_softening(m, why, why_size) != UEL_OK)
+        return UEL_FATAL;
+    return read_jprops(jprops, njprop, m, why, why_size);
 }

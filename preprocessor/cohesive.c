@@ -16,6 +16,7 @@
  * nearest the sigma_H direction: the wellbore fluid is one pressure, and it
  * reaches every fracture that starts on the connected part of the wall. */
 #include "prep_internal.h"
+#include "ppcz_clock.h"
 #include "ppcz_error.h"
 
 #include <math.h>
@@ -69,8 +70,8 @@ static double point_segment_distance(double px, double py, const double *seg)
 struct interior_edge { int a_corner, b_corner, inserted; };
 
 struct work {
-    const struct ppcz_scene *scene;
-    const struct ppcz_mesh *mesh;
+    const struct ppcz_prep_scene *scene;
+    const struct ppcz_prep_mesh *mesh;
     struct half_edge *half;
     struct interior_edge *interior;
     int interior_count;
@@ -93,7 +94,7 @@ static void work_free(struct work *w)
     free(w->wall_edge);
 }
 
-static int vertex_of(const struct ppcz_mesh *m, int corner) { return m->quad[corner]; }
+static int vertex_of(const struct ppcz_prep_mesh *m, int corner) { return m->quad[corner]; }
 static int next_corner(int corner) { return (corner & ~3) | ((corner + 1) & 3); }
 
 /* Which sides of the specimen's box a point lies on. */
@@ -113,7 +114,7 @@ static int on_box(const struct work *w, int v, double tol)
 /* Sort half-edges; pair them into interior edges; collect wall edges. */
 static int find_edges(struct work *w, double tol)
 {
-    const struct ppcz_mesh *m = w->mesh;
+    const struct ppcz_prep_mesh *m = w->mesh;
     const int nh = 4 * m->quad_count;
     for (int c = 0; c < nh; c++) {
         uint64_t a = (uint64_t)vertex_of(m, c), b = (uint64_t)vertex_of(m, next_corner(c));
@@ -149,7 +150,7 @@ static int find_edges(struct work *w, double tol)
 
 static int edge_selected(const struct work *w, const struct interior_edge *e, double tol)
 {
-    const struct ppcz_scene *s = w->scene;
+    const struct ppcz_prep_scene *s = w->scene;
     const double *p = &w->mesh->xy[2 * vertex_of(w->mesh, e->a_corner)];
     const double *q = &w->mesh->xy[2 * vertex_of(w->mesh, next_corner(e->a_corner))];
     switch (s->insertion) {
@@ -167,7 +168,7 @@ static int edge_selected(const struct work *w, const struct interior_edge *e, do
     }
 }
 
-static int cohesive_class_of(const struct ppcz_mesh *m, int qa, int qb)
+static int cohesive_class_of(const struct ppcz_prep_mesh *m, int qa, int qb)
 {
     if (m->phase[qa] == PPCZ_PHASE_MATRIX && m->phase[qb] == PPCZ_PHASE_MATRIX)
         return PPCZ_COH_MATRIX;
@@ -178,7 +179,7 @@ static int cohesive_class_of(const struct ppcz_mesh *m, int qa, int qb)
 }
 
 /* Angle between the direction from the wellbore centre to v and the sigma_H axis. */
-static double angle_to_sigma_H(const struct ppcz_scene *s, const double *p)
+static double angle_to_sigma_H(const struct ppcz_prep_scene *s, const double *p)
 {
     double phi = atan2(p[1] - s->wellbore_y, p[0] - s->wellbore_x) - s->sigma_H_azimuth;
     double d = fmod(fabs(phi), PPCZ_PI); /* the axis has two directions */
@@ -187,10 +188,10 @@ static double angle_to_sigma_H(const struct ppcz_scene *s, const double *p)
 
 /* Middle nodes and the injection node; *next counts nodes, *chosen_out is the
  * vertex where the injection node sits (-1 without injection). */
-static int make_middle_nodes(struct work *w, struct ppcz_model *model, int *next, int *chosen_out)
+static int make_middle_nodes(struct work *w, struct ppcz_prep_model *model, int *next, int *chosen_out)
 {
-    const struct ppcz_scene *s = w->scene;
-    const struct ppcz_mesh *m = w->mesh;
+    const struct ppcz_prep_scene *s = w->scene;
+    const struct ppcz_prep_mesh *m = w->mesh;
     int n = *next, chosen = -1;
     *chosen_out = -1;
     model->injection_node = -1;
@@ -209,7 +210,7 @@ static int make_middle_nodes(struct work *w, struct ppcz_model *model, int *next
             }
         PPCZ_CHECK(chosen >= 0, PPCZ_ERR_INPUT,
                    "%s: no cohesive element reaches the wellbore wall within the connection angle",
-                   ppcz_scene_origin(s, "injection", "location"));
+                   ppcz_prep_scene_origin(s, "injection", "location"));
         model->injection_node = n++;
         for (int v = 0; v < m->node_count; v++)
             if (w->middle_of_vertex[v] == -2) {
@@ -231,7 +232,7 @@ static int make_middle_nodes(struct work *w, struct ppcz_model *model, int *next
                 }
             }
         PPCZ_CHECK(chosen >= 0, PPCZ_ERR_INPUT, "%s: no cohesive element to inject into",
-                   ppcz_scene_origin(s, "injection", "location"));
+                   ppcz_prep_scene_origin(s, "injection", "location"));
         model->injection_node = w->middle_of_vertex[chosen];
     }
     *next = n;
@@ -239,10 +240,10 @@ static int make_middle_nodes(struct work *w, struct ppcz_model *model, int *next
     return 0;
 }
 
-static int build(struct work *w, struct ppcz_model *model)
+static int build(struct work *w, struct ppcz_prep_model *model)
 {
-    const struct ppcz_scene *s = w->scene;
-    const struct ppcz_mesh *m = w->mesh;
+    const struct ppcz_prep_scene *s = w->scene;
+    const struct ppcz_prep_mesh *m = w->mesh;
     const int nc = 4 * m->quad_count, nv = m->node_count;
     double tol = 1e-3 * m->min_edge;
 
@@ -277,8 +278,8 @@ static int build(struct work *w, struct ppcz_model *model)
     model->mesh_size = w->interior_count ? length_sum / w->interior_count : m->min_edge;
     PPCZ_CHECK(s->insertion == PPCZ_INSERT_NONE || inserted > 0, PPCZ_ERR_INPUT,
                "%s: no mesh edge selected for cohesive insertion",
-               ppcz_scene_origin(s, "cohesive", s->insertion == PPCZ_INSERT_LINE ? "line_m" :
-                                 s->insertion == PPCZ_INSERT_REGION ? "region_m" : "insertion"));
+               ppcz_prep_scene_origin(s, "cohesive", s->insertion == PPCZ_INSERT_LINE ? "line_m" :
+                                      s->insertion == PPCZ_INSERT_REGION ? "region_m" : "insertion"));
 
     int n = 0;
     for (int c = 0; c < nc; c++)
@@ -368,14 +369,14 @@ static int build(struct work *w, struct ppcz_model *model)
     return 0;
 }
 
-int ppcz_insert_cohesive(const struct ppcz_scene *scene, const struct ppcz_mesh *mesh,
-                         struct ppcz_model **result)
+int ppcz_prep_insert_cohesive(const struct ppcz_prep_scene *scene, const struct ppcz_prep_mesh *mesh,
+                              struct ppcz_prep_model **result)
 {
-    double t0 = prep_seconds();
+    double t0 = ppcz_clock_seconds();
     *result = NULL;
     const size_t nc = (size_t)4 * (size_t)mesh->quad_count, nv = (size_t)mesh->node_count;
     struct work w = {.scene = scene, .mesh = mesh};
-    struct ppcz_model *model = calloc(1, sizeof *model);
+    struct ppcz_prep_model *model = calloc(1, sizeof *model);
     w.half = malloc(nc * sizeof *w.half);
     w.interior = malloc(nc / 2 * sizeof *w.interior + sizeof *w.interior);
     w.parent = malloc(nc * sizeof(int));
@@ -393,15 +394,15 @@ int ppcz_insert_cohesive(const struct ppcz_scene *scene, const struct ppcz_mesh 
         rc = build(&w, model);
     work_free(&w);
     if (rc < 0) {
-        ppcz_model_destroy(model);
+        ppcz_prep_model_destroy(model);
         return rc;
     }
-    model->seconds = prep_seconds() - t0;
+    model->seconds = ppcz_clock_seconds() - t0;
     *result = model;
     return 0;
 }
 
-void ppcz_model_destroy(struct ppcz_model *model)
+void ppcz_prep_model_destroy(struct ppcz_prep_model *model)
 {
     if (!model)
         return;

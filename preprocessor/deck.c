@@ -18,7 +18,7 @@ static const char *class_elset[PPCZ_COH_CLASSES] = {"COH_MATRIX", "COH_GRAVEL", 
 static const char *class_title[PPCZ_COH_CLASSES] = {"matrix-matrix", "gravel-gravel",
                                                     "matrix-gravel interface"};
 
-void ppcz_cohesive_properties(const struct ppcz_scene *s, int cls, double h, double p[16])
+void ppcz_prep_cohesive_properties(const struct ppcz_prep_scene *s, int cls, double h, double p[16])
 {
     double tn0, ts0, g1, g2, modulus;
     if (cls == PPCZ_COH_MATRIX) {
@@ -65,7 +65,7 @@ static void list_end(struct writer *w)
     w->count = 0;
 }
 
-static void write_nset_flag(FILE *f, const struct ppcz_model *m, const char *name, int flags)
+static void write_nset_flag(FILE *f, const struct ppcz_prep_model *m, const char *name, int flags)
 {
     struct writer w = {f, 0};
     fprintf(f, "*NSET, NSET=%s\n", name);
@@ -77,12 +77,12 @@ static void write_nset_flag(FILE *f, const struct ppcz_model *m, const char *nam
 
 /* A fracture-fluid node on the outer boundary (not the injection node):
  * where a fracture reaching a face vents. */
-static int is_fracture_outlet(const struct ppcz_model *m, int v)
+static int is_fracture_outlet(const struct ppcz_prep_model *m, int v)
 {
     return v >= m->bulk_node_count && m->boundary_flags[v] != 0 && v != m->injection_node;
 }
 
-static int fracture_outlet_count(const struct ppcz_model *m)
+static int fracture_outlet_count(const struct ppcz_prep_model *m)
 {
     int count = 0;
     for (int v = m->bulk_node_count; v < m->node_count; v++)
@@ -91,13 +91,13 @@ static int fracture_outlet_count(const struct ppcz_model *m)
 }
 
 /* Whether the deck gets the well fluid elements on the wellbore wall. */
-static int has_well_fluid(const struct ppcz_model *m)
+static int has_well_fluid(const struct ppcz_prep_model *m)
 {
     return m->wall_face_count > 0 && m->injection_node >= 0;
 }
 
-static void write_header(FILE *f, const struct ppcz_scene *s, const struct ppcz_model *m,
-                         const struct ppcz_deck_info *info)
+static void write_header(FILE *f, const struct ppcz_prep_scene *s, const struct ppcz_prep_model *m,
+                         const struct ppcz_prep_deck_info *info)
 {
     int phase_count[2] = {0, 0};
     for (int q = 0; q < m->quad_count; q++)
@@ -111,7 +111,7 @@ static void write_header(FILE *f, const struct ppcz_scene *s, const struct ppcz_
                 s->mesh_method == PPCZ_MESH_CONFORMING ? "conforming (gmsh)" : "structured",
                 s->mesh_size, (unsigned long long)s->seed);
     if (info->packing) {
-        const struct ppcz_packing *p = info->packing;
+        const struct ppcz_prep_packing *p = info->packing;
         char target[48] = "a count asked"; /* target_fraction is 0 then */
         if (p->target_fraction > 0)
             snprintf(target, sizeof target, "target %.4f", p->target_fraction);
@@ -146,8 +146,8 @@ static void write_header(FILE *f, const struct ppcz_scene *s, const struct ppcz_
 
 static double void_ratio(double porosity) { return porosity / (1 - porosity); }
 
-static void write_material(FILE *f, const struct ppcz_scene *s, const char *name,
-                           const struct ppcz_material *mat)
+static void write_material(FILE *f, const struct ppcz_prep_scene *s, const char *name,
+                           const struct ppcz_prep_material *mat)
 {
     fprintf(f, "*SOLID SECTION, ELSET=%s, MATERIAL=%s\n%.10g\n", name, name, s->thickness);
     fprintf(f, "*MATERIAL, NAME=%s\n*ELASTIC\n%.10g, %.10g\n", name, mat->young_modulus,
@@ -165,7 +165,7 @@ static void write_material(FILE *f, const struct ppcz_scene *s, const char *name
 /* Initial stress, tension positive: effective for CPE4P, total for CPE4. */
 /* The in-situ total stress from the far-field stresses (xx, yy, xy;
  * tension positive): sigma_H along its azimuth, sigma_h across it. */
-static void in_situ_total_stress(const struct ppcz_scene *s, double out[3])
+static void in_situ_total_stress(const struct ppcz_prep_scene *s, double out[3])
 {
     double c = cos(s->sigma_H_azimuth), sn = sin(s->sigma_H_azimuth);
     out[0] = -(s->sigma_H * c * c + s->sigma_h * sn * sn);
@@ -173,7 +173,7 @@ static void in_situ_total_stress(const struct ppcz_scene *s, double out[3])
     out[2] = -(s->sigma_H - s->sigma_h) * c * sn;
 }
 
-static void initial_stress(const struct ppcz_scene *s, double nu, double out[4])
+static void initial_stress(const struct ppcz_prep_scene *s, double nu, double out[4])
 {
     double total[3];
     in_situ_total_stress(s, total);
@@ -188,7 +188,7 @@ static void initial_stress(const struct ppcz_scene *s, double nu, double out[4])
 /* In-situ total normal stress on face `face` (0-3: nodes k, k+1) of a quad,
  * as a pressure (compression positive): the wall load that keeps the drilled
  * specimen in equilibrium with its initial stress. */
-static double in_situ_wall_pressure(const struct ppcz_scene *s, const struct ppcz_model *m,
+static double in_situ_wall_pressure(const struct ppcz_prep_scene *s, const struct ppcz_prep_model *m,
                                     int quad, int face)
 {
     const int *v = &m->quad[4 * quad];
@@ -209,20 +209,20 @@ static double in_situ_wall_pressure(const struct ppcz_scene *s, const struct ppc
 
 /* JPROPS of the PPCZ type (docs/uel.md): written only when the scene asks
  * for other than the element's defaults, so default decks stay unchanged. */
-static int element_scheme_set(const struct ppcz_scene *s)
+static int element_scheme_set(const struct ppcz_prep_scene *s)
 {
     return s->integration != 0 || s->conductance != 0;
 }
 
 /* The JPROPS line: integration rule, conductance rule. */
-static void write_element_scheme(FILE *f, const struct ppcz_scene *s)
+static void write_element_scheme(FILE *f, const struct ppcz_prep_scene *s)
 {
     if (element_scheme_set(s))
         fprintf(f, "%d, %d\n", s->integration ? 1 : 2, s->conductance ? 2 : 1);
 }
 
-static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_model *m,
-                       const struct ppcz_deck_info *info, int *quad_id)
+static void write_body(FILE *f, const struct ppcz_prep_scene *s, const struct ppcz_prep_model *m,
+                       const struct ppcz_prep_deck_info *info, int *quad_id)
 {
     const int nb = m->bulk_node_count, n = m->node_count;
     const int poro = s->element_form == 14;
@@ -288,7 +288,7 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
         /* Traction-free at once: negligible stiffness, strength and energy;
          * no leak-off (the wall's leak-off is the fractures'). */
         double p[16];
-        ppcz_cohesive_properties(s, PPCZ_COH_MATRIX, m->mesh_size, p);
+        ppcz_prep_cohesive_properties(s, PPCZ_COH_MATRIX, m->mesh_size, p);
         p[0] = p[1] = 1.0;
         p[2] = p[3] = 1e-3;
         p[4] = p[5] = 1e-6;
@@ -304,7 +304,7 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
         double p[16];
         if (m->class_count[cls] == 0)
             continue;
-        ppcz_cohesive_properties(s, cls, m->mesh_size, p);
+        ppcz_prep_cohesive_properties(s, cls, m->mesh_size, p);
         fprintf(f, "** Kn Ks tn0 ts0 GIc GIIc eta mu / n' ct cb g0 zeta thick p_far Dmax\n"
                    "*UEL PROPERTY, ELSET=%s\n", class_elset[cls]);
         for (int i = 0; i < 16; i++)
@@ -437,8 +437,8 @@ static void write_body(FILE *f, const struct ppcz_scene *s, const struct ppcz_mo
     fprintf(f, "*OUTPUT, FIELD, FREQUENCY=%d\n*NODE OUTPUT\nU, POR\n*END STEP\n", s->output_frequency);
 }
 
-int ppcz_write_deck(const struct ppcz_scene *s, const struct ppcz_model *m,
-                    const struct ppcz_deck_info *info, const char *path)
+int ppcz_prep_write_deck(const struct ppcz_prep_scene *s, const struct ppcz_prep_model *m,
+                         const struct ppcz_prep_deck_info *info, const char *path)
 {
     size_t len = strlen(path);
     char *tmp = malloc(len + 16);

@@ -7,7 +7,7 @@
 
 #include <stdio.h>
 
-int ppcz_write_geo(const struct ppcz_scene *s, const struct ppcz_packing *p, const char *path)
+int ppcz_prep_write_geo(const struct ppcz_prep_scene *s, const struct ppcz_prep_packing *p, const char *path)
 {
     FILE *f = fopen(path, "w");
     PPCZ_CHECK(f, PPCZ_ERR_IO, "%s: cannot write the geometry script", path);

@@ -12,6 +12,7 @@
  * or a .msh, with surface physical groups named "matrix" and "gravel"; each
  * gravel surface entity is one grain. */
 #include "prep_internal.h"
+#include "ppcz_clock.h"
 #include "ppcz_error.h"
 
 #include <gmshc.h>
@@ -64,13 +65,13 @@ struct surface { int tag, phase, grain; };
 
 /* Collect nodes and quads of the given surfaces into a new mesh. */
 static int extract_mesh(const struct surface *surfaces, int count, const char *who,
-                        struct ppcz_mesh **result)
+                        struct ppcz_prep_mesh **result)
 {
     int rc = 0;
     size_t *node_tags = NULL, node_n = 0, coord_n = 0, param_n = 0;
     double *coord = NULL, *param = NULL;
     int *index_of_tag = NULL;
-    struct ppcz_mesh *m = NULL;
+    struct ppcz_prep_mesh *m = NULL;
     GMSH_TRY(gmshModelMeshGetNodes(&node_tags, &node_n, &coord, &coord_n, &param, &param_n, -1, -1,
                                    0, 0, &ierr), "reading the mesh nodes");
     size_t max_tag = 0;
@@ -127,7 +128,7 @@ static int extract_mesh(const struct surface *surfaces, int count, const char *w
                 goto done;
         }
         if (pass == 0) {
-            m = ppcz_mesh_alloc((int)node_n, quads);
+            m = ppcz_prep_mesh_alloc((int)node_n, quads);
             if (!m) {
                 rc = PPCZ_FAIL(PPCZ_ERR_NOMEM, "%s: no memory for %d quads", who, quads);
                 goto done;
@@ -144,7 +145,7 @@ done:
     gmshFree(param);
     free(index_of_tag);
     if (rc < 0) {
-        ppcz_mesh_destroy(m);
+        ppcz_prep_mesh_destroy(m);
         return rc;
     }
     *result = m;
@@ -166,23 +167,23 @@ static int add_circle(double x, double y, double r, double size, int *ierr)
 
 /* The meshed surfaces as a checked, compact mesh. */
 static int finish_mesh(const struct surface *surfaces, int count, const char *who,
-                       double min_quality, struct ppcz_mesh **m)
+                       double min_quality, struct ppcz_prep_mesh **m)
 {
     PPCZ_CALL(extract_mesh(surfaces, count, who, m));
-    PPCZ_CALL(ppcz_mesh_compact(*m));
-    return ppcz_mesh_check(*m, min_quality);
+    PPCZ_CALL(ppcz_prep_mesh_compact(*m));
+    return ppcz_prep_mesh_check(*m, min_quality);
 }
 
 /* After gmsh, whatever happened: close it, and hand over or free the mesh. */
-static int hand_over(int rc, struct ppcz_mesh *m, double t0, struct ppcz_mesh **result)
+static int hand_over(int rc, struct ppcz_prep_mesh *m, double t0, struct ppcz_prep_mesh **result)
 {
     int ierr = 0;
     gmshFinalize(&ierr);
     if (rc < 0) {
-        ppcz_mesh_destroy(m);
+        ppcz_prep_mesh_destroy(m);
         return rc;
     }
-    m->seconds = prep_seconds() - t0;
+    m->seconds = ppcz_clock_seconds() - t0;
     *result = m;
     return 0;
 }
@@ -192,15 +193,15 @@ static int hand_over(int rc, struct ppcz_mesh *m, double t0, struct ppcz_mesh **
  * matrix is one plane surface whose holes are the gravel circles, and each
  * gravel a plane surface on the same circle.  Fragmenting 7,000 disks with OCC
  * took over 10 minutes here; this takes seconds. */
-int ppcz_conforming_mesh(const struct ppcz_scene *s, const struct ppcz_packing *packing,
-                         struct ppcz_mesh **result)
+int ppcz_prep_conforming_mesh(const struct ppcz_prep_scene *s, const struct ppcz_prep_packing *packing,
+                              struct ppcz_prep_mesh **result)
 {
-    double t0 = prep_seconds();
+    double t0 = ppcz_clock_seconds();
     int rc = 0, count = 0;
     int gravel_count = packing ? packing->count : 0;
     int *loops = malloc((size_t)(gravel_count + 2) * sizeof(int));
     struct surface *surfaces = malloc((size_t)(gravel_count + 1) * sizeof *surfaces);
-    struct ppcz_mesh *m = NULL;
+    struct ppcz_prep_mesh *m = NULL;
     *result = NULL;
     if (!loops || !surfaces) {
         free(loops);
@@ -231,7 +232,7 @@ int ppcz_conforming_mesh(const struct ppcz_scene *s, const struct ppcz_packing *
                                                   0.5 * s->wellbore_diameter, h_well, &ierr),
                  "adding the wellbore");
     for (int k = 0; k < gravel_count; k++) {
-        const struct ppcz_gravel *g = &packing->gravels[k];
+        const struct ppcz_prep_gravel *g = &packing->gravels[k];
         int loop = 0;
         GMSH_TRY(loop = add_circle(g->x, g->y, g->radius, h_gravel, &ierr),
                  "adding a gravel");
@@ -280,13 +281,13 @@ static int group_surfaces(const char *name, int **tags, size_t *tags_n)
     return found;
 }
 
-int ppcz_user_mesh(const struct ppcz_scene *s, const char *path, struct ppcz_mesh **result)
+int ppcz_prep_user_mesh(const struct ppcz_prep_scene *s, const char *path, struct ppcz_prep_mesh **result)
 {
-    double t0 = prep_seconds();
+    double t0 = ppcz_clock_seconds();
     int rc = 0, *matrix = NULL, *gravel = NULL, *entities = NULL;
     size_t matrix_n = 0, gravel_n = 0, entities_n = 0;
     struct surface *surfaces = NULL;
-    struct ppcz_mesh *m = NULL;
+    struct ppcz_prep_mesh *m = NULL;
     *result = NULL;
     FILE *probe = fopen(path, "r");
     if (!probe)

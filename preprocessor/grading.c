@@ -8,7 +8,7 @@
 
 #include <math.h>
 
-double ppcz_walraven_passing(double a)
+double ppcz_prep_walraven_passing(double a)
 {
     if (a <= 0)
         return 0;
@@ -18,7 +18,7 @@ double ppcz_walraven_passing(double a)
     return 1.065 * sqrt(a) - 0.053 * a4 - 0.012 * a6 - 0.0045 * a8 - 0.0025 * a10;
 }
 
-static double largest_diameter(const struct ppcz_scene *s)
+static double largest_diameter(const struct ppcz_prep_scene *s)
 {
     double d = 0;
     for (int c = 0; c < s->class_count; c++)
@@ -27,15 +27,15 @@ static double largest_diameter(const struct ppcz_scene *s)
 }
 
 /* Cumulative area measure G(d) whose differences weight the classes. */
-static double area_measure(const struct ppcz_scene *s, double d)
+static double area_measure(const struct ppcz_prep_scene *s, double d)
 {
     if (s->grading == PPCZ_GRADING_UNIFORM)
         return d * d * d / 3.0; /* number uniform in d: area density ~ d^2 */
-    return ppcz_walraven_passing(d / largest_diameter(s));
+    return ppcz_prep_walraven_passing(d / largest_diameter(s));
 }
 
 /* A class of a single diameter still needs a non-zero window. */
-static void class_window(const struct ppcz_scene *s, int c, double *lo, double *hi)
+static void class_window(const struct ppcz_prep_scene *s, int c, double *lo, double *hi)
 {
     *lo = s->class_min[c];
     *hi = s->class_max[c];
@@ -45,7 +45,7 @@ static void class_window(const struct ppcz_scene *s, int c, double *lo, double *
     }
 }
 
-void ppcz_grading_class_shares(const struct ppcz_scene *s, double *share)
+void ppcz_prep_grading_class_shares(const struct ppcz_prep_scene *s, double *share)
 {
     double total = 0;
     for (int c = 0; c < s->class_count; c++) {
@@ -58,10 +58,10 @@ void ppcz_grading_class_shares(const struct ppcz_scene *s, double *share)
         share[c] = total > 0 ? share[c] / total : 0;
 }
 
-double ppcz_grading_target_passing(const struct ppcz_scene *s, double d)
+double ppcz_prep_grading_target_passing(const struct ppcz_prep_scene *s, double d)
 {
     double share[PPCZ_MAX_CLASSES], passing = 0;
-    ppcz_grading_class_shares(s, share);
+    ppcz_prep_grading_class_shares(s, share);
     for (int c = 0; c < s->class_count; c++) {
         double lo, hi;
         class_window(s, c, &lo, &hi);
@@ -75,11 +75,11 @@ double ppcz_grading_target_passing(const struct ppcz_scene *s, double d)
 }
 
 /* Number density ~ (area density) / d^2: tabulate its integral and invert. */
-void prep_sampler_init(struct prep_diameter_sampler *p, const struct ppcz_scene *s, int c)
+void ppcz_prep_sampler_init(struct ppcz_prep_diameter_sampler *p, const struct ppcz_prep_scene *s, int c)
 {
     double lo, hi;
     class_window(s, c, &lo, &hi);
-    const int n = PREP_SAMPLER_POINTS;
+    const int n = PPCZ_PREP_SAMPLER_POINTS;
     p->cumulative[0] = 0;
     for (int i = 0; i < n; i++)
         p->diameter[i] = lo + (hi - lo) * i / (n - 1);
@@ -92,10 +92,10 @@ void prep_sampler_init(struct prep_diameter_sampler *p, const struct ppcz_scene 
         p->cumulative[i] /= p->cumulative[n - 1];
 }
 
-double prep_sampler_draw(const struct prep_diameter_sampler *p, struct prep_random *r)
+double ppcz_prep_sampler_draw(const struct ppcz_prep_diameter_sampler *p, struct ppcz_prep_random *r)
 {
-    double u = prep_random_uniform(r);
-    int lo = 0, hi = PREP_SAMPLER_POINTS - 1;
+    double u = ppcz_prep_random_uniform(r);
+    int lo = 0, hi = PPCZ_PREP_SAMPLER_POINTS - 1;
     while (hi - lo > 1) {
         int mid = (lo + hi) / 2;
         if (p->cumulative[mid] <= u)

@@ -7,9 +7,9 @@
 #include <math.h>
 #include <stdlib.h>
 
-struct ppcz_mesh *ppcz_mesh_alloc(int node_count, int quad_count)
+struct ppcz_prep_mesh *ppcz_prep_mesh_alloc(int node_count, int quad_count)
 {
-    struct ppcz_mesh *m = calloc(1, sizeof *m);
+    struct ppcz_prep_mesh *m = calloc(1, sizeof *m);
     if (!m)
         return NULL;
     m->node_count = node_count;
@@ -19,7 +19,7 @@ struct ppcz_mesh *ppcz_mesh_alloc(int node_count, int quad_count)
     m->phase = calloc((size_t)(quad_count > 0 ? quad_count : 1), sizeof(int));
     m->grain = malloc((size_t)(quad_count > 0 ? quad_count : 1) * sizeof(int));
     if (!m->xy || !m->quad || !m->phase || !m->grain) {
-        ppcz_mesh_destroy(m);
+        ppcz_prep_mesh_destroy(m);
         return NULL;
     }
     for (int q = 0; q < quad_count; q++)
@@ -27,7 +27,7 @@ struct ppcz_mesh *ppcz_mesh_alloc(int node_count, int quad_count)
     return m;
 }
 
-void ppcz_mesh_destroy(struct ppcz_mesh *m)
+void ppcz_prep_mesh_destroy(struct ppcz_prep_mesh *m)
 {
     if (!m)
         return;
@@ -40,7 +40,7 @@ void ppcz_mesh_destroy(struct ppcz_mesh *m)
 
 /* Scaled Jacobian at each corner: sin of the corner angle, negative when the
  * corner turns the wrong way. */
-static void corner_quality(const struct ppcz_mesh *m, int q, double quality[4], double edge[4])
+static void corner_quality(const struct ppcz_prep_mesh *m, int q, double quality[4], double edge[4])
 {
     const int *v = &m->quad[4 * q];
     for (int k = 0; k < 4; k++) {
@@ -54,7 +54,7 @@ static void corner_quality(const struct ppcz_mesh *m, int q, double quality[4], 
     }
 }
 
-int ppcz_mesh_check(struct ppcz_mesh *m, double min_quality)
+int ppcz_prep_mesh_check(struct ppcz_prep_mesh *m, double min_quality)
 {
     PPCZ_CHECK(m->quad_count > 0, PPCZ_ERR_INPUT, "mesh: no quadrilateral elements");
     double sum = 0;
@@ -97,7 +97,7 @@ int ppcz_mesh_check(struct ppcz_mesh *m, double min_quality)
     return 0;
 }
 
-int ppcz_mesh_compact(struct ppcz_mesh *m)
+int ppcz_prep_mesh_compact(struct ppcz_prep_mesh *m)
 {
     size_t n_alloc = (size_t)(m->node_count > 0 ? m->node_count : 1);
     int *map = malloc(n_alloc * sizeof(int));

@@ -10,6 +10,7 @@
  * smallest class at the end (targeted filling); the grading deviation this
  * causes is measured and reported. */
 #include "prep_internal.h"
+#include "ppcz_clock.h"
 #include "ppcz_error.h"
 
 #include <math.h>
@@ -34,7 +35,7 @@ static void grid_destroy(struct hash_grid *g)
     free(g->capacity);
 }
 
-static int grid_create(struct hash_grid *g, const struct ppcz_scene *s, double cell)
+static int grid_create(struct hash_grid *g, const struct ppcz_prep_scene *s, double cell)
 {
     /* Keep the table below ~4 million cells whatever the scene. */
     double area = s->width * s->height;
@@ -68,7 +69,7 @@ static void cell_range(const struct hash_grid *g, double x, double y, double rea
 }
 
 /* Register disk k in every cell its gap-expanded bounding box touches. */
-static int grid_insert(struct hash_grid *g, const struct ppcz_gravel *d, int k, double gap)
+static int grid_insert(struct hash_grid *g, const struct ppcz_prep_gravel *d, int k, double gap)
 {
     int i0, i1, j0, j1;
     cell_range(g, d->x, d->y, d->radius + gap, &i0, &i1, &j0, &j1);
@@ -89,11 +90,11 @@ static int grid_insert(struct hash_grid *g, const struct ppcz_gravel *d, int k, 
 }
 
 struct packer {
-    const struct ppcz_scene *scene;
+    const struct ppcz_prep_scene *scene;
     struct hash_grid grid;
-    struct ppcz_gravel *gravels;
+    struct ppcz_prep_gravel *gravels;
     int count, capacity;
-    struct prep_random random;
+    struct ppcz_prep_random random;
     double wellbore_radius;
 };
 
@@ -116,7 +117,7 @@ static double deepest_overlap(const struct packer *p, double x, double y, double
         for (int i = i0; i <= i1; i++) {
             int c = j * p->grid.nx + i;
             for (int m = 0; m < p->grid.count[c]; m++) {
-                const struct ppcz_gravel *o = &p->gravels[p->grid.items[c][m]];
+                const struct ppcz_prep_gravel *o = &p->gravels[p->grid.items[c][m]];
                 double dx = x - o->x, dy = y - o->y;
                 double reach = o->radius + r + gap;
                 if (fabs(dx) >= reach || fabs(dy) >= reach)
@@ -136,13 +137,13 @@ static int add_gravel(struct packer *p, double x, double y, double r, int size_c
 {
     if (p->count == p->capacity) {
         int cap = p->capacity ? 2 * p->capacity : 1024;
-        struct ppcz_gravel *g = realloc(p->gravels, (size_t)cap * sizeof *g);
+        struct ppcz_prep_gravel *g = realloc(p->gravels, (size_t)cap * sizeof *g);
         if (!g)
             return PPCZ_FAIL(PPCZ_ERR_NOMEM, "packing: no memory for %d gravels", cap);
         p->gravels = g;
         p->capacity = cap;
     }
-    p->gravels[p->count] = (struct ppcz_gravel){x, y, r, size_class};
+    p->gravels[p->count] = (struct ppcz_prep_gravel){x, y, r, size_class};
     PPCZ_CALL(grid_insert(&p->grid, &p->gravels[p->count], p->count, p->scene->min_gap));
     p->count++;
     return 0;
@@ -151,7 +152,7 @@ static int add_gravel(struct packer *p, double x, double y, double r, int size_c
 /* Try to place one disk of radius r: random start, push out of overlaps. */
 static int try_place(struct packer *p, double r, double *px, double *py)
 {
-    const struct ppcz_scene *s = p->scene;
+    const struct ppcz_prep_scene *s = p->scene;
     const double margin = r + s->min_gap;
     const double xmin = -0.5 * s->width + margin, xmax = 0.5 * s->width - margin;
     const double ymin = -0.5 * s->height + margin, ymax = 0.5 * s->height - margin;
@@ -159,8 +160,8 @@ static int try_place(struct packer *p, double r, double *px, double *py)
         return 0;
     enum { STARTS = 60, PUSHES = 12 };
     for (int start = 0; start < STARTS; start++) {
-        double x = xmin + (xmax - xmin) * prep_random_uniform(&p->random);
-        double y = ymin + (ymax - ymin) * prep_random_uniform(&p->random);
+        double x = xmin + (xmax - xmin) * ppcz_prep_random_uniform(&p->random);
+        double y = ymin + (ymax - ymin) * ppcz_prep_random_uniform(&p->random);
         for (int push = 0; push <= PUSHES; push++) {
             double ax = 0, ay = 0;
             double depth = deepest_overlap(p, x, y, r, &ax, &ay);
@@ -173,7 +174,7 @@ static int try_place(struct packer *p, double r, double *px, double *py)
                 break;
             double dx = x - ax, dy = y - ay, dist = hypot(dx, dy);
             if (dist < 1e-12 * r) {
-                double angle = 2 * PPCZ_PI * prep_random_uniform(&p->random);
+                double angle = 2 * PPCZ_PI * ppcz_prep_random_uniform(&p->random);
                 dx = cos(angle);
                 dy = sin(angle);
                 dist = 1;
@@ -197,17 +198,17 @@ static int by_diameter_descending(const void *a, const void *b)
 }
 
 /* Draw the diameters: per class up to its area target, or count in total. */
-static int draw_diameters(const struct ppcz_scene *s, struct prep_random *r, double target_area,
+static int draw_diameters(const struct ppcz_prep_scene *s, struct ppcz_prep_random *r, double target_area,
                           struct drawn **out, int *out_count)
 {
-    struct prep_diameter_sampler sampler[PPCZ_MAX_CLASSES];
+    struct ppcz_prep_diameter_sampler sampler[PPCZ_MAX_CLASSES];
     double share[PPCZ_MAX_CLASSES], mean_area[PPCZ_MAX_CLASSES], number[PPCZ_MAX_CLASSES];
-    ppcz_grading_class_shares(s, share);
+    ppcz_prep_grading_class_shares(s, share);
     double number_total = 0;
     for (int c = 0; c < s->class_count; c++) {
-        prep_sampler_init(&sampler[c], s, c);
+        ppcz_prep_sampler_init(&sampler[c], s, c);
         double sum = 0;
-        for (int i = 1; i < PREP_SAMPLER_POINTS; i++) {
+        for (int i = 1; i < PPCZ_PREP_SAMPLER_POINTS; i++) {
             double dm = 0.5 * (sampler[c].diameter[i] + sampler[c].diameter[i - 1]);
             sum += (sampler[c].cumulative[i] - sampler[c].cumulative[i - 1]) * 0.25 * PPCZ_PI * dm * dm;
         }
@@ -237,7 +238,7 @@ static int draw_diameters(const struct ppcz_scene *s, struct prep_random *r, dou
                 }
                 list = grown;
             }
-            double d = prep_sampler_draw(&sampler[c], r);
+            double d = ppcz_prep_sampler_draw(&sampler[c], r);
             list[n++] = (struct drawn){d, c};
             area += 0.25 * PPCZ_PI * d * d;
         }
@@ -248,7 +249,7 @@ static int draw_diameters(const struct ppcz_scene *s, struct prep_random *r, dou
     return 0;
 }
 
-static int smallest_class(const struct ppcz_scene *s)
+static int smallest_class(const struct ppcz_prep_scene *s)
 {
     int best = 0;
     for (int c = 1; c < s->class_count; c++)
@@ -257,9 +258,9 @@ static int smallest_class(const struct ppcz_scene *s)
     return best;
 }
 
-static int pack(struct packer *p, struct ppcz_packing *out)
+static int pack(struct packer *p, struct ppcz_prep_packing *out)
 {
-    const struct ppcz_scene *s = p->scene;
+    const struct ppcz_prep_scene *s = p->scene;
     for (int i = 0; i < s->inclusion_count; i++)
         PPCZ_CALL(add_gravel(p, s->inclusion[i][0], s->inclusion[i][1], 0.5 * s->inclusion[i][2], -1));
     if (s->class_count == 0 || (s->fraction <= 0 && s->count <= 0))
@@ -292,10 +293,10 @@ static int pack(struct packer *p, struct ppcz_packing *out)
     /* Targeted filling: what the larger classes could not place goes to the
      * smallest class, until the target is met or no pocket is left. */
     int c = smallest_class(s), failures = 0;
-    struct prep_diameter_sampler sampler;
-    prep_sampler_init(&sampler, s, c);
+    struct ppcz_prep_diameter_sampler sampler;
+    ppcz_prep_sampler_init(&sampler, s, c);
     while (placed_area < target_area && failures < 200) {
-        double d = prep_sampler_draw(&sampler, &p->random), x, y, r = 0.5 * d;
+        double d = ppcz_prep_sampler_draw(&sampler, &p->random), x, y, r = 0.5 * d;
         if (placed_area + 0.5 * PPCZ_PI * r * r > target_area)
             break;
         if (try_place(p, r, &x, &y)) {
@@ -309,7 +310,7 @@ static int pack(struct packer *p, struct ppcz_packing *out)
     return 0;
 }
 
-double ppcz_packing_grading_deviation(const struct ppcz_scene *s, const struct ppcz_packing *p)
+double ppcz_prep_packing_grading_deviation(const struct ppcz_prep_scene *s, const struct ppcz_prep_packing *p)
 {
     double total = 0, worst = 0;
     for (int k = 0; k < p->count; k++)
@@ -324,22 +325,22 @@ double ppcz_packing_grading_deviation(const struct ppcz_scene *s, const struct p
             for (int k = 0; k < p->count; k++)
                 if (p->gravels[k].size_class >= 0 && 2 * p->gravels[k].radius < sieve)
                     below += p->gravels[k].radius * p->gravels[k].radius;
-            worst = fmax(worst, fabs(below / total - ppcz_grading_target_passing(s, sieve)));
+            worst = fmax(worst, fabs(below / total - ppcz_prep_grading_target_passing(s, sieve)));
         }
     return worst;
 }
 
-int ppcz_packing_create(const struct ppcz_scene *s, struct ppcz_packing **result)
+int ppcz_prep_packing_create(const struct ppcz_prep_scene *s, struct ppcz_prep_packing **result)
 {
-    double t0 = prep_seconds();
+    double t0 = ppcz_clock_seconds();
     *result = NULL;
-    struct ppcz_packing *out = calloc(1, sizeof *out);
+    struct ppcz_prep_packing *out = calloc(1, sizeof *out);
     struct packer p = {.scene = s, .wellbore_radius = 0.5 * s->wellbore_diameter};
     if (!out)
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "packing: no memory");
     out->specimen_area = s->width * s->height - PPCZ_PI * p.wellbore_radius * p.wellbore_radius;
     out->target_fraction = s->count > 0 ? 0 : s->fraction;
-    prep_random_seed(&p.random, s->seed);
+    ppcz_prep_random_seed(&p.random, s->seed);
     double smallest = 1e300;
     for (int c = 0; c < s->class_count; c++)
         smallest = fmin(smallest, s->class_max[c]);
@@ -360,7 +361,7 @@ int ppcz_packing_create(const struct ppcz_scene *s, struct ppcz_packing **result
     out->count = p.count;
     double area = 0;
     for (int k = 0; k < p.count; k++) {
-        const struct ppcz_gravel *g = &p.gravels[k];
+        const struct ppcz_prep_gravel *g = &p.gravels[k];
         area += PPCZ_PI * g->radius * g->radius;
         if (g->size_class >= 0) {
             out->per_class[g->size_class]++;
@@ -368,27 +369,27 @@ int ppcz_packing_create(const struct ppcz_scene *s, struct ppcz_packing **result
         }
     }
     out->achieved_fraction = area / out->specimen_area;
-    out->max_grading_deviation = ppcz_packing_grading_deviation(s, out);
-    out->seconds = prep_seconds() - t0;
+    out->max_grading_deviation = ppcz_prep_packing_grading_deviation(s, out);
+    out->seconds = ppcz_clock_seconds() - t0;
     if (s->count > 0 && out->rejected > 0) {
         rc = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s = %d: only %d gravels fit (min gap %g m); "
-                       "lower the count or the gap", ppcz_scene_origin(s, "packing", "count"),
+                       "lower the count or the gap", ppcz_prep_scene_origin(s, "packing", "count"),
                        s->count, s->count - out->rejected, s->min_gap);
     } else if (s->count == 0 && s->fraction > 0 && fabs(out->achieved_fraction - s->fraction) > 0.01) {
         rc = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s = %.4g cannot be packed: reached %.2f %% with a "
                        "min gap of %g m (lower the fraction or the gap, or add a smaller class)",
-                       ppcz_scene_origin(s, "packing", "fraction"), s->fraction,
+                       ppcz_prep_scene_origin(s, "packing", "fraction"), s->fraction,
                        100 * out->achieved_fraction, s->min_gap);
     }
     if (rc < 0) {
-        ppcz_packing_destroy(out);
+        ppcz_prep_packing_destroy(out);
         return rc;
     }
     *result = out;
     return 0;
 }
 
-void ppcz_packing_destroy(struct ppcz_packing *packing)
+void ppcz_prep_packing_destroy(struct ppcz_prep_packing *packing)
 {
     if (!packing)
         return;

@@ -24,20 +24,20 @@
 
 /* ------------------------------------------------------------------ scene */
 
-enum ppcz_grading { PPCZ_GRADING_FULLER_WALRAVEN = 0, PPCZ_GRADING_UNIFORM = 1 };
-enum ppcz_mesh_method { PPCZ_MESH_STRUCTURED = 0, PPCZ_MESH_CONFORMING = 1 };
-enum ppcz_insertion {
+enum ppcz_prep_grading { PPCZ_GRADING_FULLER_WALRAVEN = 0, PPCZ_GRADING_UNIFORM = 1 };
+enum ppcz_prep_mesh_method { PPCZ_MESH_STRUCTURED = 0, PPCZ_MESH_CONFORMING = 1 };
+enum ppcz_prep_insertion {
     PPCZ_INSERT_GLOBAL = 0, PPCZ_INSERT_REGION = 1, PPCZ_INSERT_LINE = 2, PPCZ_INSERT_NONE = 3
 };
-enum ppcz_penalty_rule { PPCZ_PENALTY_MODULUS = 0, PPCZ_PENALTY_FIXED = 1 };
-enum ppcz_injection_location { PPCZ_INJECT_WELLBORE = 0, PPCZ_INJECT_POINT = 1 };
-enum ppcz_injection_mode { PPCZ_INJECT_RATE = 0, PPCZ_INJECT_PRESSURE = 1 };
+enum ppcz_prep_penalty_rule { PPCZ_PENALTY_MODULUS = 0, PPCZ_PENALTY_FIXED = 1 };
+enum ppcz_prep_injection_location { PPCZ_INJECT_WELLBORE = 0, PPCZ_INJECT_POINT = 1 };
+enum ppcz_prep_injection_mode { PPCZ_INJECT_RATE = 0, PPCZ_INJECT_PRESSURE = 1 };
 
 #define PPCZ_MAX_CLASSES 8
 #define PPCZ_MAX_INCLUSIONS 64
 
 /* Bulk phase properties (SI: Pa, m^2, J/m^2). */
-struct ppcz_material {
+struct ppcz_prep_material {
     double young_modulus;       /* Pa */
     double poisson_ratio;
     double permeability;        /* intrinsic, m^2 */
@@ -49,11 +49,11 @@ struct ppcz_material {
 };
 
 /* The gravel-matrix interface: strengths and energies only. */
-struct ppcz_interface {
+struct ppcz_prep_interface {
     double tensile_strength, shear_strength, mode_I_energy, mode_II_energy;
 };
 
-struct ppcz_scene {
+struct ppcz_prep_scene {
     char path[512];             /* scene file, for messages and the deck header */
     char name[128];
 
@@ -63,7 +63,7 @@ struct ppcz_scene {
     double wellbore_diameter;   /* 0: no wellbore (m) */
     double wellbore_x, wellbore_y;
 
-    int mesh_method;            /* enum ppcz_mesh_method */
+    int mesh_method;            /* enum ppcz_prep_mesh_method */
     double mesh_size;           /* background element size (m) */
     double wellbore_mesh_size;  /* near the wellbore (conforming mesh) (m) */
     double gravel_mesh_size;    /* on gravel boundaries (conforming mesh) (m) */
@@ -72,7 +72,7 @@ struct ppcz_scene {
     double growth_ratio;        /* structured: cell growth outside the core band (1 = uniform) */
     int renumber;               /* 1: METIS nested-dissection node order */
 
-    int grading;                /* enum ppcz_grading */
+    int grading;                /* enum ppcz_prep_grading */
     int class_count;
     double class_min[PPCZ_MAX_CLASSES], class_max[PPCZ_MAX_CLASSES]; /* diameters (m) */
     double fraction;            /* gravel area / specimen area (wellbore excluded) */
@@ -82,8 +82,8 @@ struct ppcz_scene {
     int inclusion_count;        /* user-placed gravels, placed before the random ones */
     double inclusion[PPCZ_MAX_INCLUSIONS][3]; /* x, y, diameter (m) */
 
-    struct ppcz_material matrix, gravel;
-    struct ppcz_interface interface;
+    struct ppcz_prep_material matrix, gravel;
+    struct ppcz_prep_interface interface;
 
     double sigma_H, sigma_h;    /* in-situ compressive stresses, positive (Pa) */
     double sigma_H_azimuth;     /* direction of sigma_H from the x axis (rad) */
@@ -98,11 +98,11 @@ struct ppcz_scene {
     double fluid_bulk_modulus;  /* Pa; 0 = incompressible */
     double grain_bulk_modulus;  /* Pa; 0 = incompressible */
 
-    int insertion;              /* enum ppcz_insertion */
+    int insertion;              /* enum ppcz_prep_insertion */
     double region[4];           /* x0, y0, x1, y1 (m) */
     double line[4];             /* x0, y0, x1, y1 (m) */
     int element_form;           /* 14 (CPE4P bulk) or 10 (CPE4 bulk) */
-    int penalty_rule;           /* enum ppcz_penalty_rule */
+    int penalty_rule;           /* enum ppcz_prep_penalty_rule */
     double penalty_factor;      /* Kn = factor * E / h */
     double penalty_stiffness;   /* Kn for the fixed rule (Pa/m) */
     double shear_penalty_ratio; /* Ks / Kn */
@@ -113,8 +113,8 @@ struct ppcz_scene {
     int integration;            /* JPROPS(1): 0 nodal (the element's default), 1 Gauss */
     int conductance;            /* JPROPS(2): 0 per point (default), 1 element opening */
 
-    int injection_location;     /* enum ppcz_injection_location */
-    int injection_mode;         /* enum ppcz_injection_mode */
+    int injection_location;     /* enum ppcz_prep_injection_location */
+    int injection_mode;         /* enum ppcz_prep_injection_mode */
     double injection_rate;      /* m^3/s into the model of the given thickness */
     double injection_pressure;  /* Pa, pressure mode */
     double injection_duration;  /* s */
@@ -131,37 +131,39 @@ struct ppcz_scene {
 };
 
 /* Fill *scene with the documented defaults. */
-void ppcz_scene_defaults(struct ppcz_scene *scene);
+void ppcz_prep_scene_defaults(struct ppcz_prep_scene *scene);
 /* Read path over the current contents of *scene (call defaults first). */
-int ppcz_scene_read(struct ppcz_scene *scene, const char *path);
+int ppcz_prep_scene_read(struct ppcz_prep_scene *scene, const char *path);
 /* Apply one "section.key=value" override (--set). */
-int ppcz_scene_set(struct ppcz_scene *scene, const char *assignment);
+int ppcz_prep_scene_set(struct ppcz_prep_scene *scene, const char *assignment);
 /* Consistency checks across keys, after reading and overrides. */
-int ppcz_scene_validate(const struct ppcz_scene *scene);
+int ppcz_prep_scene_validate(const struct ppcz_prep_scene *scene);
 /* "file:line" where a key was set, or "default" / "--set": for messages. */
-const char *ppcz_scene_origin(const struct ppcz_scene *scene, const char *section,
-                              const char *key);
+const char *ppcz_prep_scene_origin(const struct ppcz_prep_scene *scene, const char *section,
+                                   const char *key);
+/* How many keys a scene knows (the table of scene.c, one row a key). */
+int ppcz_prep_scene_key_count(void);
 
 /* ---------------------------------------------------------------- grading */
 
 /* Walraven's planar passing fraction for A = D0/Dmax (eq 18 with P_k = 1). */
-double ppcz_walraven_passing(double a);
+double ppcz_prep_walraven_passing(double a);
 
 /* Target area share of each class (sums to 1). */
-void ppcz_grading_class_shares(const struct ppcz_scene *scene, double *share);
+void ppcz_prep_grading_class_shares(const struct ppcz_prep_scene *scene, double *share);
 /* Target share of gravel area with diameter below d (0..1), from the classes. */
-double ppcz_grading_target_passing(const struct ppcz_scene *scene, double d);
+double ppcz_prep_grading_target_passing(const struct ppcz_prep_scene *scene, double d);
 
 /* --------------------------------------------------------------- packing */
 
-struct ppcz_gravel {
+struct ppcz_prep_gravel {
     double x, y, radius;
     int size_class;             /* index into the scene's classes; -1 user inclusion */
 };
 
-struct ppcz_packing {
+struct ppcz_prep_packing {
     int count;
-    struct ppcz_gravel *gravels;
+    struct ppcz_prep_gravel *gravels;
     double specimen_area;       /* domain minus wellbore (m^2) */
     double achieved_fraction;
     double target_fraction;     /* 0 when a count was requested */
@@ -172,22 +174,22 @@ struct ppcz_packing {
     double seconds;
 };
 
-int ppcz_packing_create(const struct ppcz_scene *scene, struct ppcz_packing **packing);
-void ppcz_packing_destroy(struct ppcz_packing *packing);
+int ppcz_prep_packing_create(const struct ppcz_prep_scene *scene, struct ppcz_prep_packing **packing);
+void ppcz_prep_packing_destroy(struct ppcz_prep_packing *packing);
 /* Largest |placed - target| cumulative passing share, over sieves spanning the classes. */
-double ppcz_packing_grading_deviation(const struct ppcz_scene *scene,
-                                      const struct ppcz_packing *packing);
+double ppcz_prep_packing_grading_deviation(const struct ppcz_prep_scene *scene,
+                                           const struct ppcz_prep_packing *packing);
 
 /* ------------------------------------------------------------------ mesh */
 
-enum ppcz_phase { PPCZ_PHASE_MATRIX = 0, PPCZ_PHASE_GRAVEL = 1 };
+enum ppcz_prep_phase { PPCZ_PHASE_MATRIX = 0, PPCZ_PHASE_GRAVEL = 1 };
 
-struct ppcz_mesh {
+struct ppcz_prep_mesh {
     int node_count;
     double *xy;                 /* 2 per node */
     int quad_count;
     int *quad;                  /* 4 node indices per quad, counter-clockwise */
-    int *phase;                 /* enum ppcz_phase per quad */
+    int *phase;                 /* enum ppcz_prep_phase per quad */
     int *grain;                 /* gravel index (or entity tag) per quad, -1 matrix */
     double min_quality, mean_quality;   /* scaled Jacobian */
     double max_aspect;
@@ -195,32 +197,32 @@ struct ppcz_mesh {
     double seconds;
 };
 
-struct ppcz_mesh *ppcz_mesh_alloc(int node_count, int quad_count);
-void ppcz_mesh_destroy(struct ppcz_mesh *mesh);
+struct ppcz_prep_mesh *ppcz_prep_mesh_alloc(int node_count, int quad_count);
+void ppcz_prep_mesh_destroy(struct ppcz_prep_mesh *mesh);
 /* Orient every quad counter-clockwise, then measure quality; refuse inverted,
  * non-convex or degenerate quads (scaled Jacobian below min_quality). */
-int ppcz_mesh_check(struct ppcz_mesh *mesh, double min_quality);
+int ppcz_prep_mesh_check(struct ppcz_prep_mesh *mesh, double min_quality);
 /* Drop nodes no quad references; renumber densely. */
-int ppcz_mesh_compact(struct ppcz_mesh *mesh);
+int ppcz_prep_mesh_compact(struct ppcz_prep_mesh *mesh);
 
-int ppcz_structured_mesh(const struct ppcz_scene *scene, const struct ppcz_packing *packing,
-                         struct ppcz_mesh **mesh);
-int ppcz_conforming_mesh(const struct ppcz_scene *scene, const struct ppcz_packing *packing,
-                         struct ppcz_mesh **mesh);
+int ppcz_prep_structured_mesh(const struct ppcz_prep_scene *scene, const struct ppcz_prep_packing *packing,
+                              struct ppcz_prep_mesh **mesh);
+int ppcz_prep_conforming_mesh(const struct ppcz_prep_scene *scene, const struct ppcz_prep_packing *packing,
+                              struct ppcz_prep_mesh **mesh);
 /* A user's .geo (meshed here) or .msh: surface physical groups "matrix" and "gravel". */
-int ppcz_user_mesh(const struct ppcz_scene *scene, const char *path, struct ppcz_mesh **mesh);
+int ppcz_prep_user_mesh(const struct ppcz_prep_scene *scene, const char *path, struct ppcz_prep_mesh **mesh);
 
-int ppcz_write_geo(const struct ppcz_scene *scene, const struct ppcz_packing *packing,
-                   const char *path);
+int ppcz_prep_write_geo(const struct ppcz_prep_scene *scene, const struct ppcz_prep_packing *packing,
+                        const char *path);
 
 /* -------------------------------------------------------------- cohesive */
 
-enum ppcz_cohesive_class {
+enum ppcz_prep_cohesive_class {
     PPCZ_COH_MATRIX = 0, PPCZ_COH_GRAVEL = 1, PPCZ_COH_INTERFACE = 2, PPCZ_COH_CLASSES = 3
 };
 
 /* The model after insertion: bulk nodes first, then middle (fluid) nodes. */
-struct ppcz_model {
+struct ppcz_prep_model {
     int node_count;
     int bulk_node_count;        /* nodes [0, bulk_node_count) carry ux, uy (, p) */
     double *xy;
@@ -229,7 +231,7 @@ struct ppcz_model {
     int *phase;
     int cohesive_count;
     int *cohesive;              /* 6 per element, the PPCZ node order */
-    int *cohesive_class;        /* enum ppcz_cohesive_class */
+    int *cohesive_class;        /* enum ppcz_prep_cohesive_class */
     int class_count[PPCZ_COH_CLASSES];
     int interior_edge_count;    /* edges shared by two quads, inserted or not */
     int injection_node;         /* middle node receiving the injection, -1 none */
@@ -242,28 +244,28 @@ struct ppcz_model {
 };
 enum { PPCZ_ON_LEFT = 1, PPCZ_ON_RIGHT = 2, PPCZ_ON_BOTTOM = 4, PPCZ_ON_TOP = 8 };
 
-int ppcz_insert_cohesive(const struct ppcz_scene *scene, const struct ppcz_mesh *mesh,
-                         struct ppcz_model **model);
-void ppcz_model_destroy(struct ppcz_model *model);
+int ppcz_prep_insert_cohesive(const struct ppcz_prep_scene *scene, const struct ppcz_prep_mesh *mesh,
+                              struct ppcz_prep_model **model);
+void ppcz_prep_model_destroy(struct ppcz_prep_model *model);
 
 /* Renumber nodes by METIS nested dissection of the nodal graph (locality and
  * fill), then order each element list by its smallest node. */
-int ppcz_renumber(struct ppcz_model *model);
+int ppcz_prep_renumber(struct ppcz_prep_model *model);
 
 /* ------------------------------------------------------------------ deck */
 
-struct ppcz_deck_info {
+struct ppcz_prep_deck_info {
     const char *scene_path;
     const char *geometry_path;  /* user geometry, or NULL */
-    const struct ppcz_packing *packing;  /* NULL for user geometry */
-    const struct ppcz_mesh *mesh;
+    const struct ppcz_prep_packing *packing;  /* NULL for user geometry */
+    const struct ppcz_prep_mesh *mesh;
 };
 
 /* Write the deck to path through a temporary file renamed at the end. */
-int ppcz_write_deck(const struct ppcz_scene *scene, const struct ppcz_model *model,
-                    const struct ppcz_deck_info *info, const char *path);
+int ppcz_prep_write_deck(const struct ppcz_prep_scene *scene, const struct ppcz_prep_model *model,
+                         const struct ppcz_prep_deck_info *info, const char *path);
 /* The 16 PPCZ properties of one cohesive class (uel/ppcz_uel.h order). */
-void ppcz_cohesive_properties(const struct ppcz_scene *scene, int cohesive_class,
-                              double mesh_size, double props[16]);
+void ppcz_prep_cohesive_properties(const struct ppcz_prep_scene *scene, int cohesive_class,
+                                   double mesh_size, double props[16]);
 
 #endif

@@ -2,6 +2,7 @@
  * gravel (or reads the user's geometry), meshes, inserts the cohesive
  * elements, renumbers and writes the deck, reporting each stage. */
 #include "prep_internal.h"
+#include "ppcz_clock.h"
 #include "ppcz_error.h"
 
 #include <stdio.h>
@@ -25,16 +26,16 @@ struct options {
     int quiet;
 };
 
-static int run(const struct options *o, struct ppcz_scene *s)
+static int run(const struct options *o, struct ppcz_prep_scene *s)
 {
-    double t0 = prep_seconds();
-    struct ppcz_packing *packing = NULL;
-    struct ppcz_mesh *mesh = NULL;
-    struct ppcz_model *model = NULL;
+    double t0 = ppcz_clock_seconds();
+    struct ppcz_prep_packing *packing = NULL;
+    struct ppcz_prep_mesh *mesh = NULL;
+    struct ppcz_prep_model *model = NULL;
     int rc = 0;
     FILE *out = o->quiet ? NULL : stdout;
     if (!o->geometry) {
-        rc = ppcz_packing_create(s, &packing);
+        rc = ppcz_prep_packing_create(s, &packing);
         if (rc == 0 && out) {
             char target[48] = "a count asked"; /* target_fraction is 0 then */
             if (packing->target_fraction > 0)
@@ -49,18 +50,18 @@ static int run(const struct options *o, struct ppcz_scene *s)
                         packing->class_area[c] / packing->specimen_area);
         }
         if (rc == 0 && o->geo_out) {
-            rc = ppcz_write_geo(s, packing, o->geo_out);
+            rc = ppcz_prep_write_geo(s, packing, o->geo_out);
             if (rc == 0 && out)
                 fprintf(out, "geometry script: %s\n", o->geo_out);
         }
     }
     if (rc == 0 && o->deck) {
         if (o->geometry)
-            rc = ppcz_user_mesh(s, o->geometry, &mesh);
+            rc = ppcz_prep_user_mesh(s, o->geometry, &mesh);
         else if (s->mesh_method == PPCZ_MESH_CONFORMING)
-            rc = ppcz_conforming_mesh(s, packing, &mesh);
+            rc = ppcz_prep_conforming_mesh(s, packing, &mesh);
         else
-            rc = ppcz_structured_mesh(s, packing, &mesh);
+            rc = ppcz_prep_structured_mesh(s, packing, &mesh);
     }
     if (rc == 0 && mesh && out) {
         int gravel = 0;
@@ -73,9 +74,9 @@ static int run(const struct options *o, struct ppcz_scene *s)
                 mesh->max_edge, mesh->seconds);
     }
     if (rc == 0 && mesh)
-        rc = ppcz_insert_cohesive(s, mesh, &model);
+        rc = ppcz_prep_insert_cohesive(s, mesh, &model);
     if (rc == 0 && model && s->renumber)
-        rc = ppcz_renumber(model);
+        rc = ppcz_prep_renumber(model);
     if (rc == 0 && model && out)
         fprintf(out, "cohesive: %d elements (matrix %d, gravel %d, interface %d) on %d interior edges; "
                 "%d nodes (%d fracture-fluid); %d wall vertices joined to injection node %d; %.2f s\n",
@@ -84,21 +85,21 @@ static int run(const struct options *o, struct ppcz_scene *s)
                 model->node_count - model->bulk_node_count, model->wall_middle_count,
                 model->injection_node + 1, model->seconds);
     if (rc == 0 && model) {
-        struct ppcz_deck_info info = {o->scene, o->geometry, packing, mesh};
-        rc = ppcz_write_deck(s, model, &info, o->deck);
+        struct ppcz_prep_deck_info info = {o->scene, o->geometry, packing, mesh};
+        rc = ppcz_prep_write_deck(s, model, &info, o->deck);
     }
     if (rc == 0 && out && o->deck)
-        fprintf(out, "deck: %s, %.2f s in all\n", o->deck, prep_seconds() - t0);
-    ppcz_model_destroy(model);
-    ppcz_mesh_destroy(mesh);
-    ppcz_packing_destroy(packing);
+        fprintf(out, "deck: %s, %.2f s in all\n", o->deck, ppcz_clock_seconds() - t0);
+    ppcz_prep_model_destroy(model);
+    ppcz_prep_mesh_destroy(mesh);
+    ppcz_prep_packing_destroy(packing);
     return rc;
 }
 
 int main(int argc, char **argv)
 {
     struct options o = {0};
-    static struct ppcz_scene scene;
+    static struct ppcz_prep_scene scene;
     const char **sets = calloc((size_t)argc, sizeof *sets);
     int set_count = 0;
     if (!sets)
@@ -135,12 +136,12 @@ int main(int argc, char **argv)
         free(sets);
         return 1;
     }
-    ppcz_scene_defaults(&scene);
-    int rc = ppcz_scene_read(&scene, o.scene);
+    ppcz_prep_scene_defaults(&scene);
+    int rc = ppcz_prep_scene_read(&scene, o.scene);
     for (int i = 0; rc == 0 && i < set_count; i++)
-        rc = ppcz_scene_set(&scene, sets[i]);
+        rc = ppcz_prep_scene_set(&scene, sets[i]);
     if (rc == 0)
-        rc = ppcz_scene_validate(&scene);
+        rc = ppcz_prep_scene_validate(&scene);
     if (rc == 0)
         rc = run(&o, &scene);
     free(sets);

@@ -1,7 +1,5 @@
-/* random.c: the seedable generator behind reproducible specimens, and a clock. */
+/* random.c: the seedable generator behind reproducible specimens. */
 #include "prep_internal.h"
-
-#include <time.h>
 
 static uint64_t splitmix64(uint64_t *x)
 {
@@ -11,7 +9,7 @@ static uint64_t splitmix64(uint64_t *x)
     return z ^ (z >> 31);
 }
 
-void prep_random_seed(struct prep_random *r, uint64_t seed)
+void ppcz_prep_random_seed(struct ppcz_prep_random *r, uint64_t seed)
 {
     for (int i = 0; i < 4; i++)
         r->s[i] = splitmix64(&seed);
@@ -19,7 +17,7 @@ void prep_random_seed(struct prep_random *r, uint64_t seed)
 
 static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
-double prep_random_uniform(struct prep_random *r)
+double ppcz_prep_random_uniform(struct ppcz_prep_random *r)
 {
     uint64_t *s = r->s;
     uint64_t result = rotl(s[1] * 5, 7) * 9;
@@ -31,11 +29,4 @@ double prep_random_uniform(struct prep_random *r)
     s[2] ^= t;
     s[3] = rotl(s[3], 45);
     return (double)(result >> 11) * 0x1.0p-53;
-}
-
-double prep_seconds(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }

@@ -29,7 +29,7 @@ static int by_u64(const void *a, const void *b)
 }
 
 /* Build the CSR nodal graph (no self loops) from the element cliques. */
-static int nodal_graph(const struct ppcz_model *m, idx_t **xadj_out, idx_t **adjncy_out)
+static int nodal_graph(const struct ppcz_prep_model *m, idx_t **xadj_out, idx_t **adjncy_out)
 {
     size_t pairs = (size_t)m->quad_count * 12 + (size_t)m->cohesive_count * 30;
     uint64_t *edge = malloc((pairs ? pairs : 1) * sizeof *edge);
@@ -120,7 +120,7 @@ static int reorder(int *nodes, int *attribute, int count, int width, const int *
     return 0;
 }
 
-int ppcz_renumber(struct ppcz_model *m)
+int ppcz_prep_renumber(struct ppcz_prep_model *m)
 {
     idx_t *xadj = NULL, *adjncy = NULL;
     PPCZ_CALL(nodal_graph(m, &xadj, &adjncy));

@@ -1,7 +1,7 @@
 /* scene.c: the scene file (INI, read with libinih) and its --set overrides.
  *
  * One table lists every key: section, name, kind, where it lands in struct
- * ppcz_scene and the factor that converts the documented unit to SI.  The
+ * ppcz_prep_scene and the factor that converts the documented unit to SI.  The
  * reader, the overrides and docs/scene.md all follow that table, so a key
  * cannot be accepted in one place and unknown in another. */
 #include "ppcz_prep.h"
@@ -26,7 +26,7 @@ struct scene_key {
     const char *choices;    /* K_ENUM: names separated by '|', value = position */
 };
 
-#define F(member) offsetof(struct ppcz_scene, member)
+#define F(member) offsetof(struct ppcz_prep_scene, member)
 #define MPA 1e6
 #define GPA 1e9
 #define DEG (PPCZ_PI / 180.0)
@@ -120,7 +120,7 @@ static const struct scene_key keys[] = {
 static _Thread_local int key_line[KEY_COUNT];
 static _Thread_local char key_file[512];
 
-void ppcz_scene_defaults(struct ppcz_scene *s)
+void ppcz_prep_scene_defaults(struct ppcz_prep_scene *s)
 {
     memset(s, 0, sizeof *s);
     memset(key_line, 0, sizeof key_line);
@@ -135,9 +135,9 @@ void ppcz_scene_defaults(struct ppcz_scene *s)
     s->grading = PPCZ_GRADING_FULLER_WALRAVEN;
     s->seed = 1;
     s->min_gap = 0.001;
-    s->matrix = (struct ppcz_material){36.7e9, 0.248, 0.57e-15, 0.1, 8.1e6, 81e6, 40, 1800};
-    s->gravel = (struct ppcz_material){50.1e9, 0.247, 0.12e-15, 0.05, 12.4e6, 124e6, 100, 4500};
-    s->interface = (struct ppcz_interface){7.4e6, 74e6, 20, 900};
+    s->matrix = (struct ppcz_prep_material){36.7e9, 0.248, 0.57e-15, 0.1, 8.1e6, 81e6, 40, 1800};
+    s->gravel = (struct ppcz_prep_material){50.1e9, 0.247, 0.12e-15, 0.05, 12.4e6, 124e6, 100, 4500};
+    s->interface = (struct ppcz_prep_interface){7.4e6, 74e6, 20, 900};
     s->viscosity = 0.12;
     s->power_law_index = 1;
     s->leakoff = 1e-14;
@@ -217,7 +217,7 @@ static int parse_list(const char *text, double *values, int max, const char *sep
 }
 
 /* Apply value to key k; on failure write a message into why. */
-static int apply_key(struct ppcz_scene *s, int k, const char *value, char *why, size_t why_size)
+static int apply_key(struct ppcz_prep_scene *s, int k, const char *value, char *why, size_t why_size)
 {
     const struct scene_key *key = &keys[k];
     char *base = (char *)s + key->offset;
@@ -329,7 +329,7 @@ static int apply_key(struct ppcz_scene *s, int k, const char *value, char *why, 
 struct reader_state {
     FILE *file;
     int line;
-    struct ppcz_scene *scene;
+    struct ppcz_prep_scene *scene;
     int error_line;
     char message[512];
 };
@@ -367,7 +367,7 @@ static int scene_handler(void *user, const char *section, const char *name, cons
     return 1;
 }
 
-int ppcz_scene_read(struct ppcz_scene *scene, const char *path)
+int ppcz_prep_scene_read(struct ppcz_prep_scene *scene, const char *path)
 {
     struct reader_state state = {.scene = scene};
     state.file = fopen(path, "r");
@@ -386,7 +386,7 @@ int ppcz_scene_read(struct ppcz_scene *scene, const char *path)
     return 0;
 }
 
-int ppcz_scene_set(struct ppcz_scene *scene, const char *assignment)
+int ppcz_prep_scene_set(struct ppcz_prep_scene *scene, const char *assignment)
 {
     char section[64], name[128], why[400];
     const char *dot = strchr(assignment, '.'), *eq = strchr(assignment, '=');
@@ -408,7 +408,7 @@ int ppcz_scene_set(struct ppcz_scene *scene, const char *assignment)
     return 0;
 }
 
-const char *ppcz_scene_origin(const struct ppcz_scene *scene, const char *section, const char *key)
+const char *ppcz_prep_scene_origin(const struct ppcz_prep_scene *scene, const char *section, const char *key)
 {
     static _Thread_local char origin[600];
     (void)scene;
@@ -422,60 +422,60 @@ const char *ppcz_scene_origin(const struct ppcz_scene *scene, const char *sectio
     return origin;
 }
 
-int ppcz_scene_validate(const struct ppcz_scene *s)
+int ppcz_prep_scene_validate(const struct ppcz_prep_scene *s)
 {
     double r = 0.5 * s->wellbore_diameter;
     PPCZ_CHECK(fabs(s->wellbore_x) + r < 0.5 * s->width && fabs(s->wellbore_y) + r < 0.5 * s->height,
                PPCZ_ERR_INPUT, "%s: the wellbore does not fit inside the domain",
-               ppcz_scene_origin(s, "wellbore", "diameter_m"));
+               ppcz_prep_scene_origin(s, "wellbore", "diameter_m"));
     PPCZ_CHECK(s->mesh_size < 0.5 * fmin(s->width, s->height), PPCZ_ERR_INPUT,
                "%s: mesh size %g m leaves fewer than 2 elements across the domain",
-               ppcz_scene_origin(s, "mesh", "size_m"), s->mesh_size);
+               ppcz_prep_scene_origin(s, "mesh", "size_m"), s->mesh_size);
     PPCZ_CHECK(s->fraction == 0 || s->count == 0, PPCZ_ERR_INPUT,
                "%s: give either packing.fraction or packing.count, not both",
-               ppcz_scene_origin(s, "packing", "count"));
+               ppcz_prep_scene_origin(s, "packing", "count"));
     PPCZ_CHECK((s->fraction == 0 && s->count == 0) || s->class_count > 0, PPCZ_ERR_INPUT,
                "%s: gravel requested but no size classes (packing.classes_mm)",
-               ppcz_scene_origin(s, "packing", "fraction"));
+               ppcz_prep_scene_origin(s, "packing", "fraction"));
     PPCZ_CHECK(s->dt_min <= s->dt_initial && s->dt_initial <= s->dt_max, PPCZ_ERR_INPUT,
                "%s: need min_increment_s <= initial_increment_s <= max_increment_s",
-               ppcz_scene_origin(s, "time", "initial_increment_s"));
+               ppcz_prep_scene_origin(s, "time", "initial_increment_s"));
     PPCZ_CHECK(!(s->insertion == PPCZ_INSERT_LINE &&
                  s->line[0] == s->line[2] && s->line[1] == s->line[3]),
                PPCZ_ERR_INPUT, "%s: line insertion needs a line of non-zero length",
-               ppcz_scene_origin(s, "cohesive", "line_m"));
+               ppcz_prep_scene_origin(s, "cohesive", "line_m"));
     PPCZ_CHECK(!(s->insertion == PPCZ_INSERT_REGION &&
                  (s->region[2] <= s->region[0] || s->region[3] <= s->region[1])),
                PPCZ_ERR_INPUT, "%s: region insertion needs x0 < x1 and y0 < y1",
-               ppcz_scene_origin(s, "cohesive", "region_m"));
+               ppcz_prep_scene_origin(s, "cohesive", "region_m"));
     PPCZ_CHECK(!(s->injection_location == PPCZ_INJECT_WELLBORE && s->wellbore_diameter == 0 &&
                  s->insertion != PPCZ_INSERT_NONE),
                PPCZ_ERR_INPUT, "%s: injection at the wellbore, but the scene has no wellbore "
-               "(set injection.location = point)", ppcz_scene_origin(s, "injection", "location"));
+               "(set injection.location = point)", ppcz_prep_scene_origin(s, "injection", "location"));
     /* a pressure-controlled injection holds every fracture-fluid node at the
      * injection pressure, which would override the outlet's p0 */
     PPCZ_CHECK(!(s->fracture_outlet && s->injection_mode == PPCZ_INJECT_PRESSURE),
                PPCZ_ERR_INPUT, "%s: a fracture outlet needs injection.mode = rate (the pressure "
                "mode holds all the fracture fluid at the injection pressure)",
-               ppcz_scene_origin(s, "boundary", "fracture_outlet"));
+               ppcz_prep_scene_origin(s, "boundary", "fracture_outlet"));
     for (int i = 0; i < s->inclusion_count; i++) {
         const double *a = s->inclusion[i];
         PPCZ_CHECK(fabs(a[0]) + a[2] / 2 <= s->width / 2 && fabs(a[1]) + a[2] / 2 <= s->height / 2,
                    PPCZ_ERR_INPUT, "%s: inclusion %d at (%g, %g) m leaves the domain",
-                   ppcz_scene_origin(s, "packing", "inclusions_mm"), i + 1, a[0], a[1]);
+                   ppcz_prep_scene_origin(s, "packing", "inclusions_mm"), i + 1, a[0], a[1]);
         if (r > 0)
             PPCZ_CHECK(hypot(a[0] - s->wellbore_x, a[1] - s->wellbore_y) >= r + a[2] / 2,
                        PPCZ_ERR_INPUT, "%s: inclusion %d overlaps the wellbore",
-                       ppcz_scene_origin(s, "packing", "inclusions_mm"), i + 1);
+                       ppcz_prep_scene_origin(s, "packing", "inclusions_mm"), i + 1);
         for (int j = 0; j < i; j++) {
             const double *b = s->inclusion[j];
             PPCZ_CHECK(hypot(a[0] - b[0], a[1] - b[1]) >= 0.5 * (a[2] + b[2]) + s->min_gap,
                        PPCZ_ERR_INPUT, "%s: inclusions %d and %d overlap (closer than min_gap_mm)",
-                       ppcz_scene_origin(s, "packing", "inclusions_mm"), j + 1, i + 1);
+                       ppcz_prep_scene_origin(s, "packing", "inclusions_mm"), j + 1, i + 1);
         }
     }
     return 0;
 }
 
 /* For docs and tests: the number of keys the scene knows. */
-int ppcz_scene_key_count(void) { return KEY_COUNT; }
+int ppcz_prep_scene_key_count(void) { return KEY_COUNT; }

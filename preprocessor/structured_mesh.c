@@ -5,6 +5,7 @@
  * in (staircase interfaces); quads whose centroid is in the wellbore are
  * removed (a staircase hole).  Any packing fraction meshes. */
 #include "prep_internal.h"
+#include "ppcz_clock.h"
 #include "ppcz_error.h"
 
 #include <math.h>
@@ -62,10 +63,10 @@ static int cell_below(const double *lines, int n, double x)
     return lo;
 }
 
-int ppcz_structured_mesh(const struct ppcz_scene *s, const struct ppcz_packing *packing,
-                         struct ppcz_mesh **result)
+int ppcz_prep_structured_mesh(const struct ppcz_prep_scene *s, const struct ppcz_prep_packing *packing,
+                              struct ppcz_prep_mesh **result)
 {
-    double t0 = prep_seconds();
+    double t0 = ppcz_clock_seconds();
     *result = NULL;
     /* Symmetric lines put grid lines through the centre (KGD and Sneddon lines). */
     double *gx = NULL, *gy = NULL;
@@ -76,9 +77,9 @@ int ppcz_structured_mesh(const struct ppcz_scene *s, const struct ppcz_packing *
         free(gy);
         return PPCZ_FAIL(nx < 0 || ny < 0 ? PPCZ_ERR_NOMEM : PPCZ_ERR_INPUT,
                          "%s: %d x %d quads is too many (or no memory)",
-                         ppcz_scene_origin(s, "mesh", "size_m"), nx, ny);
+                         ppcz_prep_scene_origin(s, "mesh", "size_m"), nx, ny);
     }
-    struct ppcz_mesh *m = ppcz_mesh_alloc((nx + 1) * (ny + 1), nx * ny);
+    struct ppcz_prep_mesh *m = ppcz_prep_mesh_alloc((nx + 1) * (ny + 1), nx * ny);
     if (!m) {
         free(gx);
         free(gy);
@@ -99,7 +100,7 @@ int ppcz_structured_mesh(const struct ppcz_scene *s, const struct ppcz_packing *
         }
     /* Phase by centroid: visit only the cells under each gravel. */
     for (int k = 0; packing && k < packing->count; k++) {
-        const struct ppcz_gravel *g = &packing->gravels[k];
+        const struct ppcz_prep_gravel *g = &packing->gravels[k];
         int i0 = cell_below(gx, nx, g->x - g->radius), i1 = cell_below(gx, nx, g->x + g->radius);
         int j0 = cell_below(gy, ny, g->y - g->radius), j1 = cell_below(gy, ny, g->y + g->radius);
         for (int j = j0; j <= j1; j++)
@@ -128,14 +129,14 @@ int ppcz_structured_mesh(const struct ppcz_scene *s, const struct ppcz_packing *
     }
     free(gx);
     free(gy);
-    int rc = ppcz_mesh_compact(m);
+    int rc = ppcz_prep_mesh_compact(m);
     if (rc == 0)
-        rc = ppcz_mesh_check(m, s->min_quality);
+        rc = ppcz_prep_mesh_check(m, s->min_quality);
     if (rc < 0) {
-        ppcz_mesh_destroy(m);
+        ppcz_prep_mesh_destroy(m);
         return rc;
     }
-    m->seconds = prep_seconds() - t0;
+    m->seconds = ppcz_clock_seconds() - t0;
     *result = m;
     return 0;
 }

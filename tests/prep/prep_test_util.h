@@ -59,9 +59,9 @@ static inline char *read_text(const char *path, size_t *size)
 
 /* A scene with no gravel, no wellbore, a structured mesh of n x n quads on a
  * square of side 1, global insertion, injection at the centre point. */
-static inline void small_scene(struct ppcz_scene *s, int n)
+static inline void small_scene(struct ppcz_prep_scene *s, int n)
 {
-    ppcz_scene_defaults(s);
+    ppcz_prep_scene_defaults(s);
     s->width = s->height = 1.0;
     s->mesh_size = 1.0 / n;
     s->insertion = PPCZ_INSERT_GLOBAL;

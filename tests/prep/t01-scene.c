@@ -7,15 +7,15 @@
 static const char *scene_path = PPCZ_TEST_DIR "t01.ini";
 
 /* Read text as a scene; return the status, message in ppcz_error_message(). */
-static int read_scene(const char *text, struct ppcz_scene *s)
+static int read_scene(const char *text, struct ppcz_prep_scene *s)
 {
     ppcz_error_clear();
-    ppcz_scene_defaults(s);
+    ppcz_prep_scene_defaults(s);
     if (write_text(scene_path, text) != 0)
         return -99;
-    int rc = ppcz_scene_read(s, scene_path);
+    int rc = ppcz_prep_scene_read(s, scene_path);
     if (rc == 0)
-        rc = ppcz_scene_validate(s);
+        rc = ppcz_prep_scene_validate(s);
     return rc;
 }
 
@@ -29,7 +29,7 @@ static int message_has(const char *needle)
 
 int main(void)
 {
-    struct ppcz_scene s;
+    struct ppcz_prep_scene s;
     /* Units: GPa, MPa, um^2, mm, mPa s, degrees go to SI. */
     CHECK(read_scene("[matrix]\nyoung_modulus_gpa = 18\npermeability_um2 = 1e-3\n"
                      "tensile_strength_mpa = 3\n[packing]\nclasses_mm = 90-100, 40-50, 10-20\n"
@@ -84,22 +84,22 @@ int main(void)
     CHECK(s.inclusion_count == 2 && fabs(s.inclusion[1][0] - 0.12) < 1e-15);
     /* A missing file. */
     ppcz_error_clear();
-    ppcz_scene_defaults(&s);
-    CHECK(ppcz_scene_read(&s, PPCZ_TEST_DIR "no-such-scene.ini") == PPCZ_ERR_IO);
+    ppcz_prep_scene_defaults(&s);
+    CHECK(ppcz_prep_scene_read(&s, PPCZ_TEST_DIR "no-such-scene.ini") == PPCZ_ERR_IO);
 
     /* --set overrides any key, and rejects what the file would reject. */
     CHECK(read_scene("[matrix]\nyoung_modulus_gpa = 18\n[injection]\nlocation = point\n", &s) == 0);
     ppcz_error_clear();
-    CHECK(ppcz_scene_set(&s, "matrix.young_modulus_gpa=9") == 0 && s.matrix.young_modulus == 9e9);
-    CHECK(ppcz_scene_set(&s, "packing.seed=42") == 0 && s.seed == 42);
-    CHECK(ppcz_scene_set(&s, "cohesive.insertion=line") == 0 && s.insertion == PPCZ_INSERT_LINE);
-    CHECK(ppcz_scene_set(&s, "matrix.young_modulus_gpa=abc") < 0);
+    CHECK(ppcz_prep_scene_set(&s, "matrix.young_modulus_gpa=9") == 0 && s.matrix.young_modulus == 9e9);
+    CHECK(ppcz_prep_scene_set(&s, "packing.seed=42") == 0 && s.seed == 42);
+    CHECK(ppcz_prep_scene_set(&s, "cohesive.insertion=line") == 0 && s.insertion == PPCZ_INSERT_LINE);
+    CHECK(ppcz_prep_scene_set(&s, "matrix.young_modulus_gpa=abc") < 0);
     CHECK(message_has("'matrix.young_modulus_gpa' needs a number"));
     ppcz_error_clear();
-    CHECK(ppcz_scene_set(&s, "matrix.youngs=3") < 0);
+    CHECK(ppcz_prep_scene_set(&s, "matrix.youngs=3") < 0);
     CHECK(message_has("unknown key 'matrix.youngs'"));
     ppcz_error_clear();
-    CHECK(ppcz_scene_set(&s, "nonsense") < 0);
+    CHECK(ppcz_prep_scene_set(&s, "nonsense") < 0);
     CHECK(message_has("expected section.key=value"));
     /* A fracture outlet with a pressure-controlled injection: refused by
      * the outlet's line (the pressure would hold the outlet nodes too). */

@@ -9,18 +9,18 @@
 
 /* Smallest clearance (centre distance minus both radii minus the gap) over
  * all pairs, walls and wellbore: >= 0 when the packing is valid. */
-static double worst_clearance(const struct ppcz_scene *s, const struct ppcz_packing *p)
+static double worst_clearance(const struct ppcz_prep_scene *s, const struct ppcz_prep_packing *p)
 {
     double worst = 1e300, rw = 0.5 * s->wellbore_diameter;
     /* bucket by x to keep the pair loop short */
     for (int i = 0; i < p->count; i++) {
-        const struct ppcz_gravel *a = &p->gravels[i];
+        const struct ppcz_prep_gravel *a = &p->gravels[i];
         worst = fmin(worst, 0.5 * s->width - fabs(a->x) - a->radius);
         worst = fmin(worst, 0.5 * s->height - fabs(a->y) - a->radius);
         if (rw > 0)
             worst = fmin(worst, hypot(a->x - s->wellbore_x, a->y - s->wellbore_y) - rw - a->radius - s->min_gap);
         for (int j = i + 1; j < p->count; j++) {
-            const struct ppcz_gravel *b = &p->gravels[j];
+            const struct ppcz_prep_gravel *b = &p->gravels[j];
             double reach = a->radius + b->radius + s->min_gap;
             if (fabs(a->x - b->x) > reach || fabs(a->y - b->y) > reach)
                 continue;
@@ -30,7 +30,7 @@ static double worst_clearance(const struct ppcz_scene *s, const struct ppcz_pack
     return worst;
 }
 
-static int same_gravels(const struct ppcz_packing *a, const struct ppcz_packing *b)
+static int same_gravels(const struct ppcz_prep_packing *a, const struct ppcz_prep_packing *b)
 {
     if (a->count != b->count)
         return 0;
@@ -41,9 +41,9 @@ static int same_gravels(const struct ppcz_packing *a, const struct ppcz_packing 
     return 1;
 }
 
-static void field_scene(struct ppcz_scene *s, double fraction, uint64_t seed)
+static void field_scene(struct ppcz_prep_scene *s, double fraction, uint64_t seed)
 {
-    ppcz_scene_defaults(s);
+    ppcz_prep_scene_defaults(s);
     s->width = s->height = 2;
     s->wellbore_diameter = 0.166;
     s->class_count = 3;
@@ -58,9 +58,9 @@ static void field_scene(struct ppcz_scene *s, double fraction, uint64_t seed)
     s->seed = seed;
 }
 
-static void validation_scene(struct ppcz_scene *s, double fraction, int count, uint64_t seed)
+static void validation_scene(struct ppcz_prep_scene *s, double fraction, int count, uint64_t seed)
 {
-    ppcz_scene_defaults(s);
+    ppcz_prep_scene_defaults(s);
     s->width = s->height = 0.3;
     s->class_count = 1;
     s->class_min[0] = 0.005;
@@ -72,11 +72,11 @@ static void validation_scene(struct ppcz_scene *s, double fraction, int count, u
     s->seed = seed;
 }
 
-static void check_packing(const char *label, const struct ppcz_scene *s, double target)
+static void check_packing(const char *label, const struct ppcz_prep_scene *s, double target)
 {
-    struct ppcz_packing *p = NULL;
+    struct ppcz_prep_packing *p = NULL;
     ppcz_error_clear();
-    int rc = ppcz_packing_create(s, &p);
+    int rc = ppcz_prep_packing_create(s, &p);
     CHECK_MSG(rc == 0, label);
     if (rc != 0) {
         printf("  %s: %s\n", label, ppcz_error_message());
@@ -95,27 +95,27 @@ static void check_packing(const char *label, const struct ppcz_scene *s, double 
         printf("%s%d", c ? ", " : "", p->per_class[c]);
     printf(" per class), largest deviation from the grading curve %.2f points, %.2f s\n",
            100 * p->max_grading_deviation, p->seconds);
-    ppcz_packing_destroy(p);
+    ppcz_prep_packing_destroy(p);
 }
 
 int main(void)
 {
     /* The Walraven formula and the class windows. */
-    CHECK(fabs(ppcz_walraven_passing(1) - 0.993) < 1e-12);
-    CHECK(ppcz_walraven_passing(0) == 0);
+    CHECK(fabs(ppcz_prep_walraven_passing(1) - 0.993) < 1e-12);
+    CHECK(ppcz_prep_walraven_passing(0) == 0);
     int monotone = 1;
     for (int i = 1; i <= 100; i++)
-        monotone &= ppcz_walraven_passing(i / 100.0) > ppcz_walraven_passing((i - 1) / 100.0);
+        monotone &= ppcz_prep_walraven_passing(i / 100.0) > ppcz_prep_walraven_passing((i - 1) / 100.0);
     CHECK(monotone);
-    struct ppcz_scene s;
+    struct ppcz_prep_scene s;
     field_scene(&s, 0.62, 1);
     double share[PPCZ_MAX_CLASSES];
-    ppcz_grading_class_shares(&s, share);
+    ppcz_prep_grading_class_shares(&s, share);
     CHECK(fabs(share[0] + share[1] + share[2] - 1) < 1e-12);
     CHECK(share[2] > share[1] && share[1] > share[0]); /* Fuller: fines hold most area */
-    CHECK(fabs(ppcz_grading_target_passing(&s, 0.1) - 1) < 1e-12);
-    CHECK(ppcz_grading_target_passing(&s, 0.01) == 0);
-    CHECK(fabs(ppcz_grading_target_passing(&s, 0.03) - share[2]) < 1e-12);
+    CHECK(fabs(ppcz_prep_grading_target_passing(&s, 0.1) - 1) < 1e-12);
+    CHECK(ppcz_prep_grading_target_passing(&s, 0.01) == 0);
+    CHECK(fabs(ppcz_prep_grading_target_passing(&s, 0.03) - share[2]) < 1e-12);
 
     for (uint64_t seed = 1; seed <= 3; seed++) {
         validation_scene(&s, 0.34, 0, seed);
@@ -128,37 +128,37 @@ int main(void)
 
     /* The paper's validation specimen by count: 223 gravels, about 34 %. */
     validation_scene(&s, 0, 223, 1);
-    struct ppcz_packing *a = NULL, *b = NULL;
-    CHECK(ppcz_packing_create(&s, &a) == 0);
+    struct ppcz_prep_packing *a = NULL, *b = NULL;
+    CHECK(ppcz_prep_packing_create(&s, &a) == 0);
     if (a) {
         CHECK(a->count == 223);
         printf("     223 gravels of 5-20 mm diameter: area fraction %.4f\n", a->achieved_fraction);
         CHECK(fabs(a->achieved_fraction - 0.34) < 0.04); /* expectation 0.3398, spread ~0.02 */
     }
     /* Same seed, same specimen; another seed, another one. */
-    CHECK(ppcz_packing_create(&s, &b) == 0);
+    CHECK(ppcz_prep_packing_create(&s, &b) == 0);
     if (a && b)
         CHECK(same_gravels(a, b));
-    ppcz_packing_destroy(b);
+    ppcz_prep_packing_destroy(b);
     s.seed = 2;
-    CHECK(ppcz_packing_create(&s, &b) == 0);
+    CHECK(ppcz_prep_packing_create(&s, &b) == 0);
     if (a && b)
         CHECK(!same_gravels(a, b));
-    ppcz_packing_destroy(a);
-    ppcz_packing_destroy(b);
+    ppcz_prep_packing_destroy(a);
+    ppcz_prep_packing_destroy(b);
 
     /* A fraction that cannot be packed: refused, naming the key. */
     field_scene(&s, 0.80, 1);
     s.min_gap = 0.005;
     ppcz_error_clear();
     a = NULL;
-    CHECK(ppcz_packing_create(&s, &a) == PPCZ_ERR_INPUT && a == NULL);
+    CHECK(ppcz_prep_packing_create(&s, &a) == PPCZ_ERR_INPUT && a == NULL);
     CHECK(strstr(ppcz_error_message(), "packing.fraction") && strstr(ppcz_error_message(), "cannot be packed"));
     printf("     refused: %s\n", ppcz_error_message());
     /* Too many gravels for the count mode: refused too. */
     validation_scene(&s, 0, 2000, 1);
     ppcz_error_clear();
-    CHECK(ppcz_packing_create(&s, &a) == PPCZ_ERR_INPUT);
+    CHECK(ppcz_prep_packing_create(&s, &a) == PPCZ_ERR_INPUT);
     CHECK(strstr(ppcz_error_message(), "packing.count") != NULL);
     return test_summary();
 }

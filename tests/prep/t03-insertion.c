@@ -8,29 +8,29 @@
 
 #include <math.h>
 
-static struct ppcz_model *build(const struct ppcz_scene *s, int renumber)
+static struct ppcz_prep_model *build(const struct ppcz_prep_scene *s, int renumber)
 {
-    struct ppcz_mesh *mesh = NULL;
-    struct ppcz_model *model = NULL;
+    struct ppcz_prep_mesh *mesh = NULL;
+    struct ppcz_prep_model *model = NULL;
     ppcz_error_clear();
-    if (ppcz_structured_mesh(s, NULL, &mesh) == 0 && ppcz_insert_cohesive(s, mesh, &model) == 0 &&
-        renumber && ppcz_renumber(model) != 0) {
-        ppcz_model_destroy(model);
+    if (ppcz_prep_structured_mesh(s, NULL, &mesh) == 0 && ppcz_prep_insert_cohesive(s, mesh, &model) == 0 &&
+        renumber && ppcz_prep_renumber(model) != 0) {
+        ppcz_prep_model_destroy(model);
         model = NULL;
     }
     if (!model)
         printf("  build failed: %s\n", ppcz_error_message());
-    ppcz_mesh_destroy(mesh);
+    ppcz_prep_mesh_destroy(mesh);
     return model;
 }
 
-static int same_point(const struct ppcz_model *m, int a, int b)
+static int same_point(const struct ppcz_prep_model *m, int a, int b)
 {
     return fabs(m->xy[2 * a] - m->xy[2 * b]) < 1e-12 && fabs(m->xy[2 * a + 1] - m->xy[2 * b + 1]) < 1e-12;
 }
 
 /* Position of node in quad q, or -1. */
-static int corner_in(const struct ppcz_model *m, int q, int node)
+static int corner_in(const struct ppcz_prep_model *m, int q, int node)
 {
     for (int k = 0; k < 4; k++)
         if (m->quad[4 * q + k] == node)
@@ -39,7 +39,7 @@ static int corner_in(const struct ppcz_model *m, int q, int node)
 }
 
 /* Quads holding node (the first two), and how many. */
-static int quads_of(const struct ppcz_model *m, int node, int *first)
+static int quads_of(const struct ppcz_prep_model *m, int node, int *first)
 {
     int n = 0;
     for (int q = 0; q < m->quad_count; q++)
@@ -52,7 +52,7 @@ static int quads_of(const struct ppcz_model *m, int node, int *first)
 }
 
 /* Invariants of any insertion; global adds "every quad owns its corners". */
-static void check_invariants(const char *label, const struct ppcz_model *m, int global)
+static void check_invariants(const char *label, const struct ppcz_prep_model *m, int global)
 {
     int faces_ok = 1, normal_ok = 1, owned = 1, middle_ok = 1, fluid_at_vertex = 1;
     for (int v = 0; global && v < m->bulk_node_count; v++) {
@@ -108,7 +108,7 @@ static void check_invariants(const char *label, const struct ppcz_model *m, int 
 }
 
 /* How many cohesive elements use middle node v. */
-static int uses(const struct ppcz_model *m, int v)
+static int uses(const struct ppcz_prep_model *m, int v)
 {
     int n = 0;
     for (int e = 0; e < m->cohesive_count; e++)
@@ -117,7 +117,7 @@ static int uses(const struct ppcz_model *m, int v)
 }
 
 /* Histogram of middle-node use counts: hist[k] = nodes used by k elements. */
-static void use_histogram(const struct ppcz_model *m, int hist[8])
+static void use_histogram(const struct ppcz_prep_model *m, int hist[8])
 {
     memset(hist, 0, 8 * sizeof(int));
     for (int v = m->bulk_node_count; v < m->node_count; v++) {
@@ -128,7 +128,7 @@ static void use_histogram(const struct ppcz_model *m, int hist[8])
 
 /* Middle nodes flagged on the box's sides: how many, and whether each
  * flagged one lies on the box and each unflagged one does not. */
-static int flagged_middle_nodes(const struct ppcz_model *m, double half_width, int *right)
+static int flagged_middle_nodes(const struct ppcz_prep_model *m, double half_width, int *right)
 {
     int count = 0;
     *right = 1;
@@ -143,12 +143,12 @@ static int flagged_middle_nodes(const struct ppcz_model *m, double half_width, i
 
 int main(void)
 {
-    struct ppcz_scene s;
+    struct ppcz_prep_scene s;
     int hist[8];
 
     /* 2 x 2 quads: 4 interior edges meeting at the centre. */
     small_scene(&s, 2);
-    struct ppcz_model *m = build(&s, 0);
+    struct ppcz_prep_model *m = build(&s, 0);
     CHECK(m && m->quad_count == 4 && m->interior_edge_count == 4 && m->cohesive_count == 4);
     CHECK(m && m->bulk_node_count == 16 && m->node_count == 16 + 5);
     if (m) {
@@ -158,7 +158,7 @@ int main(void)
         CHECK(uses(m, m->injection_node) == 4 && fabs(m->xy[2 * m->injection_node]) < 1e-15);
         CHECK(m->class_count[PPCZ_COH_MATRIX] == 4);
     }
-    ppcz_model_destroy(m);
+    ppcz_prep_model_destroy(m);
 
     /* 4 x 4 quads: 24 interior edges, 9 four-way junctions, 12 boundary ends. */
     small_scene(&s, 4);
@@ -173,7 +173,7 @@ int main(void)
         int right = 0;
         CHECK(flagged_middle_nodes(m, 0.5 * s.width, &right) == 12 && right);
     }
-    ppcz_model_destroy(m);
+    ppcz_prep_model_destroy(m);
 
     /* Renumbered by METIS: same counts, same invariants. */
     small_scene(&s, 6);
@@ -186,7 +186,7 @@ int main(void)
         int right = 0; /* the flags follow the renumbering */
         CHECK(flagged_middle_nodes(m, 0.5 * s.width, &right) == 20 && right);
     }
-    ppcz_model_destroy(m);
+    ppcz_prep_model_destroy(m);
 
     /* Line across the whole 4 x 4 mesh: 4 elements, the 5 line vertices split. */
     small_scene(&s, 4);
@@ -201,14 +201,14 @@ int main(void)
         use_histogram(m, hist);
         CHECK(hist[2] == 3 && hist[1] == 2);
     }
-    ppcz_model_destroy(m);
+    ppcz_prep_model_destroy(m);
     /* An interior crack: the tips stay one node, only the centre vertex splits. */
     memcpy(s.line, crack, sizeof crack);
     m = build(&s, 1);
     CHECK(m && m->cohesive_count == 2 && m->bulk_node_count == 25 + 1 && m->node_count == 26 + 3);
     if (m)
         check_invariants("4x4 interior crack", m, 0);
-    ppcz_model_destroy(m);
+    ppcz_prep_model_destroy(m);
 
     /* Region: the left half of the 4 x 4 mesh holds 14 edge midpoints. */
     small_scene(&s, 4);
@@ -219,7 +219,7 @@ int main(void)
     CHECK(m && m->cohesive_count == 14);
     if (m)
         check_invariants("4x4 region", m, 0);
-    ppcz_model_destroy(m);
+    ppcz_prep_model_destroy(m);
 
     /* Wellbore: 8 x 8 with a hole of 2 x 2 quads; 8 wall vertices, 8 wall faces,
      * 12 radial edges leave the wall, all joined to the one injection node. */
@@ -233,7 +233,7 @@ int main(void)
         CHECK(uses(m, m->injection_node) == 12);
         CHECK(m->cohesive_count == m->interior_edge_count);
     }
-    ppcz_model_destroy(m);
+    ppcz_prep_model_destroy(m);
     /* Only the wall vertices on the sigma_H axis (x axis): 2 of them, 2 radial edges. */
     s.connection_half_angle = 0;
     m = build(&s, 1);
@@ -242,7 +242,7 @@ int main(void)
         CHECK(uses(m, m->injection_node) == 2);
         check_invariants("8x8 wellbore, perforation on the sigma_H axis", m, 1);
     }
-    ppcz_model_destroy(m);
+    ppcz_prep_model_destroy(m);
 
     /* Nothing to insert along a line off the grid lines: refused by name. */
     small_scene(&s, 4);

@@ -23,9 +23,9 @@ static double circle_distance(double x, double y, int *which)
     return best;
 }
 
-static void scene_with_disks(struct ppcz_scene *s, int method)
+static void scene_with_disks(struct ppcz_prep_scene *s, int method)
 {
-    ppcz_scene_defaults(s);
+    ppcz_prep_scene_defaults(s);
     s->width = s->height = 0.2;
     s->mesh_method = method;
     s->mesh_size = 0.004;
@@ -36,29 +36,29 @@ static void scene_with_disks(struct ppcz_scene *s, int method)
     memcpy(s->inclusion, disks, sizeof disks);
 }
 
-static int build(const struct ppcz_scene *s, struct ppcz_mesh **mesh, struct ppcz_model **model)
+static int build(const struct ppcz_prep_scene *s, struct ppcz_prep_mesh **mesh, struct ppcz_prep_model **model)
 {
-    struct ppcz_packing *p = NULL;
+    struct ppcz_prep_packing *p = NULL;
     ppcz_error_clear();
-    int rc = ppcz_scene_validate(s);
+    int rc = ppcz_prep_scene_validate(s);
     if (rc == 0)
-        rc = ppcz_packing_create(s, &p);
+        rc = ppcz_prep_packing_create(s, &p);
     if (rc == 0)
-        rc = s->mesh_method == PPCZ_MESH_CONFORMING ? ppcz_conforming_mesh(s, p, mesh)
-                                                     : ppcz_structured_mesh(s, p, mesh);
+        rc = s->mesh_method == PPCZ_MESH_CONFORMING ? ppcz_prep_conforming_mesh(s, p, mesh)
+                                                     : ppcz_prep_structured_mesh(s, p, mesh);
     if (rc == 0)
-        rc = ppcz_insert_cohesive(s, *mesh, model);
+        rc = ppcz_prep_insert_cohesive(s, *mesh, model);
     if (rc != 0)
         printf("  build failed: %s\n", ppcz_error_message());
-    ppcz_packing_destroy(p);
+    ppcz_prep_packing_destroy(p);
     return rc;
 }
 
 int main(void)
 {
-    struct ppcz_scene s;
-    struct ppcz_mesh *mesh = NULL;
-    struct ppcz_model *m = NULL;
+    struct ppcz_prep_scene s;
+    struct ppcz_prep_mesh *mesh = NULL;
+    struct ppcz_prep_model *m = NULL;
     double circumference = 0;
     for (int i = 0; i < 3; i++)
         circumference += PPCZ_PI * disks[i][2];
@@ -97,8 +97,8 @@ int main(void)
         printf("     interface elements per circle: %d, %d, %d\n", per_circle[0], per_circle[1], per_circle[2]);
         test_error_bound("conforming interface length / circumferences - 1", length / circumference - 1, 0.01);
     }
-    ppcz_model_destroy(m);
-    ppcz_mesh_destroy(mesh);
+    ppcz_prep_model_destroy(m);
+    ppcz_prep_mesh_destroy(mesh);
     m = NULL;
     mesh = NULL;
 
@@ -127,7 +127,7 @@ int main(void)
         test_error_bound("structured interface length / (4/pi circumferences) - 1",
                          length / (4 / PPCZ_PI * circumference) - 1, 0.05);
     }
-    ppcz_model_destroy(m);
-    ppcz_mesh_destroy(mesh);
+    ppcz_prep_model_destroy(m);
+    ppcz_prep_mesh_destroy(mesh);
     return test_summary();
 }

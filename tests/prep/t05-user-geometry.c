@@ -18,18 +18,18 @@ static const char *geo_body =
     "Mesh.MeshSizeMax = 0.008;\n";
 
 static double user_size = 0.004;
-static int user_mesh(const char *name, const char *text, struct ppcz_mesh **mesh)
+static int user_mesh(const char *name, const char *text, struct ppcz_prep_mesh **mesh)
 {
     char path[256];
     snprintf(path, sizeof path, "%s%s", dir, name);
     if (text && write_text(path, text) != 0)
         return -99;
-    struct ppcz_scene s;
-    ppcz_scene_defaults(&s);
+    struct ppcz_prep_scene s;
+    ppcz_prep_scene_defaults(&s);
     s.mesh_size = user_size;
     ppcz_error_clear();
     *mesh = NULL;
-    return ppcz_user_mesh(&s, path, mesh);
+    return ppcz_prep_user_mesh(&s, path, mesh);
 }
 
 static int message_has(const char *needle)
@@ -61,7 +61,7 @@ static int write_triangle_msh(const char *geo, const char *msh)
 int main(void)
 {
     char text[2048], geo[256], msh[256];
-    struct ppcz_mesh *mesh = NULL;
+    struct ppcz_prep_mesh *mesh = NULL;
 
     /* Both groups: all quads, both phases, the disk's quads are gravel. */
     snprintf(text, sizeof text, "%sPhysical Surface(\"matrix\") = {m()};\n"
@@ -85,7 +85,7 @@ int main(void)
         CHECK(gravel > 0 && gravel < mesh->quad_count);
         CHECK_MSG(right, "quads in the disk are gravel, the others matrix");
     }
-    ppcz_mesh_destroy(mesh);
+    ppcz_prep_mesh_destroy(mesh);
 
     /* Missing gravel group; missing matrix group; a surface in no group. */
     snprintf(text, sizeof text, "%sPhysical Surface(\"matrix\") = {m()};\n", geo_body);
@@ -106,8 +106,8 @@ int main(void)
     CHECK(message_has("triangles"));
 
     /* --write-geo of a packed specimen reads back with one grain per gravel. */
-    struct ppcz_scene s;
-    ppcz_scene_defaults(&s);
+    struct ppcz_prep_scene s;
+    ppcz_prep_scene_defaults(&s);
     s.width = s.height = 0.1;
     s.class_count = 1;
     s.class_min[0] = 0.008;
@@ -117,10 +117,10 @@ int main(void)
     s.min_gap = 0.003;
     s.mesh_size = 0.001; /* chords short enough that polygons hold > 99 % of the disks */
     s.seed = 5;
-    struct ppcz_packing *p = NULL;
-    CHECK(ppcz_packing_create(&s, &p) == 0);
+    struct ppcz_prep_packing *p = NULL;
+    CHECK(ppcz_prep_packing_create(&s, &p) == 0);
     snprintf(geo, sizeof geo, "%sspecimen.geo", dir);
-    CHECK(p && ppcz_write_geo(&s, p, geo) == 0);
+    CHECK(p && ppcz_prep_write_geo(&s, p, geo) == 0);
     user_size = s.mesh_size;
     CHECK(user_mesh("specimen.geo", NULL, &mesh) == 0);
     if (mesh && p) {
@@ -147,8 +147,8 @@ int main(void)
         CHECK(grains == p->count);
         test_error_bound("round trip: meshed gravel area / disk area - 1", gravel_area / disk_area - 1, 0.01);
     }
-    ppcz_mesh_destroy(mesh);
-    ppcz_packing_destroy(p);
+    ppcz_prep_mesh_destroy(mesh);
+    ppcz_prep_packing_destroy(p);
     /* Not a geometry at all; no file.  Last: after a syntax error gmsh 4.8.4
      * fails to parse any further .geo in the same process (measured). */
     CHECK(user_mesh("broken.geo", "this is not gmsh;\n", &mesh) < 0);

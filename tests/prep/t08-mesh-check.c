@@ -7,9 +7,9 @@
 #include <math.h>
 
 /* One quad from four points. */
-static struct ppcz_mesh *one_quad(const double p[8])
+static struct ppcz_prep_mesh *one_quad(const double p[8])
 {
-    struct ppcz_mesh *m = ppcz_mesh_alloc(4, 1);
+    struct ppcz_prep_mesh *m = ppcz_prep_mesh_alloc(4, 1);
     if (!m)
         return NULL;
     memcpy(m->xy, p, 8 * sizeof(double));
@@ -18,20 +18,20 @@ static struct ppcz_mesh *one_quad(const double p[8])
     return m;
 }
 
-static int check(const double p[8], double min_quality, struct ppcz_mesh **out)
+static int check(const double p[8], double min_quality, struct ppcz_prep_mesh **out)
 {
-    struct ppcz_mesh *m = one_quad(p);
+    struct ppcz_prep_mesh *m = one_quad(p);
     ppcz_error_clear();
-    int rc = m ? ppcz_mesh_check(m, min_quality) : -99;
+    int rc = m ? ppcz_prep_mesh_check(m, min_quality) : -99;
     if (out)
         *out = m;
     else
-        ppcz_mesh_destroy(m);
+        ppcz_prep_mesh_destroy(m);
     return rc;
 }
 
 /* Sorted distinct x coordinates of the mesh nodes; returns their count. */
-static int grid_x(const struct ppcz_mesh *m, double *x, int max)
+static int grid_x(const struct ppcz_prep_mesh *m, double *x, int max)
 {
     int n = 0;
     for (int v = 0; v < m->node_count; v++) {
@@ -52,21 +52,21 @@ static int grid_x(const struct ppcz_mesh *m, double *x, int max)
 
 static void check_grids(void)
 {
-    struct ppcz_scene s;
-    struct ppcz_mesh *m = NULL;
+    struct ppcz_prep_scene s;
+    struct ppcz_prep_mesh *m = NULL;
     double x[512];
-    ppcz_scene_defaults(&s);
+    ppcz_prep_scene_defaults(&s);
     s.width = 2;
     s.height = 1;
     s.mesh_size = 0.1;
-    CHECK(ppcz_structured_mesh(&s, NULL, &m) == 0);
+    CHECK(ppcz_prep_structured_mesh(&s, NULL, &m) == 0);
     CHECK(m && m->quad_count == 20 * 10 && m->node_count == 21 * 11);
-    ppcz_mesh_destroy(m);
+    ppcz_prep_mesh_destroy(m);
     /* Graded: uniform 0.1 in |x| < 0.5, then growing by 1.2 to x = +-5. */
     s.width = 10;
     s.core_width = 1;
     s.growth_ratio = 1.2;
-    CHECK(ppcz_structured_mesh(&s, NULL, &m) == 0);
+    CHECK(ppcz_prep_structured_mesh(&s, NULL, &m) == 0);
     if (!m)
         return;
     int n = grid_x(m, x, 512), symmetric = 1, core = 1, growth = 1;
@@ -85,7 +85,7 @@ static void check_grids(void)
     CHECK_MSG(core, "graded grid uniform in the core");
     CHECK_MSG(growth, "graded grid grows by the ratio outside the core");
     printf("     graded grid: %d lines in x, outer cell %.3f m\n", n, x[n - 1] - x[n - 2]);
-    ppcz_mesh_destroy(m);
+    ppcz_prep_mesh_destroy(m);
 }
 
 int main(void)
@@ -97,17 +97,17 @@ int main(void)
     const double dart[8] = {0, 0, 1, 0, 0.2, 0.2, 0, 1};     /* re-entrant corner */
     const double sliver[8] = {0, 0, 1, 0, 2, 0.01, 1, 0.01}; /* 0.57 degree corners */
     const double rhombus[8] = {0, 0, 1, 0, 1.5, 0.8660254037844386, 0.5, 0.8660254037844386};
-    struct ppcz_mesh *m = NULL;
+    struct ppcz_prep_mesh *m = NULL;
 
     CHECK(check(square_ccw, 0.05, &m) == 0);
     CHECK(m && fabs(m->min_quality - 1) < 1e-15 && fabs(m->max_aspect - 1) < 1e-15);
-    ppcz_mesh_destroy(m);
+    ppcz_prep_mesh_destroy(m);
     CHECK(check(square_cw, 0.05, &m) == 0);
     CHECK(m && m->quad[1] == 3 && m->quad[3] == 1); /* reoriented, not refused */
-    ppcz_mesh_destroy(m);
+    ppcz_prep_mesh_destroy(m);
     CHECK(check(rhombus, 0.05, &m) == 0);
     CHECK(m && fabs(m->min_quality - sin(PPCZ_PI / 3)) < 1e-12); /* 60 degree corners */
-    ppcz_mesh_destroy(m);
+    ppcz_prep_mesh_destroy(m);
 
     CHECK(check(bow_tie, 0.05, NULL) == PPCZ_ERR_INPUT);
     CHECK(strstr(ppcz_error_message(), "mesh element 1") && strstr(ppcz_error_message(), "inverted"));

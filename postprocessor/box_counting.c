@@ -60,7 +60,7 @@ static int cell_set_insert(cell_set *set, uint64_t key)
     return 0;
 }
 
-static void bounding_box(const ppcz_segment *segments, long count, double lo[2], double hi[2])
+static void bounding_box(const ppcz_post_segment *segments, long count, double lo[2], double hi[2])
 {
     lo[0] = lo[1] = INFINITY;
     hi[0] = hi[1] = -INFINITY;
@@ -120,12 +120,12 @@ static int walk_segment(cell_set *set, const box_grid *grid, const double u0_in[
     return 0;
 }
 
-int ppcz_box_count(const ppcz_segment *segments, long count, double box_size, long *boxes)
+int ppcz_post_box_count(const ppcz_post_segment *segments, long count, double box_size, long *boxes)
 {
-    return ppcz_box_count_anchored(segments, count, box_size, NULL, boxes);
+    return ppcz_post_box_count_anchored(segments, count, box_size, NULL, boxes);
 }
 
-int ppcz_box_count_anchored(const ppcz_segment *segments, long count, double box_size,
+int ppcz_post_box_count_anchored(const ppcz_post_segment *segments, long count, double box_size,
                             const double *anchor, long *boxes)
 {
     *boxes = 0;
@@ -171,7 +171,7 @@ static int compare_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-int ppcz_box_range_default(const ppcz_segment *segments, long count, ppcz_box_range *range)
+int ppcz_post_box_range_default(const ppcz_post_segment *segments, long count, ppcz_post_box_range *range)
 {
     range->min_box = range->max_box = NAN;
     range->box_sizes = 0;
@@ -192,11 +192,11 @@ int ppcz_box_range_default(const ppcz_segment *segments, long count, ppcz_box_ra
     /* Below about two element sizes a trace of straight elements is straight: D -> 1. */
     range->min_box = fmin(2 * median, range->max_box / 4);
     range->box_sizes = 1 + (int)floor(2 * log2(range->max_box / range->min_box) + 1e-9);
-    if (range->box_sizes > PPCZ_MAX_BOX_SIZES) range->box_sizes = PPCZ_MAX_BOX_SIZES;
+    if (range->box_sizes > PPCZ_POST_MAX_BOX_SIZES) range->box_sizes = PPCZ_POST_MAX_BOX_SIZES;
     return 0;
 }
 
-void ppcz_line_fit(const double *x, const double *y, int n, double *intercept, double *slope,
+void ppcz_post_line_fit(const double *x, const double *y, int n, double *intercept, double *slope,
                    double *r_squared)
 {
     double mx = 0, my = 0;
@@ -215,8 +215,8 @@ void ppcz_line_fit(const double *x, const double *y, int n, double *intercept, d
     *r_squared = syy > 0 ? 1 - fmax(residual, 0) / syy : (sxx > 0 ? 1.0 : NAN);
 }
 
-int ppcz_box_counting_dimension(const ppcz_segment *segments, long count,
-                                const ppcz_box_range *range, ppcz_box_counting *result)
+int ppcz_post_box_counting_dimension(const ppcz_post_segment *segments, long count,
+                                const ppcz_post_box_range *range, ppcz_post_box_counting *result)
 {
     memset(result, 0, sizeof *result);
     result->dimension = result->intercept = result->r_squared = NAN;
@@ -226,11 +226,11 @@ int ppcz_box_counting_dimension(const ppcz_segment *segments, long count,
     if (count <= 0 || range->box_sizes < 2) return 0;
     PPCZ_CHECK(range->min_box > 0 && range->max_box > range->min_box, PPCZ_ERR_INPUT,
                "box counting: box range %g..%g m is not an interval", range->min_box, range->max_box);
-    int n = range->box_sizes < PPCZ_MAX_BOX_SIZES ? range->box_sizes : PPCZ_MAX_BOX_SIZES;
-    double ratio = range->min_box / range->max_box, x[PPCZ_MAX_BOX_SIZES], y[PPCZ_MAX_BOX_SIZES];
+    int n = range->box_sizes < PPCZ_POST_MAX_BOX_SIZES ? range->box_sizes : PPCZ_POST_MAX_BOX_SIZES;
+    double ratio = range->min_box / range->max_box, x[PPCZ_POST_MAX_BOX_SIZES], y[PPCZ_POST_MAX_BOX_SIZES];
     for (int k = 0; k < n; k++) {
         double size = range->max_box * pow(ratio, (double)k / (n - 1));
-        PPCZ_CALL(ppcz_box_count_anchored(segments, count, size,
+        PPCZ_CALL(ppcz_post_box_count_anchored(segments, count, size,
                                           range->anchored ? range->anchor : NULL,
                                           &result->box_count[k]));
         result->box_size[k] = size;
@@ -239,7 +239,7 @@ int ppcz_box_counting_dimension(const ppcz_segment *segments, long count,
     }
     result->count = n;
     double slope;
-    ppcz_line_fit(x, y, n, &result->intercept, &slope, &result->r_squared);
+    ppcz_post_line_fit(x, y, n, &result->intercept, &slope, &result->r_squared);
     result->dimension = -slope;
     return 0;
 }

@@ -7,7 +7,7 @@
 #include <math.h>
 #include <string.h>
 
-void ppcz_box_range_specimen(const ppcz_mesh *mesh, ppcz_box_range *range)
+void ppcz_post_box_range_specimen(const ppcz_post_mesh *mesh, ppcz_post_box_range *range)
 {
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
     for (long n = 0; n < mesh->node_count; n++)
@@ -27,32 +27,32 @@ void ppcz_box_range_specimen(const ppcz_mesh *mesh, ppcz_box_range *range)
 void ppcz_post_options_default(ppcz_post_options *options)
 {
     memset(options, 0, sizeof *options);
-    options->damage_threshold = PPCZ_DEFAULT_DAMAGE_THRESHOLD;
+    options->damage_threshold = PPCZ_POST_DEFAULT_DAMAGE_THRESHOLD;
 }
 
-static int measure(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+static int measure(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
                    const ppcz_post_options *options, const double wellbore[2],
-                   ppcz_fracture_metrics *metrics, ppcz_fracture_set *set)
+                   ppcz_post_fracture_metrics *metrics, ppcz_post_fracture_set *set)
 {
-    PPCZ_CALL(ppcz_fracture_extract(mesh, fields, options->damage_threshold, options->deformed, set,
+    PPCZ_CALL(ppcz_post_fracture_extract(mesh, fields, options->damage_threshold, options->deformed, set,
                                     &metrics->n_fractured));
     if (options->wellbore_network) {
-        PPCZ_CALL(ppcz_fracture_keep_wellbore_network(set, wellbore, &metrics->n_dropped));
+        PPCZ_CALL(ppcz_post_fracture_keep_wellbore_network(set, wellbore, &metrics->n_dropped));
         metrics->n_fractured -= metrics->n_dropped;
     }
     /* The dimension of the trace as extracted, before the wing split cuts segments. */
-    ppcz_box_range range = options->box_range;
+    ppcz_post_box_range range = options->box_range;
     if (options->specimen_grid) {
-        ppcz_box_range specimen;
-        ppcz_box_range_specimen(mesh, &specimen);
+        ppcz_post_box_range specimen;
+        ppcz_post_box_range_specimen(mesh, &specimen);
         if (!options->has_box_range) range = specimen;
         range.anchored = 1; /* --box-range with --box-grid specimen: sizes given, corner the specimen's */
         range.anchor[0] = specimen.anchor[0];
         range.anchor[1] = specimen.anchor[1];
     } else if (!options->has_box_range) {
-        PPCZ_CALL(ppcz_box_range_default(set->segments, set->count, &range));
+        PPCZ_CALL(ppcz_post_box_range_default(set->segments, set->count, &range));
     }
-    PPCZ_CALL(ppcz_box_counting_dimension(set->segments, set->count, &range, &metrics->box));
+    PPCZ_CALL(ppcz_post_box_counting_dimension(set->segments, set->count, &range, &metrics->box));
     metrics->D = metrics->box.dimension;
     metrics->D_R2 = metrics->box.r_squared;
 
@@ -62,10 +62,10 @@ static int measure(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
         metrics->direction[0] = options->split_direction[0];
         metrics->direction[1] = options->split_direction[1];
     } else {
-        ppcz_fracture_principal_direction(set, wellbore, metrics->direction);
+        ppcz_post_fracture_principal_direction(set, wellbore, metrics->direction);
     }
-    PPCZ_CALL(ppcz_wings_split(set, wellbore, metrics->direction));
-    for (int w = 0; w < 2; w++) ppcz_wing_extent_compute(set, w + 1, wellbore, &metrics->wing[w]);
+    PPCZ_CALL(ppcz_post_wings_split(set, wellbore, metrics->direction));
+    for (int w = 0; w < 2; w++) ppcz_post_wing_extent_compute(set, w + 1, wellbore, &metrics->wing[w]);
     metrics->L1 = metrics->wing[0].length;
     metrics->H1 = metrics->wing[0].width;
     metrics->L2 = metrics->wing[1].length;
@@ -75,15 +75,15 @@ static int measure(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
     return 0;
 }
 
-int ppcz_fracture_metrics_compute(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+int ppcz_post_fracture_metrics_compute(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
                                   const ppcz_post_options *options, const double wellbore[2],
-                                  ppcz_fracture_metrics *metrics, ppcz_fracture_set *set)
+                                  ppcz_post_fracture_metrics *metrics, ppcz_post_fracture_set *set)
 {
     memset(metrics, 0, sizeof *metrics);
     metrics->D = metrics->D_R2 = NAN;
-    ppcz_fracture_set local = {0};
-    ppcz_fracture_set *target = set ? set : &local;
+    ppcz_post_fracture_set local = {0};
+    ppcz_post_fracture_set *target = set ? set : &local;
     int status = measure(mesh, fields, options, wellbore, metrics, target);
-    ppcz_fracture_set_free(&local);
+    ppcz_post_fracture_set_free(&local);
     return status;
 }

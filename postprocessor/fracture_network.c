@@ -33,7 +33,7 @@ static long find_root(long *parent, long k)
     return k;
 }
 
-static double distance_to_segment(const ppcz_segment *g, const double p[2])
+static double distance_to_segment(const ppcz_post_segment *g, const double p[2])
 {
     double d[2] = {g->b[0] - g->a[0], g->b[1] - g->a[1]};
     double length2 = d[0] * d[0] + d[1] * d[1];
@@ -43,7 +43,7 @@ static double distance_to_segment(const ppcz_segment *g, const double p[2])
 }
 
 /* Moves the kept segments to the front, in their order; returns the new count. */
-static long compact(ppcz_fracture_set *set, const char *keep)
+static long compact(ppcz_post_fracture_set *set, const char *keep)
 {
     long kept = 0;
     for (long s = 0; s < set->count; s++) {
@@ -57,7 +57,7 @@ static long compact(ppcz_fracture_set *set, const char *keep)
     return kept;
 }
 
-int ppcz_fracture_keep_wellbore_network(ppcz_fracture_set *set, const double wellbore[2],
+int ppcz_post_fracture_keep_wellbore_network(ppcz_post_fracture_set *set, const double wellbore[2],
                                         long *dropped)
 {
     *dropped = 0;
@@ -78,7 +78,7 @@ int ppcz_fracture_keep_wellbore_network(ppcz_fracture_set *set, const double wel
     int status = ends && parent && near && component_near && keep ? 0
                : PPCZ_FAIL(PPCZ_ERR_NOMEM, "fracture network: no memory for %ld segments", n);
     for (long s = 0; s < n && status == 0; s++) {
-        const ppcz_segment *g = &set->segments[s];
+        const ppcz_post_segment *g = &set->segments[s];
         ends[2 * s] = (end_point){llround((g->a[0] - lo[0]) / snap), llround((g->a[1] - lo[1]) / snap), s};
         ends[2 * s + 1] = (end_point){llround((g->b[0] - lo[0]) / snap), llround((g->b[1] - lo[1]) / snap), s};
         parent[s] = s;

@@ -11,12 +11,12 @@
 #include <string.h>
 #include <stdlib.h>
 
-int ppcz_fracture_set_add(ppcz_fracture_set *set, const ppcz_segment *segment, long element,
+int ppcz_post_fracture_set_add(ppcz_post_fracture_set *set, const ppcz_post_segment *segment, long element,
                           double opening)
 {
     if (set->count == set->capacity) {
         long capacity = set->capacity ? 2 * set->capacity : 256;
-        ppcz_segment *segments = realloc(set->segments, (size_t)capacity * sizeof *segments);
+        ppcz_post_segment *segments = realloc(set->segments, (size_t)capacity * sizeof *segments);
         if (segments) set->segments = segments;
         long *elements = realloc(set->element, (size_t)capacity * sizeof *elements);
         if (elements) set->element = elements;
@@ -36,17 +36,17 @@ int ppcz_fracture_set_add(ppcz_fracture_set *set, const ppcz_segment *segment, l
     return 0;
 }
 
-void ppcz_fracture_set_free(ppcz_fracture_set *set)
+void ppcz_post_fracture_set_free(ppcz_post_fracture_set *set)
 {
     if (!set) return;
     free(set->segments);
     free(set->element);
     free(set->opening);
     free(set->wing);
-    *set = (ppcz_fracture_set){0};
+    *set = (ppcz_post_fracture_set){0};
 }
 
-static void face_midpoint(const ppcz_mesh *mesh, const ppcz_frame_fields *fields, int deformed,
+static void face_midpoint(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields, int deformed,
                           long node_a, long node_b, double point[2])
 {
     for (int d = 0; d < 2; d++) {
@@ -59,8 +59,8 @@ static void face_midpoint(const ppcz_mesh *mesh, const ppcz_frame_fields *fields
     }
 }
 
-int ppcz_fracture_extract(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
-                          double damage_threshold, int deformed, ppcz_fracture_set *set,
+int ppcz_post_fracture_extract(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
+                          double damage_threshold, int deformed, ppcz_post_fracture_set *set,
                           long *fractured_count)
 {
     *fractured_count = 0;
@@ -75,7 +75,7 @@ int ppcz_fracture_extract(const ppcz_mesh *mesh, const ppcz_frame_fields *fields
             strcmp(mesh->elset_names[set_row], "COH_WELLBORE") == 0)
             continue;
         const long *node = &mesh->cohesive[6 * e];
-        ppcz_segment segment;
+        ppcz_post_segment segment;
         face_midpoint(mesh, fields, deformed, node[0], node[3], segment.a);
         face_midpoint(mesh, fields, deformed, node[1], node[2], segment.b);
         /* beyond 1e12 m a length would overflow the metrics: not a position */
@@ -83,7 +83,7 @@ int ppcz_fracture_extract(const ppcz_mesh *mesh, const ppcz_frame_fields *fields
                    fabs(segment.b[1]) < 1e12, PPCZ_ERR_INPUT,
                    "cohesive element %ld: position (%g, %g)-(%g, %g) is not finite or beyond 1e12 m",
                    mesh->cohesive_ids[e], segment.a[0], segment.a[1], segment.b[0], segment.b[1]);
-        PPCZ_CALL(ppcz_fracture_set_add(set, &segment, e, fields->opening[e]));
+        PPCZ_CALL(ppcz_post_fracture_set_add(set, &segment, e, fields->opening[e]));
         (*fractured_count)++;
     }
     return 0;

@@ -10,12 +10,12 @@
 
 #include <math.h>
 
-void ppcz_fracture_principal_direction(const ppcz_fracture_set *set, const double wellbore[2],
+void ppcz_post_fracture_principal_direction(const ppcz_post_fracture_set *set, const double wellbore[2],
                                        double direction[2])
 {
     double mxx = 0, mxy = 0, myy = 0;
     for (long s = 0; s < set->count; s++) {
-        const ppcz_segment *g = &set->segments[s];
+        const ppcz_post_segment *g = &set->segments[s];
         double p[2] = {g->a[0] - wellbore[0], g->a[1] - wellbore[1]};
         double d[2] = {g->b[0] - g->a[0], g->b[1] - g->a[1]};
         double length = hypot(d[0], d[1]);
@@ -38,19 +38,19 @@ static double side(const double point[2], const double wellbore[2], const double
     return (point[0] - wellbore[0]) * direction[0] + (point[1] - wellbore[1]) * direction[1];
 }
 
-int ppcz_wings_split(ppcz_fracture_set *set, const double wellbore[2], const double direction[2])
+int ppcz_post_wings_split(ppcz_post_fracture_set *set, const double wellbore[2], const double direction[2])
 {
     long original = set->count;
     for (long s = 0; s < original; s++) {
-        ppcz_segment *g = &set->segments[s];
+        ppcz_post_segment *g = &set->segments[s];
         double sa = side(g->a, wellbore, direction), sb = side(g->b, wellbore, direction);
         if (sa * sb < 0) {
             double t = sa / (sa - sb);
             double cut[2] = {g->a[0] + t * (g->b[0] - g->a[0]), g->a[1] + t * (g->b[1] - g->a[1])};
-            ppcz_segment beyond = {{cut[0], cut[1]}, {g->b[0], g->b[1]}};
+            ppcz_post_segment beyond = {{cut[0], cut[1]}, {g->b[0], g->b[1]}};
             g->b[0] = cut[0];
             g->b[1] = cut[1];
-            PPCZ_CALL(ppcz_fracture_set_add(set, &beyond, set->element[s], set->opening[s]));
+            PPCZ_CALL(ppcz_post_fracture_set_add(set, &beyond, set->element[s], set->opening[s]));
             set->wing[set->count - 1] = sb < 0 ? 1 : 2;
             g = &set->segments[s]; /* the add may have moved the array */
         }

@@ -13,7 +13,7 @@
 
 _Static_assert(sizeof(hid_t) == sizeof(int64_t), "hid_t is stored as int64_t");
 
-int post_h5_open(const char *path, post_h5 *file)
+int ppcz_post_h5_open(const char *path, ppcz_post_h5 *file)
 {
     file->id = -1;
     file->name = path;
@@ -34,13 +34,13 @@ int post_h5_open(const char *path, post_h5 *file)
     return 0;
 }
 
-void post_h5_close(post_h5 *file)
+void ppcz_post_h5_close(ppcz_post_h5 *file)
 {
     if (file && file->id >= 0) H5Fclose((hid_t)file->id);
     if (file) file->id = -1;
 }
 
-int post_h5_exists(const post_h5 *file, const char *path)
+int ppcz_post_h5_exists(const ppcz_post_h5 *file, const char *path)
 {
     char partial[1024];
     size_t length = strlen(path);
@@ -56,10 +56,10 @@ int post_h5_exists(const post_h5 *file, const char *path)
 }
 
 /* Opens a dataset and checks its shape; returns the dataset id or a status. */
-static int open_shaped(const post_h5 *file, const char *path, long rows, int columns,
+static int open_shaped(const ppcz_post_h5 *file, const char *path, long rows, int columns,
                        hid_t *dataset, long *rows_found)
 {
-    PPCZ_CHECK(post_h5_exists(file, path), PPCZ_ERR_INPUT, "%s: no dataset %s", file->name, path);
+    PPCZ_CHECK(ppcz_post_h5_exists(file, path), PPCZ_ERR_INPUT, "%s: no dataset %s", file->name, path);
     hid_t id = H5Dopen2((hid_t)file->id, path, H5P_DEFAULT);
     PPCZ_CHECK(id >= 0, PPCZ_ERR_INPUT, "%s: %s is not a readable dataset", file->name, path);
     hid_t space = H5Dget_space(id);
@@ -94,14 +94,14 @@ static int open_shaped(const post_h5 *file, const char *path, long rows, int col
     return 0;
 }
 
-int post_h5_read(const post_h5 *file, const char *path, post_h5_type type, long rows,
+int ppcz_post_h5_read(const ppcz_post_h5 *file, const char *path, ppcz_post_h5_type type, long rows,
                  int columns, void **data, long *rows_read)
 {
     *data = NULL;
     hid_t dataset;
     long found;
     PPCZ_CALL(open_shaped(file, path, rows, columns, &dataset, &found));
-    if (type == POST_H5_LONG) {
+    if (type == PPCZ_POST_H5_LONG) {
         hid_t file_type = H5Dget_type(dataset);
         H5T_class_t class = file_type >= 0 ? H5Tget_class(file_type) : H5T_NO_CLASS;
         if (file_type >= 0) H5Tclose(file_type);
@@ -111,20 +111,20 @@ int post_h5_read(const post_h5 *file, const char *path, post_h5_type type, long 
                              file->name, path);
         }
     }
-    size_t item = type == POST_H5_DOUBLE ? sizeof(double) : sizeof(long);
+    size_t item = type == PPCZ_POST_H5_DOUBLE ? sizeof(double) : sizeof(long);
     size_t values = (size_t)found * (size_t)(columns ? columns : 1);
     void *buffer = malloc(values ? values * item : 1);
     if (!buffer) {
         H5Dclose(dataset);
         return PPCZ_FAIL(PPCZ_ERR_NOMEM, "%s: no memory for %s (%zu values)", file->name, path, values);
     }
-    hid_t memory_type = type == POST_H5_DOUBLE ? H5T_NATIVE_DOUBLE : H5T_NATIVE_LONG;
+    hid_t memory_type = type == PPCZ_POST_H5_DOUBLE ? H5T_NATIVE_DOUBLE : H5T_NATIVE_LONG;
     herr_t status = values ? H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer) : 0;
     H5Dclose(dataset);
     if (status < 0) {
         free(buffer);
         return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: %s could not be read as %s", file->name, path,
-                         type == POST_H5_DOUBLE ? "numbers" : "integers");
+                         type == PPCZ_POST_H5_DOUBLE ? "numbers" : "integers");
     }
     *data = buffer;
     if (rows_read) *rows_read = found;
@@ -167,7 +167,7 @@ static int read_string_values(hid_t dataset, hid_t file_type, size_t count, char
     return status < 0 ? -1 : 0;
 }
 
-int post_h5_read_strings(const post_h5 *file, const char *path, long *count, char ***strings)
+int ppcz_post_h5_read_strings(const ppcz_post_h5 *file, const char *path, long *count, char ***strings)
 {
     *strings = NULL;
     *count = 0;
@@ -193,10 +193,10 @@ int post_h5_read_strings(const post_h5 *file, const char *path, long *count, cha
     return 0;
 }
 
-int post_h5_read_attribute(const post_h5 *file, const char *object, const char *name,
+int ppcz_post_h5_read_attribute(const ppcz_post_h5 *file, const char *object, const char *name,
                            int count, double *values)
 {
-    if (!post_h5_exists(file, object) && strcmp(object, "/") != 0) return 0;
+    if (!ppcz_post_h5_exists(file, object) && strcmp(object, "/") != 0) return 0;
     if (H5Aexists_by_name((hid_t)file->id, object, name, H5P_DEFAULT) <= 0) return 0;
     hid_t attribute = H5Aopen_by_name((hid_t)file->id, object, name, H5P_DEFAULT, H5P_DEFAULT);
     PPCZ_CHECK(attribute >= 0, PPCZ_ERR_INPUT, "%s: attribute %s of %s cannot be opened",
@@ -212,11 +212,11 @@ int post_h5_read_attribute(const post_h5 *file, const char *object, const char *
     return 1;
 }
 
-int post_h5_list_groups(const post_h5 *file, const char *path, long *count, char ***names)
+int ppcz_post_h5_list_groups(const ppcz_post_h5 *file, const char *path, long *count, char ***names)
 {
     *names = NULL;
     *count = 0;
-    PPCZ_CHECK(post_h5_exists(file, path), PPCZ_ERR_INPUT, "%s: no group %s", file->name, path);
+    PPCZ_CHECK(ppcz_post_h5_exists(file, path), PPCZ_ERR_INPUT, "%s: no group %s", file->name, path);
     H5G_info_t info;
     PPCZ_CHECK(H5Gget_info_by_name((hid_t)file->id, path, &info, H5P_DEFAULT) >= 0,
                PPCZ_ERR_INPUT, "%s: %s is not a group", file->name, path);
@@ -241,11 +241,11 @@ int post_h5_list_groups(const post_h5 *file, const char *path, long *count, char
     return 0;
 }
 
-int post_h5_read_text_attribute(const post_h5 *file, const char *object, const char *name,
+int ppcz_post_h5_read_text_attribute(const ppcz_post_h5 *file, const char *object, const char *name,
                                 char *text, size_t size)
 {
     text[0] = '\0';
-    if (!post_h5_exists(file, object) && strcmp(object, "/") != 0) return 0;
+    if (!ppcz_post_h5_exists(file, object) && strcmp(object, "/") != 0) return 0;
     if (H5Aexists_by_name((hid_t)file->id, object, name, H5P_DEFAULT) <= 0) return 0;
     hid_t attribute = H5Aopen_by_name((hid_t)file->id, object, name, H5P_DEFAULT, H5P_DEFAULT);
     hid_t type = attribute >= 0 ? H5Aget_type(attribute) : -1;

@@ -16,7 +16,7 @@ static void json_number(FILE *out, const char *key, double value, const char *af
     else fprintf(out, "\"%s\": null%s", key, after);
 }
 
-void ppcz_metrics_write_json(FILE *out, const ppcz_fracture_metrics *m)
+void ppcz_post_metrics_write_json(FILE *out, const ppcz_post_fracture_metrics *m)
 {
     fputc('{', out);
     json_number(out, "L1", m->L1, ", ");
@@ -30,14 +30,14 @@ void ppcz_metrics_write_json(FILE *out, const ppcz_fracture_metrics *m)
     fprintf(out, "\"n_fractured\": %ld}\n", m->n_fractured);
 }
 
-void ppcz_metrics_write_csv_header(FILE *out)
+void ppcz_post_metrics_write_csv_header(FILE *out)
 {
     fputs("frame,time,step,increment,n_fractured,L1,L2,H1,H2,L,SRS,D,D_R2,box_min,box_max,boxes\n", out);
 }
 
-void ppcz_metrics_write_csv_row(FILE *out, const ppcz_frame_info *frame, const ppcz_fracture_metrics *m)
+void ppcz_post_metrics_write_csv_row(FILE *out, const ppcz_post_frame_info *frame, const ppcz_post_fracture_metrics *m)
 {
-    const ppcz_box_counting *box = &m->box;
+    const ppcz_post_box_counting *box = &m->box;
     fprintf(out, "%ld,%.10g,%ld,%ld,%ld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n",
             frame->number, frame->time, frame->step, frame->increment, m->n_fractured, m->L1, m->L2,
             m->H1, m->H2, m->L, m->SRS, m->D, m->D_R2,
@@ -45,8 +45,8 @@ void ppcz_metrics_write_csv_row(FILE *out, const ppcz_frame_info *frame, const p
             box->count);
 }
 
-void ppcz_metrics_write_summary(FILE *out, const ppcz_result *result, const ppcz_frame_info *frame,
-                                const ppcz_post_options *options, const ppcz_fracture_metrics *m,
+void ppcz_post_metrics_write_summary(FILE *out, const ppcz_post_result *result, const ppcz_post_frame_info *frame,
+                                const ppcz_post_options *options, const ppcz_post_fracture_metrics *m,
                                 const char *wellbore_source)
 {
     fprintf(out, "%s (run %s), frame %ld (time %g s): %ld fractured cohesive elements (damage >= %g)\n",
@@ -82,13 +82,13 @@ static int close_table(const char *path, FILE *out)
     return 0;
 }
 
-int ppcz_segments_write_csv(const char *path, const ppcz_fracture_set *set, const ppcz_mesh *mesh)
+int ppcz_post_segments_write_csv(const char *path, const ppcz_post_fracture_set *set, const ppcz_post_mesh *mesh)
 {
     FILE *out;
     PPCZ_CALL(open_table(path, &out));
     fputs("x0,y0,x1,y1,wing,element,opening,elset\n", out);
     for (long s = 0; s < set->count; s++) {
-        const ppcz_segment *g = &set->segments[s];
+        const ppcz_post_segment *g = &set->segments[s];
         long e = set->element[s];
         int elset = mesh->cohesive_elset ? mesh->cohesive_elset[e] : -1;
         fprintf(out, "%.10g,%.10g,%.10g,%.10g,%d,%ld,%.6g,%s\n", g->a[0], g->a[1], g->b[0], g->b[1],
@@ -98,14 +98,14 @@ int ppcz_segments_write_csv(const char *path, const ppcz_fracture_set *set, cons
     return close_table(path, out);
 }
 
-int ppcz_wings_write_csv(const char *path, const ppcz_fracture_metrics *m)
+int ppcz_post_wings_write_csv(const char *path, const ppcz_post_fracture_metrics *m)
 {
     FILE *out;
     PPCZ_CALL(open_table(path, &out));
     fputs("wing,segments,length,width,direction_x,direction_y,wellbore_x,wellbore_y,"
           "along_min,along_max,across_min,across_max\n", out);
     for (int w = 0; w < 2; w++) {
-        const ppcz_wing_extent *x = &m->wing[w];
+        const ppcz_post_wing_extent *x = &m->wing[w];
         fprintf(out, "%d,%ld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", w + 1,
                 x->segment_count, x->length, x->width, x->direction[0], x->direction[1],
                 m->wellbore[0], m->wellbore[1], x->along[0], x->along[1], x->across[0], x->across[1]);
@@ -116,13 +116,13 @@ int ppcz_wings_write_csv(const char *path, const ppcz_fracture_metrics *m)
 /* The fitted sizes, then a scan from twice the trace's extent down to a
  * quarter of the smallest fitted box in steps of 2^(1/4), so that the picture
  * can show how D depends on the range. */
-int ppcz_box_counts_write_csv(const char *path, const ppcz_segment *segments, long count,
-                              const ppcz_fracture_metrics *m)
+int ppcz_post_box_counts_write_csv(const char *path, const ppcz_post_segment *segments, long count,
+                              const ppcz_post_fracture_metrics *m)
 {
     FILE *out;
     PPCZ_CALL(open_table(path, &out));
     fputs("box_size,box_count,in_fit\n", out);
-    const ppcz_box_counting *box = &m->box;
+    const ppcz_post_box_counting *box = &m->box;
     for (int k = 0; k < box->count; k++)
         fprintf(out, "%.10g,%ld,1\n", box->box_size[k], box->box_count[k]);
     int status = 0;
@@ -137,7 +137,7 @@ int ppcz_box_counts_write_csv(const char *path, const ppcz_segment *segments, lo
         double smallest = box->box_size[box->count - 1] / 4;
         for (double size = 2 * extent; size >= smallest && status == 0; size /= pow(2, 0.25)) {
             long boxes;
-            status = ppcz_box_count_anchored(segments, count, size,
+            status = ppcz_post_box_count_anchored(segments, count, size,
                                              box->anchored ? box->anchor : NULL, &boxes);
             if (status == 0) fprintf(out, "%.10g,%ld,0\n", size, boxes);
         }

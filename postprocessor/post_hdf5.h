@@ -3,8 +3,8 @@
  * hdf5_read.c makes every HDF5 call of ppcz-post, switches off HDF5's own error
  * printing, and turns each failure into one ppcz_error message that names the
  * file and the object ("run.h5: /mesh/nodes has shape [10,3], expected [N,2]"). */
-#ifndef POST_HDF5_H
-#define POST_HDF5_H
+#ifndef PPCZ_POST_HDF5_H
+#define PPCZ_POST_HDF5_H
 
 #include <stddef.h>
 #include <stdint.h>
@@ -12,31 +12,31 @@
 typedef struct {
     int64_t id;        /* hid_t of the open file */
     const char *name;  /* file name, for messages */
-} post_h5;
+} ppcz_post_h5;
 
-typedef enum { POST_H5_DOUBLE, POST_H5_LONG } post_h5_type;
+typedef enum { PPCZ_POST_H5_DOUBLE, PPCZ_POST_H5_LONG } ppcz_post_h5_type;
 
 /* Opens read-only; a missing, unreadable or non-HDF5 file fails with a message. */
-int post_h5_open(const char *path, post_h5 *file);
-void post_h5_close(post_h5 *file);
+int ppcz_post_h5_open(const char *path, ppcz_post_h5 *file);
+void ppcz_post_h5_close(ppcz_post_h5 *file);
 /* 1 if every component of the absolute path exists, else 0. */
-int post_h5_exists(const post_h5 *file, const char *path);
+int ppcz_post_h5_exists(const ppcz_post_h5 *file, const char *path);
 /* Reads a whole dataset converted to double or long.  columns == 0 expects a
  * 1-D dataset (or [rows,1]), else [rows, columns]; rows == -1 accepts any
  * count and returns it in *rows_read (may be NULL otherwise). */
-int post_h5_read(const post_h5 *file, const char *path, post_h5_type type, long rows,
+int ppcz_post_h5_read(const ppcz_post_h5 *file, const char *path, ppcz_post_h5_type type, long rows,
                  int columns, void **data, long *rows_read);
 /* A 1-D dataset of strings, fixed or variable length; caller frees each and the array. */
-int post_h5_read_strings(const post_h5 *file, const char *path, long *count, char ***strings);
+int ppcz_post_h5_read_strings(const ppcz_post_h5 *file, const char *path, long *count, char ***strings);
 /* Reads `count` doubles of attribute `name` of the object at path: 1 if read,
  * 0 if the object or attribute is absent, negative on a malformed attribute. */
-int post_h5_read_attribute(const post_h5 *file, const char *object, const char *name,
+int ppcz_post_h5_read_attribute(const ppcz_post_h5 *file, const char *object, const char *name,
                            int count, double *values);
 /* A text attribute (fixed or variable length) into text: 1 if read, 0 if absent
  * or not text. */
-int post_h5_read_text_attribute(const post_h5 *file, const char *object, const char *name,
+int ppcz_post_h5_read_text_attribute(const ppcz_post_h5 *file, const char *object, const char *name,
                                 char *text, size_t size);
 /* Names of the groups directly under path; caller frees each and the array. */
-int post_h5_list_groups(const post_h5 *file, const char *path, long *count, char ***names);
+int ppcz_post_h5_list_groups(const ppcz_post_h5 *file, const char *path, long *count, char ***names);
 
 #endif

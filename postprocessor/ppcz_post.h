@@ -29,82 +29,82 @@ typedef struct {
     char **elset_names;      /* [elset_count] element-set names */
     int has_wellbore;        /* 1 if the file names the wellbore position */
     double wellbore[2];      /* from the attribute "wellbore" of / or /mesh */
-} ppcz_mesh;
+} ppcz_post_mesh;
 
 typedef struct {
     long number;             /* NNNNNN in /frames/NNNNNN */
     char group[40];          /* the group's name under /frames */
     double time;             /* attribute time, s (NaN if absent) */
     long step, increment;    /* attributes step, increment (-1 if absent) */
-} ppcz_frame_info;
+} ppcz_post_frame_info;
 
 typedef struct {
     int64_t file;            /* the open HDF5 file (hid_t) */
     char *path;
     char run_status[32];     /* root attribute "status" ("complete", ...), "" if absent */
-    ppcz_mesh mesh;
+    ppcz_post_mesh mesh;
     long frame_count;
-    ppcz_frame_info *frames; /* sorted by number */
-} ppcz_result;
+    ppcz_post_frame_info *frames; /* sorted by number */
+} ppcz_post_result;
 
 typedef struct {
     double *displacement;    /* [N][2] U, m */
     double *fluid_pressure;  /* [N] PF, Pa, NaN where no fracture fluid (NULL if absent) */
     double *damage;          /* [Ec] SDEG */
     double *opening;         /* [Ec] normal opening, m */
-} ppcz_frame_fields;
+} ppcz_post_frame_fields;
 
 /* Open and validate a result; reads the mesh and the list of frames.  A file
  * that is missing, not HDF5, or lacks the layout fails with a message. */
-int ppcz_result_open(const char *path, ppcz_result **result);
-void ppcz_result_close(ppcz_result *result);
+int ppcz_post_result_open(const char *path, ppcz_post_result **result);
+void ppcz_post_result_close(ppcz_post_result *result);
 /* Position in result->frames of frame number `number`; fails if there is none. */
-int ppcz_result_find_frame(const ppcz_result *result, long number, long *index);
-int ppcz_result_read_frame(const ppcz_result *result, long index, ppcz_frame_fields *fields);
-void ppcz_frame_fields_free(ppcz_frame_fields *fields);
+int ppcz_post_result_find_frame(const ppcz_post_result *result, long number, long *index);
+int ppcz_post_result_read_frame(const ppcz_post_result *result, long index, ppcz_post_frame_fields *fields);
+void ppcz_post_frame_fields_free(ppcz_post_frame_fields *fields);
 
 /* ---- fracture trace (fracture_trace.c) ---- */
 
 typedef struct {
     double a[2], b[2];       /* end points, m */
-} ppcz_segment;
+} ppcz_post_segment;
 
 typedef struct {
     long count, capacity;
-    ppcz_segment *segments;
+    ppcz_post_segment *segments;
     long *element;           /* [count] cohesive row the segment comes from */
     double *opening;         /* [count] normal opening of that element, m */
-    int *wing;               /* [count] 1 or 2 after ppcz_wings_split, else 0 */
-} ppcz_fracture_set;
+    int *wing;               /* [count] 1 or 2 after ppcz_post_wings_split, else 0 */
+} ppcz_post_fracture_set;
 
 /* Damage at or above which a cohesive element counts as fractured. */
-#define PPCZ_DEFAULT_DAMAGE_THRESHOLD 0.99
+#define PPCZ_POST_DEFAULT_DAMAGE_THRESHOLD 0.99
 
-int ppcz_fracture_set_add(ppcz_fracture_set *set, const ppcz_segment *segment,
+int ppcz_post_fracture_set_add(ppcz_post_fracture_set *set, const ppcz_post_segment *segment,
                           long element, double opening);
-void ppcz_fracture_set_free(ppcz_fracture_set *set);
+void ppcz_post_fracture_set_free(ppcz_post_fracture_set *set);
 /* Every cohesive element with damage >= threshold becomes one segment: its
  * midplane, between the midpoints of nodes 1-4 and 2-3, in the reference
  * position, or in the deformed one (x + U) when deformed != 0. */
-int ppcz_fracture_extract(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
-                          double damage_threshold, int deformed, ppcz_fracture_set *set,
+int ppcz_post_fracture_extract(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
+                          double damage_threshold, int deformed, ppcz_post_fracture_set *set,
                           long *fractured_count);
 
 /* Keeps only the components of connected segments that reach as close to the
  * wellbore as the closest segment does (within two mean segment lengths);
  * dropped receives how many segments went (fracture_network.c). */
-int ppcz_fracture_keep_wellbore_network(ppcz_fracture_set *set, const double wellbore[2],
+int ppcz_post_fracture_keep_wellbore_network(ppcz_post_fracture_set *set, const double wellbore[2],
                                         long *dropped);
 
 /* ---- wellbore and wing split (fracture_wings.c) ---- */
 
 /* Principal direction through the wellbore of the length-weighted second moment
  * of the segments about it, oriented with a positive x (or y) component. */
-void ppcz_fracture_principal_direction(const ppcz_fracture_set *set, const double wellbore[2],
+void ppcz_post_fracture_principal_direction(const ppcz_post_fracture_set *set, const double wellbore[2],
                                        double direction[2]);
 /* Wing 1 is the side where (x - wellbore) . direction < 0 ("left"), wing 2 the
  * other; a segment crossing the dividing line is cut there into two. */
-int ppcz_wings_split(ppcz_fracture_set *set, const double wellbore[2], const double direction[2]);
+int ppcz_post_wings_split(ppcz_post_fracture_set *set, const double wellbore[2], const double direction[2]);
 
 /* ---- wing geometry (wing_geometry.c) ---- */
 
@@ -114,10 +114,10 @@ typedef struct {
     double length;           /* L_i: reach, the largest distance from the wellbore */
     double width;            /* H_i: extent across direction */
     double along[2], across[2]; /* [min,max] of the projections, relative to the wellbore */
-} ppcz_wing_extent;
+} ppcz_post_wing_extent;
 
-void ppcz_wing_extent_compute(const ppcz_fracture_set *set, int wing, const double wellbore[2],
-                              ppcz_wing_extent *extent);
+void ppcz_post_wing_extent_compute(const ppcz_post_fracture_set *set, int wing, const double wellbore[2],
+                              ppcz_post_wing_extent *extent);
 
 /* ---- box counting (box_counting.c) ---- */
 
@@ -126,37 +126,37 @@ typedef struct {
     int box_sizes;           /* sizes, log-spaced from max_box down to min_box */
     int anchored;            /* grid corner given (else the trace's lower-left corner) */
     double anchor[2];        /* grid corner, m */
-} ppcz_box_range;
+} ppcz_post_box_range;
 
-#define PPCZ_MAX_BOX_SIZES 64
+#define PPCZ_POST_MAX_BOX_SIZES 64
 
 typedef struct {
     int count;
-    double box_size[PPCZ_MAX_BOX_SIZES];
-    long box_count[PPCZ_MAX_BOX_SIZES];      /* N(lambda): boxes holding some fracture */
+    double box_size[PPCZ_POST_MAX_BOX_SIZES];
+    long box_count[PPCZ_POST_MAX_BOX_SIZES];      /* N(lambda): boxes holding some fracture */
     double dimension;        /* D = -slope of ln N against ln lambda (NaN if undefined) */
     double intercept;        /* ln A */
     double r_squared;        /* of that fit (NaN if undefined) */
     int anchored;            /* the grid corner of the range used */
     double anchor[2];
-} ppcz_box_counting;
+} ppcz_post_box_counting;
 
 /* Number of square boxes of side box_size, on a grid anchored at the lower-left
  * corner of the segments' bounding box, that a segment meets (exact traversal). */
-int ppcz_box_count(const ppcz_segment *segments, long count, double box_size, long *boxes);
+int ppcz_post_box_count(const ppcz_post_segment *segments, long count, double box_size, long *boxes);
 /* The same on a grid whose lower-left corner is anchor (below and left of the trace). */
-int ppcz_box_count_anchored(const ppcz_segment *segments, long count, double box_size,
+int ppcz_post_box_count_anchored(const ppcz_post_segment *segments, long count, double box_size,
                             const double *anchor, long *boxes);
 /* The paper's reading (Figure 7(b)): a grid over the whole specimen, anchored at
  * its lower-left corner, boxes of specimen side / 2^k for k = 1..6. */
-void ppcz_box_range_specimen(const ppcz_mesh *mesh, ppcz_box_range *range);
+void ppcz_post_box_range_specimen(const ppcz_post_mesh *mesh, ppcz_post_box_range *range);
 /* The default range: max_box = extent / 4, min_box = 2 x the median segment
  * length (at least two octaves below max_box), steps of 2^(1/2). */
-int ppcz_box_range_default(const ppcz_segment *segments, long count, ppcz_box_range *range);
-int ppcz_box_counting_dimension(const ppcz_segment *segments, long count,
-                                const ppcz_box_range *range, ppcz_box_counting *result);
+int ppcz_post_box_range_default(const ppcz_post_segment *segments, long count, ppcz_post_box_range *range);
+int ppcz_post_box_counting_dimension(const ppcz_post_segment *segments, long count,
+                                const ppcz_post_box_range *range, ppcz_post_box_counting *result);
 /* Least-squares fit of y = a + b x; R^2 of the fit. */
-void ppcz_line_fit(const double *x, const double *y, int n, double *intercept, double *slope,
+void ppcz_post_line_fit(const double *x, const double *y, int n, double *intercept, double *slope,
                    double *r_squared);
 
 /* ---- the metrics of one frame (fracture_metrics.c) ---- */
@@ -171,7 +171,7 @@ typedef struct {
     int wellbore_network;    /* --network wellbore: only fractures connected to the wellbore */
     int has_split_direction; /* split the wings along this direction, not the frame's own */
     double split_direction[2];
-    ppcz_box_range box_range;
+    ppcz_post_box_range box_range;
 } ppcz_post_options;
 
 typedef struct {
@@ -180,45 +180,45 @@ typedef struct {
     long n_dropped;          /* fractured elements left out by --network wellbore */
     double wellbore[2];
     double direction[2];     /* the fracture set's main direction (wing split) */
-    ppcz_wing_extent wing[2];
-    ppcz_box_counting box;
-} ppcz_fracture_metrics;
+    ppcz_post_wing_extent wing[2];
+    ppcz_post_box_counting box;
+} ppcz_post_fracture_metrics;
 
 void ppcz_post_options_default(ppcz_post_options *options);
 /* The wellbore position and where it came from (wellbore.c): the option, the
  * file's "wellbore" attribute, the highest PF of the last frame, the centre of
  * the last frame's trace, or the origin, in that order. */
-int ppcz_wellbore_locate(const ppcz_result *result, const ppcz_post_options *options,
+int ppcz_post_wellbore_locate(const ppcz_post_result *result, const ppcz_post_options *options,
                          double wellbore[2], const char **source);
 /* Extract, split and measure one frame about the wellbore; set (may be NULL)
  * receives the split segments, to be freed by the caller. */
-int ppcz_fracture_metrics_compute(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+int ppcz_post_fracture_metrics_compute(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
                                   const ppcz_post_options *options, const double wellbore[2],
-                                  ppcz_fracture_metrics *metrics, ppcz_fracture_set *set);
+                                  ppcz_post_fracture_metrics *metrics, ppcz_post_fracture_set *set);
 
 /* ---- output (metrics_output.c) ---- */
 
-void ppcz_metrics_write_json(FILE *out, const ppcz_fracture_metrics *metrics);
+void ppcz_post_metrics_write_json(FILE *out, const ppcz_post_fracture_metrics *metrics);
 /* A few lines for people: the frame, the wellbore and its source, each wing, L, SRS, D. */
-void ppcz_metrics_write_summary(FILE *out, const ppcz_result *result, const ppcz_frame_info *frame,
-                                const ppcz_post_options *options, const ppcz_fracture_metrics *m,
+void ppcz_post_metrics_write_summary(FILE *out, const ppcz_post_result *result, const ppcz_post_frame_info *frame,
+                                const ppcz_post_options *options, const ppcz_post_fracture_metrics *m,
                                 const char *wellbore_source);
-void ppcz_metrics_write_csv_header(FILE *out);
-void ppcz_metrics_write_csv_row(FILE *out, const ppcz_frame_info *frame,
-                                const ppcz_fracture_metrics *metrics);
-int ppcz_segments_write_csv(const char *path, const ppcz_fracture_set *set, const ppcz_mesh *mesh);
-int ppcz_box_counts_write_csv(const char *path, const ppcz_segment *segments, long count,
-                              const ppcz_fracture_metrics *metrics);
-int ppcz_wings_write_csv(const char *path, const ppcz_fracture_metrics *metrics);
+void ppcz_post_metrics_write_csv_header(FILE *out);
+void ppcz_post_metrics_write_csv_row(FILE *out, const ppcz_post_frame_info *frame,
+                                const ppcz_post_fracture_metrics *metrics);
+int ppcz_post_segments_write_csv(const char *path, const ppcz_post_fracture_set *set, const ppcz_post_mesh *mesh);
+int ppcz_post_box_counts_write_csv(const char *path, const ppcz_post_segment *segments, long count,
+                              const ppcz_post_fracture_metrics *metrics);
+int ppcz_post_wings_write_csv(const char *path, const ppcz_post_fracture_metrics *metrics);
 
 /* ---- -o DIR (output_directory.c) ---- */
 
 /* Creates directory and writes metrics.csv for every frame of result (about the
  * same wellbore, split along metrics->direction) and the tables of the chosen
  * frame frame_index, whose metrics and split segments are given. */
-int ppcz_post_write_directory(const char *directory, const ppcz_result *result, long frame_index,
+int ppcz_post_write_directory(const char *directory, const ppcz_post_result *result, long frame_index,
                               const ppcz_post_options *options, const double wellbore[2],
-                              const char *wellbore_source, const ppcz_fracture_metrics *metrics,
-                              const ppcz_fracture_set *set);
+                              const char *wellbore_source, const ppcz_post_fracture_metrics *metrics,
+                              const ppcz_post_fracture_set *set);
 
 #endif

@@ -109,17 +109,17 @@ static int parse_command_line(int argc, char **argv, command_line *cl)
             k++;
         } else if (!strcmp(a, "--box-range")) {
             int n = parse_numbers(value, v, 3);
-            PPCZ_CHECK(n >= 2 && v[0] > 0 && v[1] > v[0] && (n < 3 || (v[2] >= 2 && v[2] <= PPCZ_MAX_BOX_SIZES)),
+            PPCZ_CHECK(n >= 2 && v[0] > 0 && v[1] > v[0] && (n < 3 || (v[2] >= 2 && v[2] <= PPCZ_POST_MAX_BOX_SIZES)),
                        PPCZ_ERR_INPUT, "--box-range %s: need MIN,MAX[,COUNT] with 0 < MIN < MAX, "
-                       "2 <= COUNT <= %d", value, PPCZ_MAX_BOX_SIZES);
+                       "2 <= COUNT <= %d", value, PPCZ_POST_MAX_BOX_SIZES);
             cl->post.has_box_range = 1;
             cl->post.box_range.min_box = v[0];
             cl->post.box_range.max_box = v[1];
             cl->post.box_range.box_sizes =
                 n == 3 ? (int)v[2] : 1 + (int)floor(2 * log2(v[1] / v[0]) + 1e-9);
             if (cl->post.box_range.box_sizes < 2) cl->post.box_range.box_sizes = 2;
-            if (cl->post.box_range.box_sizes > PPCZ_MAX_BOX_SIZES)
-                cl->post.box_range.box_sizes = PPCZ_MAX_BOX_SIZES;
+            if (cl->post.box_range.box_sizes > PPCZ_POST_MAX_BOX_SIZES)
+                cl->post.box_range.box_sizes = PPCZ_POST_MAX_BOX_SIZES;
             k++;
         } else if (!strcmp(a, "--box-grid")) {
             PPCZ_CHECK(!strcmp(value, "specimen") || !strcmp(value, "trace"), PPCZ_ERR_INPUT,
@@ -145,7 +145,7 @@ static int parse_command_line(int argc, char **argv, command_line *cl)
 
 /* A cohesive law that caps damage below the threshold would leave nothing
  * "fractured": say so rather than report an empty trace silently. */
-static void warn_if_damage_capped(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+static void warn_if_damage_capped(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
                                   const ppcz_post_options *options)
 {
     double largest = 0;
@@ -158,30 +158,30 @@ static void warn_if_damage_capped(const ppcz_mesh *mesh, const ppcz_frame_fields
 
 static int run(const command_line *cl)
 {
-    ppcz_result *result;
-    PPCZ_CALL(ppcz_result_open(cl->results, &result));
+    ppcz_post_result *result;
+    PPCZ_CALL(ppcz_post_result_open(cl->results, &result));
     long index = result->frame_count - 1;
     double wellbore[2];
     const char *source = "";
-    ppcz_frame_fields fields = {0};
-    ppcz_fracture_set set = {0};
-    ppcz_fracture_metrics m;
-    int status = cl->frame >= 0 ? ppcz_result_find_frame(result, cl->frame, &index) : 0;
-    if (status == 0) status = ppcz_wellbore_locate(result, &cl->post, wellbore, &source);
-    if (status == 0) status = ppcz_result_read_frame(result, index, &fields);
-    if (status == 0) status = ppcz_fracture_metrics_compute(&result->mesh, &fields, &cl->post, wellbore,
+    ppcz_post_frame_fields fields = {0};
+    ppcz_post_fracture_set set = {0};
+    ppcz_post_fracture_metrics m;
+    int status = cl->frame >= 0 ? ppcz_post_result_find_frame(result, cl->frame, &index) : 0;
+    if (status == 0) status = ppcz_post_wellbore_locate(result, &cl->post, wellbore, &source);
+    if (status == 0) status = ppcz_post_result_read_frame(result, index, &fields);
+    if (status == 0) status = ppcz_post_fracture_metrics_compute(&result->mesh, &fields, &cl->post, wellbore,
                                                             &m, &set);
     if (status == 0 && cl->directory)
         status = ppcz_post_write_directory(cl->directory, result, index, &cl->post, wellbore, source,
                                            &m, &set);
     if (status == 0 && m.n_fractured == 0) warn_if_damage_capped(&result->mesh, &fields, &cl->post);
     if (status == 0) {
-        if (cl->json) ppcz_metrics_write_json(stdout, &m);
-        else ppcz_metrics_write_summary(stdout, result, &result->frames[index], &cl->post, &m, source);
+        if (cl->json) ppcz_post_metrics_write_json(stdout, &m);
+        else ppcz_post_metrics_write_summary(stdout, result, &result->frames[index], &cl->post, &m, source);
     }
-    ppcz_fracture_set_free(&set);
-    ppcz_frame_fields_free(&fields);
-    ppcz_result_close(result);
+    ppcz_post_fracture_set_free(&set);
+    ppcz_post_frame_fields_free(&fields);
+    ppcz_post_result_close(result);
     return status;
 }
 

@@ -23,7 +23,7 @@ static int compare_points(const void *a, const void *b)
 /* 1 and the centre of the distinct face-node positions of the joined injection
  * node's elements, when one middle node is shared by at least 8 elements and
  * twice as many as the next; 0 if there is no such node; negative on no memory. */
-static int injection_wall_centre(const ppcz_mesh *mesh, double wellbore[2])
+static int injection_wall_centre(const ppcz_post_mesh *mesh, double wellbore[2])
 {
     long nodes = mesh->node_count, elements = mesh->cohesive_count;
     if (elements == 0) return 0;
@@ -68,7 +68,7 @@ static int injection_wall_centre(const ppcz_mesh *mesh, double wellbore[2])
 }
 
 /* 1 and the position if some node carries a finite PF, else 0. */
-static int highest_fluid_pressure(const ppcz_mesh *mesh, const ppcz_frame_fields *fields,
+static int highest_fluid_pressure(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
                                   double wellbore[2])
 {
     if (!fields->fluid_pressure) return 0;
@@ -83,11 +83,11 @@ static int highest_fluid_pressure(const ppcz_mesh *mesh, const ppcz_frame_fields
     return 1;
 }
 
-static int trace_centre(const ppcz_fracture_set *set, double centre[2])
+static int trace_centre(const ppcz_post_fracture_set *set, double centre[2])
 {
     double total = 0, sum[2] = {0, 0};
     for (long s = 0; s < set->count; s++) {
-        const ppcz_segment *g = &set->segments[s];
+        const ppcz_post_segment *g = &set->segments[s];
         double length = hypot(g->b[0] - g->a[0], g->b[1] - g->a[1]);
         for (int d = 0; d < 2; d++) sum[d] += length * 0.5 * (g->a[d] + g->b[d]);
         total += length;
@@ -98,7 +98,7 @@ static int trace_centre(const ppcz_fracture_set *set, double centre[2])
     return 1;
 }
 
-int ppcz_wellbore_locate(const ppcz_result *result, const ppcz_post_options *options,
+int ppcz_post_wellbore_locate(const ppcz_post_result *result, const ppcz_post_options *options,
                          double wellbore[2], const char **source)
 {
     if (options->has_wellbore) {
@@ -119,21 +119,21 @@ int ppcz_wellbore_locate(const ppcz_result *result, const ppcz_post_options *opt
         *source = "wall joined to the injection node";
         return 0;
     }
-    ppcz_frame_fields fields;
-    PPCZ_CALL(ppcz_result_read_frame(result, result->frame_count - 1, &fields));
+    ppcz_post_frame_fields fields;
+    PPCZ_CALL(ppcz_post_result_read_frame(result, result->frame_count - 1, &fields));
     int found = highest_fluid_pressure(&result->mesh, &fields, wellbore);
     *source = "highest fracture-fluid pressure";
     if (!found) {
-        ppcz_fracture_set set = {0};
+        ppcz_post_fracture_set set = {0};
         long fractured;
-        int status = ppcz_fracture_extract(&result->mesh, &fields, options->damage_threshold, 0,
+        int status = ppcz_post_fracture_extract(&result->mesh, &fields, options->damage_threshold, 0,
                                            &set, &fractured);
         found = status == 0 && trace_centre(&set, wellbore);
-        ppcz_fracture_set_free(&set);
+        ppcz_post_fracture_set_free(&set);
         *source = "centre of the fractured trace";
-        if (status < 0) { ppcz_frame_fields_free(&fields); return status; }
+        if (status < 0) { ppcz_post_frame_fields_free(&fields); return status; }
     }
-    ppcz_frame_fields_free(&fields);
+    ppcz_post_frame_fields_free(&fields);
     if (!found) {
         wellbore[0] = wellbore[1] = 0;
         *source = "origin (no other clue)";

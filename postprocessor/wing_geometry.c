@@ -11,7 +11,7 @@
 
 #include <math.h>
 
-static void farthest_direction(const ppcz_fracture_set *set, int wing, const double wellbore[2],
+static void farthest_direction(const ppcz_post_fracture_set *set, int wing, const double wellbore[2],
                                double direction[2])
 {
     double best = -1;
@@ -32,10 +32,10 @@ static void farthest_direction(const ppcz_fracture_set *set, int wing, const dou
     }
 }
 
-void ppcz_wing_extent_compute(const ppcz_fracture_set *set, int wing, const double wellbore[2],
-                              ppcz_wing_extent *extent)
+void ppcz_post_wing_extent_compute(const ppcz_post_fracture_set *set, int wing, const double wellbore[2],
+                              ppcz_post_wing_extent *extent)
 {
-    *extent = (ppcz_wing_extent){0};
+    *extent = (ppcz_post_wing_extent){0};
     farthest_direction(set, wing, wellbore, extent->direction);
     const double *e = extent->direction;
     double along[2] = {INFINITY, -INFINITY}, across[2] = {INFINITY, -INFINITY};

@@ -11,7 +11,7 @@
 
 static const double PI = 3.14159265358979323846;
 
-static ppcz_segment *segments;
+static ppcz_post_segment *segments;
 static long count, capacity;
 
 static void add(double ax, double ay, double bx, double by)
@@ -21,7 +21,7 @@ static void add(double ax, double ay, double bx, double by)
         segments = realloc(segments, (size_t)capacity * sizeof *segments);
         if (!segments) { puts("no memory"); exit(1); }
     }
-    segments[count++] = (ppcz_segment){{ax, ay}, {bx, by}};
+    segments[count++] = (ppcz_post_segment){{ax, ay}, {bx, by}};
 }
 
 /* A straight line split into `pieces` equal segments, as a row of elements. */
@@ -47,10 +47,10 @@ static void koch(double ax, double ay, double bx, double by, int level)
 
 static double dimension_default_range(const char *name, double *r_squared)
 {
-    ppcz_box_range range;
-    ppcz_box_counting result;
-    CHECK(ppcz_box_range_default(segments, count, &range) == 0);
-    CHECK(ppcz_box_counting_dimension(segments, count, &range, &result) == 0);
+    ppcz_post_box_range range;
+    ppcz_post_box_counting result;
+    CHECK(ppcz_post_box_range_default(segments, count, &range) == 0);
+    CHECK(ppcz_post_box_counting_dimension(segments, count, &range, &result) == 0);
     printf("%s: %ld segments, boxes %.3g..%.3g m (%d sizes), D = %.4f, R^2 = %.5f\n", name, count,
            range.min_box, range.max_box, range.box_sizes, result.dimension, result.r_squared);
     *r_squared = result.r_squared;
@@ -75,26 +75,26 @@ int main(void)
     long boxes;
     count = 0;
     add(0, 0, 1, 0);
-    CHECK(ppcz_box_count(segments, count, 0.25, &boxes) == 0 && boxes == 4);
+    CHECK(ppcz_post_box_count(segments, count, 0.25, &boxes) == 0 && boxes == 4);
     count = 0;
     add(0, 0, 1, 1);
-    CHECK(ppcz_box_count(segments, count, 0.25, &boxes) == 0 && boxes == 7);
+    CHECK(ppcz_post_box_count(segments, count, 0.25, &boxes) == 0 && boxes == 7);
     count = 0;
     add(0, 0, 1, 0); add(1, 0, 1, 1); add(1, 1, 0, 1); add(0, 1, 0, 0);
-    CHECK(ppcz_box_count(segments, count, 0.25, &boxes) == 0 && boxes == 12);
-    CHECK(ppcz_box_count(segments, count, 0.0, &boxes) < 0);
-    CHECK(ppcz_box_count(segments, 0, 0.1, &boxes) == 0 && boxes == 0);
+    CHECK(ppcz_post_box_count(segments, count, 0.25, &boxes) == 0 && boxes == 12);
+    CHECK(ppcz_post_box_count(segments, count, 0.0, &boxes) < 0);
+    CHECK(ppcz_post_box_count(segments, 0, 0.1, &boxes) == 0 && boxes == 0);
     /* Anchored at (0, 0), a segment from x = 0.1 to 1.1 meets columns 0..4. */
     count = 0;
     add(0.1, 0, 1.1, 0);
     double corner[2] = {0, 0}, inside[2] = {0.5, 0};
-    CHECK(ppcz_box_count_anchored(segments, count, 0.25, corner, &boxes) == 0 && boxes == 5);
-    CHECK(ppcz_box_count(segments, count, 0.25, &boxes) == 0 && boxes == 4);
-    CHECK(ppcz_box_count_anchored(segments, count, 0.25, inside, &boxes) < 0);
+    CHECK(ppcz_post_box_count_anchored(segments, count, 0.25, corner, &boxes) == 0 && boxes == 5);
+    CHECK(ppcz_post_box_count(segments, count, 0.25, &boxes) == 0 && boxes == 4);
+    CHECK(ppcz_post_box_count_anchored(segments, count, 0.25, inside, &boxes) < 0);
     count = 0;
     add(0, 0, 1, 0); add(1, 0, 1, 1); add(1, 1, 0, 1); add(0, 1, 0, 0);
     /* 0.3 does not divide 1: ceil(1/0.3) = 4 columns, so 4 + 4 + 2 + 2 = 12. */
-    CHECK(ppcz_box_count(segments, count, 0.3, &boxes) == 0 && boxes == 12);
+    CHECK(ppcz_post_box_count(segments, count, 0.3, &boxes) == 0 && boxes == 12);
 
     /* A straight trace at 30 degrees, as 1000 elements. */
     count = 0;

@@ -9,23 +9,23 @@
 #include <math.h>
 #include <stdlib.h>
 
-static ppcz_fracture_set set;
+static ppcz_post_fracture_set set;
 
 /* A straight fracture as `pieces` element-size segments. */
 static void fracture(double ax, double ay, double bx, double by, int pieces)
 {
     for (int k = 0; k < pieces; k++) {
-        ppcz_segment s = {{ax + (bx - ax) * k / pieces, ay + (by - ay) * k / pieces},
+        ppcz_post_segment s = {{ax + (bx - ax) * k / pieces, ay + (by - ay) * k / pieces},
                           {ax + (bx - ax) * (k + 1) / pieces, ay + (by - ay) * (k + 1) / pieces}};
-        if (ppcz_fracture_set_add(&set, &s, set.count, 1e-4) < 0) { puts("no memory"); exit(1); }
+        if (ppcz_post_fracture_set_add(&set, &s, set.count, 1e-4) < 0) { puts("no memory"); exit(1); }
     }
 }
 
-static void measure(const double wellbore[2], ppcz_wing_extent wing[2], double direction[2])
+static void measure(const double wellbore[2], ppcz_post_wing_extent wing[2], double direction[2])
 {
-    ppcz_fracture_principal_direction(&set, wellbore, direction);
-    CHECK(ppcz_wings_split(&set, wellbore, direction) == 0);
-    for (int w = 0; w < 2; w++) ppcz_wing_extent_compute(&set, w + 1, wellbore, &wing[w]);
+    ppcz_post_fracture_principal_direction(&set, wellbore, direction);
+    CHECK(ppcz_post_wings_split(&set, wellbore, direction) == 0);
+    for (int w = 0; w < 2; w++) ppcz_post_wing_extent_compute(&set, w + 1, wellbore, &wing[w]);
 }
 
 /* Rotates every segment by `angle` about the origin, then shifts it. */
@@ -44,7 +44,7 @@ static void move_set(double angle, double dx, double dy)
 
 int main(void)
 {
-    ppcz_wing_extent wing[2];
+    ppcz_post_wing_extent wing[2];
     double direction[2], tol = 1e-12;
 
     /* The paper's Figure 7: a left wing from the wellbore wall at x = -0.083 to
@@ -80,12 +80,12 @@ int main(void)
     test_error_bound("turned Figure 7: H2 - 0.30", wing[1].width - 0.30, 1e-9);
     /* the branches tilt the principal axis by 0.03 rad, the turn moves it by 35 degrees */
     CHECK(fabs(direction[0] * cos(angle) + direction[1] * sin(angle)) > 0.99);
-    ppcz_fracture_set_free(&set);
+    ppcz_post_fracture_set_free(&set);
 
     /* A straight fracture through the wellbore, as one long segment crossing
      * it: the split cuts it, L1 = 0.4, L2 = 0.6, no width. */
-    ppcz_segment through = {{-0.4, 0}, {0.6, 0}};
-    CHECK(ppcz_fracture_set_add(&set, &through, 0, 0) == 0);
+    ppcz_post_segment through = {{-0.4, 0}, {0.6, 0}};
+    CHECK(ppcz_post_fracture_set_add(&set, &through, 0, 0) == 0);
     move_set(1.0, 0, 0);
     measure(origin, wing, direction);
     CHECK(set.count == 2);
@@ -93,7 +93,7 @@ int main(void)
     test_error_bound("crossing segment: L2 - 0.6", wing[1].length - 0.6, 1e-12);
     test_error_bound("crossing segment: H1", wing[0].width, 1e-12);
     test_error_bound("crossing segment: H2", wing[1].width, 1e-12);
-    ppcz_fracture_set_free(&set);
+    ppcz_post_fracture_set_free(&set);
 
     /* One wing only, kinked: from the wellbore wall along +y to (0, 0.3), then
      * to (0.4, 0.6).  The farthest point (0.4, 0.6) sets the direction and the
@@ -106,7 +106,7 @@ int main(void)
     CHECK(wing[0].segment_count == 0 && wing[0].length == 0 && wing[0].width == 0);
     test_error_bound("one wing: L2 - |tip|", wing[1].length - far, 1e-12);
     test_error_bound("one wing: H2 - kink offset", wing[1].width - 0.3 * 0.4 / far, 1e-12);
-    ppcz_fracture_set_free(&set);
+    ppcz_post_fracture_set_free(&set);
 
     /* Nothing fractured: all zero. */
     measure(origin, wing, direction);

@@ -13,3 +13,19 @@ $(BUILD)/bench/crack-integration: $(OBJ)/tests/bench/crack_integration.o $(OBJ)/
                                   $(DRIVER_A) $(UEL_A) $(COMMON_A)
 	@mkdir -p $(@D)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(DRIVER_LIBS)
+
+# The whole-tree checks (tests/tree/): symbols and include structure.  Each
+# script is installed into $(BUILD)/tests/tree/ with the build and source
+# folders filled in, so scripts/run-tests runs it without arguments; the
+# symbol check is rebuilt whenever a library or object it reads changes.
+TREE_TESTS := $(BUILD)/tests/tree/t01-symbols $(BUILD)/tests/tree/t02-includes
+TESTS      += $(TREE_TESTS)
+$(BUILD)/tests/tree/t01-symbols: $(LIBRARIES) $(UEL_A) $(UEL_SO) $(UEL_ABAQUS) $(COMMON_A) \
+                                 $(DRIVER_A) $(PREP_A) $(POST_A)
+$(BUILD)/tests/tree/%: tests/tree/%.sh
+	@mkdir -p $(@D)
+	$(Q)sed -e 's|@BUILD@|$(abspath $(BUILD))|g' -e 's|@SRCDIR@|$(CURDIR)|g' $< > $@.tmp
+	$(Q)chmod +x $@.tmp && mv $@.tmp $@
+check-tree: $(TREE_TESTS)
+	$(Q)scripts/run-tests $(TREE_TESTS)
+.PHONY: check-tree

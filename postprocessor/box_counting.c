@@ -19,6 +19,7 @@ typedef struct {
     size_t capacity, count; /* capacity is a power of two */
 } cell_set;
 
+/* The slots are the set's: whoever holds the set frees set->slots. */
 static int cell_set_init(cell_set *set, size_t expected)
 {
     size_t capacity = 1024;
@@ -26,7 +27,8 @@ static int cell_set_init(cell_set *set, size_t expected)
     set->slots = calloc(capacity, sizeof *set->slots);
     set->capacity = capacity;
     set->count = 0;
-    return set->slots ? 0 : PPCZ_FAIL(PPCZ_ERR_NOMEM, "box counting: no memory for %zu cells", capacity);
+    PPCZ_CHECK(set->slots, PPCZ_ERR_NOMEM, "box counting: no memory for %zu cells", capacity);
+    return 0;
 }
 
 static size_t cell_hash(uint64_t key, size_t capacity)
@@ -34,22 +36,27 @@ static size_t cell_hash(uint64_t key, size_t capacity)
     return (size_t)((key * 0x9E3779B97F4A7C15ull) >> 20) & (capacity - 1);
 }
 
+/* Doubles the capacity, keeping the load under one half; on failure the set is unchanged. */
+static int cell_set_grow(cell_set *set)
+{
+    cell_set bigger;
+    PPCZ_CALL(cell_set_init(&bigger, set->capacity));
+    for (size_t s = 0; s < set->capacity; s++)
+        if (set->slots[s]) {
+            size_t h = cell_hash(set->slots[s], bigger.capacity);
+            while (bigger.slots[h]) h = (h + 1) & (bigger.capacity - 1);
+            bigger.slots[h] = set->slots[s];
+        }
+    bigger.count = set->count;
+    free(set->slots);
+    *set = bigger;
+    return 0;
+}
+
 static int cell_set_insert(cell_set *set, uint64_t key)
 {
     key += 1;
-    if (2 * (set->count + 1) > set->capacity) { /* keep the load under one half */
-        cell_set bigger;
-        PPCZ_CALL(cell_set_init(&bigger, set->capacity));
-        for (size_t s = 0; s < set->capacity; s++)
-            if (set->slots[s]) {
-                size_t h = cell_hash(set->slots[s], bigger.capacity);
-                while (bigger.slots[h]) h = (h + 1) & (bigger.capacity - 1);
-                bigger.slots[h] = set->slots[s];
-            }
-        bigger.count = set->count;
-        free(set->slots);
-        *set = bigger;
-    }
+    if (2 * (set->count + 1) > set->capacity) PPCZ_CALL(cell_set_grow(set));
     size_t h = cell_hash(key, set->capacity);
     while (set->slots[h]) {
         if (set->slots[h] == key) return 0;
@@ -90,7 +97,8 @@ static uint64_t cell_key(const box_grid *grid, long i, long j)
 /* Insert every cell the segment u0-u1 (in cell units) passes through.  The end
  * points are moved inward by a tiny fraction so that a segment ending exactly
  * on a grid line does not claim the cell beyond it. */
-static int walk_segment(cell_set *set, const box_grid *grid, const double u0_in[2], const double u1_in[2])
+static int walk_segment(cell_set *set, const box_grid *grid, const double u0_in[2],
+                        const double u1_in[2])
 {
     const double shrink = 1e-7;
     double d[2] = {u1_in[0] - u0_in[0], u1_in[1] - u0_in[1]};
@@ -125,14 +133,26 @@ int ppcz_post_box_count(const ppcz_post_segment *segments, long count, double bo
     return ppcz_post_box_count_anchored(segments, count, box_size, NULL, boxes);
 }
 
-int ppcz_post_box_count_anchored(const ppcz_post_segment *segments, long count, double box_size,
-                            const double *anchor, long *boxes)
+/* The grid from lo with ceil(extent / box_size) cells per axis, at least one. */
+static void grid_over(const double lo[2], const double hi[2], double box_size, box_grid *grid)
 {
+    for (int d = 0; d < 2; d++) {
+        grid->cells[d] = (long)ceil((hi[d] - lo[d]) / box_size - 1e-9);
+        if (grid->cells[d] < 1) grid->cells[d] = 1;
+    }
+}
+
+int ppcz_post_box_count_anchored(const ppcz_post_segment *segments, long count, double box_size,
+                                 const double *anchor, long *boxes)
+{
+    int status = 0;
+    double lo[2], hi[2];
+    box_grid grid;
+    cell_set set = {0};
     *boxes = 0;
     PPCZ_CHECK(box_size > 0 && isfinite(box_size), PPCZ_ERR_INPUT,
                "box counting: box size %g is not positive", box_size);
     if (count <= 0) return 0;
-    double lo[2], hi[2];
     bounding_box(segments, count, lo, hi);
     PPCZ_CHECK(isfinite(lo[0]) && isfinite(lo[1]) && isfinite(hi[0]) && isfinite(hi[1]),
                PPCZ_ERR_INPUT, "box counting: a segment end point is not finite");
@@ -147,20 +167,16 @@ int ppcz_post_box_count_anchored(const ppcz_post_segment *segments, long count, 
     PPCZ_CHECK(cells < 2.0e9, PPCZ_ERR_INPUT,
                "box counting: box size %g is too small for an extent of %g m", box_size,
                cells * box_size);
-    box_grid grid;
-    for (int d = 0; d < 2; d++) {
-        grid.cells[d] = (long)ceil((hi[d] - lo[d]) / box_size - 1e-9);
-        if (grid.cells[d] < 1) grid.cells[d] = 1;
-    }
-    cell_set set;
-    PPCZ_CALL(cell_set_init(&set, (size_t)count));
-    int status = 0;
-    for (long s = 0; s < count && status == 0; s++) {
-        double u0[2] = {(segments[s].a[0] - lo[0]) / box_size, (segments[s].a[1] - lo[1]) / box_size};
-        double u1[2] = {(segments[s].b[0] - lo[0]) / box_size, (segments[s].b[1] - lo[1]) / box_size};
-        status = walk_segment(&set, &grid, u0, u1);
+    grid_over(lo, hi, box_size, &grid);
+    PPCZ_CALL_GOTO(cell_set_init(&set, (size_t)count));
+    for (long s = 0; s < count; s++) {
+        const ppcz_post_segment *g = &segments[s];
+        double u0[2] = {(g->a[0] - lo[0]) / box_size, (g->a[1] - lo[1]) / box_size};
+        double u1[2] = {(g->b[0] - lo[0]) / box_size, (g->b[1] - lo[1]) / box_size};
+        PPCZ_CALL_GOTO(walk_segment(&set, &grid, u0, u1));
     }
     *boxes = (long)set.count;
+done:
     free(set.slots);
     return status;
 }
@@ -171,7 +187,23 @@ static int compare_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-int ppcz_post_box_range_default(const ppcz_post_segment *segments, long count, ppcz_post_box_range *range)
+static int median_length(const ppcz_post_segment *segments, long count, double *median)
+{
+    int status = 0;
+    double *lengths = malloc((size_t)count * sizeof *lengths);
+    PPCZ_CHECK_GOTO(lengths, PPCZ_ERR_NOMEM, "box counting: no memory for %ld segment lengths",
+                    count);
+    for (long s = 0; s < count; s++)
+        lengths[s] = hypot(segments[s].b[0] - segments[s].a[0], segments[s].b[1] - segments[s].a[1]);
+    qsort(lengths, (size_t)count, sizeof *lengths, compare_double);
+    *median = lengths[count / 2];
+done:
+    free(lengths);
+    return status;
+}
+
+int ppcz_post_box_range_default(const ppcz_post_segment *segments, long count,
+                                ppcz_post_box_range *range)
 {
     range->min_box = range->max_box = NAN;
     range->box_sizes = 0;
@@ -181,13 +213,8 @@ int ppcz_post_box_range_default(const ppcz_post_segment *segments, long count, p
     bounding_box(segments, count, lo, hi);
     double extent = fmax(hi[0] - lo[0], hi[1] - lo[1]);
     if (!(extent > 0) || !isfinite(extent)) return 0;
-    double *lengths = malloc((size_t)count * sizeof *lengths);
-    PPCZ_CHECK(lengths, PPCZ_ERR_NOMEM, "box counting: no memory for %ld segment lengths", count);
-    for (long s = 0; s < count; s++)
-        lengths[s] = hypot(segments[s].b[0] - segments[s].a[0], segments[s].b[1] - segments[s].a[1]);
-    qsort(lengths, (size_t)count, sizeof *lengths, compare_double);
-    double median = lengths[count / 2];
-    free(lengths);
+    double median = 0;
+    PPCZ_CALL(median_length(segments, count, &median));
     range->max_box = extent / 4;
     /* Below about two element sizes a trace of straight elements is straight: D -> 1. */
     range->min_box = fmin(2 * median, range->max_box / 4);
@@ -197,7 +224,7 @@ int ppcz_post_box_range_default(const ppcz_post_segment *segments, long count, p
 }
 
 void ppcz_post_line_fit(const double *x, const double *y, int n, double *intercept, double *slope,
-                   double *r_squared)
+                        double *r_squared)
 {
     double mx = 0, my = 0;
     for (int i = 0; i < n; i++) { mx += x[i]; my += y[i]; }
@@ -216,7 +243,8 @@ void ppcz_post_line_fit(const double *x, const double *y, int n, double *interce
 }
 
 int ppcz_post_box_counting_dimension(const ppcz_post_segment *segments, long count,
-                                const ppcz_post_box_range *range, ppcz_post_box_counting *result)
+                                     const ppcz_post_box_range *range,
+                                     ppcz_post_box_counting *result)
 {
     memset(result, 0, sizeof *result);
     result->dimension = result->intercept = result->r_squared = NAN;

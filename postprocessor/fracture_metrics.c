@@ -30,17 +30,10 @@ void ppcz_post_options_default(ppcz_post_options *options)
     options->damage_threshold = PPCZ_POST_DEFAULT_DAMAGE_THRESHOLD;
 }
 
-static int measure(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
-                   const ppcz_post_options *options, const double wellbore[2],
-                   ppcz_post_fracture_metrics *metrics, ppcz_post_fracture_set *set)
+/* The box-counting dimension of the trace as extracted, before the wing split cuts segments. */
+static int measure_dimension(const ppcz_post_mesh *mesh, const ppcz_post_options *options,
+                             const ppcz_post_fracture_set *set, ppcz_post_fracture_metrics *metrics)
 {
-    PPCZ_CALL(ppcz_post_fracture_extract(mesh, fields, options->damage_threshold, options->deformed, set,
-                                    &metrics->n_fractured));
-    if (options->wellbore_network) {
-        PPCZ_CALL(ppcz_post_fracture_keep_wellbore_network(set, wellbore, &metrics->n_dropped));
-        metrics->n_fractured -= metrics->n_dropped;
-    }
-    /* The dimension of the trace as extracted, before the wing split cuts segments. */
     ppcz_post_box_range range = options->box_range;
     if (options->specimen_grid) {
         ppcz_post_box_range specimen;
@@ -55,17 +48,22 @@ static int measure(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fie
     PPCZ_CALL(ppcz_post_box_counting_dimension(set->segments, set->count, &range, &metrics->box));
     metrics->D = metrics->box.dimension;
     metrics->D_R2 = metrics->box.r_squared;
+    return 0;
+}
 
-    metrics->wellbore[0] = wellbore[0];
-    metrics->wellbore[1] = wellbore[1];
+/* The wing split about the wellbore, each wing's L_i and H_i, L and SRS. */
+static int measure_wings(const ppcz_post_options *options, ppcz_post_fracture_set *set,
+                         ppcz_post_fracture_metrics *metrics)
+{
+    const double *centre = metrics->wellbore.centre;
     if (options->has_split_direction) {
         metrics->direction[0] = options->split_direction[0];
         metrics->direction[1] = options->split_direction[1];
     } else {
-        ppcz_post_fracture_principal_direction(set, wellbore, metrics->direction);
+        ppcz_post_fracture_principal_direction(set, centre, metrics->direction);
     }
-    PPCZ_CALL(ppcz_post_wings_split(set, wellbore, metrics->direction));
-    for (int w = 0; w < 2; w++) ppcz_post_wing_extent_compute(set, w + 1, wellbore, &metrics->wing[w]);
+    PPCZ_CALL(ppcz_post_wings_split(set, centre, metrics->direction));
+    for (int w = 0; w < 2; w++) ppcz_post_wing_extent_compute(set, w + 1, centre, &metrics->wing[w]);
     metrics->L1 = metrics->wing[0].length;
     metrics->H1 = metrics->wing[0].width;
     metrics->L2 = metrics->wing[1].length;
@@ -75,15 +73,29 @@ static int measure(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fie
     return 0;
 }
 
-int ppcz_post_fracture_metrics_compute(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
-                                  const ppcz_post_options *options, const double wellbore[2],
-                                  ppcz_post_fracture_metrics *metrics, ppcz_post_fracture_set *set)
+int ppcz_post_fracture_metrics_compute(const ppcz_post_mesh *mesh,
+                                       const ppcz_post_frame_fields *fields,
+                                       const ppcz_post_options *options,
+                                       const ppcz_post_wellbore *wellbore,
+                                       ppcz_post_fracture_metrics *metrics,
+                                       ppcz_post_fracture_set *set)
 {
-    memset(metrics, 0, sizeof *metrics);
-    metrics->D = metrics->D_R2 = NAN;
+    int status = 0;
     ppcz_post_fracture_set local = {0};
     ppcz_post_fracture_set *target = set ? set : &local;
-    int status = measure(mesh, fields, options, wellbore, metrics, target);
+    memset(metrics, 0, sizeof *metrics);
+    metrics->D = metrics->D_R2 = NAN;
+    metrics->wellbore = *wellbore;
+    PPCZ_CALL_GOTO(ppcz_post_fracture_extract(mesh, fields, options->damage_threshold,
+                                              options->deformed, target, &metrics->n_fractured));
+    if (options->wellbore_network) {
+        PPCZ_CALL_GOTO(ppcz_post_fracture_keep_wellbore_network(target, wellbore->centre,
+                                                                &metrics->n_dropped));
+        metrics->n_fractured -= metrics->n_dropped;
+    }
+    PPCZ_CALL_GOTO(measure_dimension(mesh, options, target, metrics));
+    PPCZ_CALL_GOTO(measure_wings(options, target, metrics));
+done:
     ppcz_post_fracture_set_free(&local);
     return status;
 }

@@ -57,59 +57,91 @@ static long compact(ppcz_post_fracture_set *set, const char *keep)
     return kept;
 }
 
-int ppcz_post_fracture_keep_wellbore_network(ppcz_post_fracture_set *set, const double wellbore[2],
-                                        long *dropped)
+/* Snapping length: 1e-9 of the trace's extent. */
+static double snap_length(const ppcz_post_fracture_set *set, double lo[2])
 {
-    *dropped = 0;
-    long n = set->count;
-    if (n == 0) return 0;
-    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY}, total_length = 0;
-    for (long s = 0; s < n; s++)
+    double hi[2] = {-INFINITY, -INFINITY};
+    lo[0] = lo[1] = INFINITY;
+    for (long s = 0; s < set->count; s++)
         for (int d = 0; d < 2; d++) {
             lo[d] = fmin(lo[d], fmin(set->segments[s].a[d], set->segments[s].b[d]));
             hi[d] = fmax(hi[d], fmax(set->segments[s].a[d], set->segments[s].b[d]));
         }
-    double snap = 1e-9 * fmax(fmax(hi[0] - lo[0], hi[1] - lo[1]), 1e-300);
-    end_point *ends = malloc((size_t)(2 * n) * sizeof *ends);
-    long *parent = malloc((size_t)n * sizeof *parent);
-    double *near = malloc((size_t)n * sizeof *near);
-    double *component_near = malloc((size_t)n * sizeof *component_near);
-    char *keep = calloc((size_t)n, 1);
-    int status = ends && parent && near && component_near && keep ? 0
-               : PPCZ_FAIL(PPCZ_ERR_NOMEM, "fracture network: no memory for %ld segments", n);
-    for (long s = 0; s < n && status == 0; s++) {
-        const ppcz_post_segment *g = &set->segments[s];
-        ends[2 * s] = (end_point){llround((g->a[0] - lo[0]) / snap), llround((g->a[1] - lo[1]) / snap), s};
-        ends[2 * s + 1] = (end_point){llround((g->b[0] - lo[0]) / snap), llround((g->b[1] - lo[1]) / snap), s};
+    return 1e-9 * fmax(fmax(hi[0] - lo[0], hi[1] - lo[1]), 1e-300);
+}
+
+static end_point snapped(const double point[2], const double lo[2], double snap, long segment)
+{
+    return (end_point){llround((point[0] - lo[0]) / snap), llround((point[1] - lo[1]) / snap),
+                       segment};
+}
+
+/* Joins into one component (parent[]) the segments that share an end point;
+ * ends[2 n] is the workspace. */
+static void join_shared_ends(const ppcz_post_fracture_set *set, end_point *ends, long *parent)
+{
+    long n = set->count;
+    double lo[2], snap = snap_length(set, lo);
+    for (long s = 0; s < n; s++) {
+        ends[2 * s] = snapped(set->segments[s].a, lo, snap, s);
+        ends[2 * s + 1] = snapped(set->segments[s].b, lo, snap, s);
         parent[s] = s;
-        near[s] = distance_to_segment(g, wellbore);
+    }
+    qsort(ends, (size_t)(2 * n), sizeof *ends, compare_ends);
+    for (long k = 1; k < 2 * n; k++)
+        if (ends[k].x == ends[k - 1].x && ends[k].y == ends[k - 1].y) {
+            long a = find_root(parent, ends[k].segment), b = find_root(parent, ends[k - 1].segment);
+            if (a != b) parent[a] = b;
+        }
+}
+
+/* keep[s] = 1 for the segments of the components that come as close to the
+ * wellbore as the closest segment does, within two mean segment lengths;
+ * nearest[n] is the workspace. */
+static void mark_wellbore_components(const ppcz_post_fracture_set *set, const double wellbore[2],
+                                     long *parent, double *nearest, char *keep)
+{
+    long n = set->count;
+    double closest = INFINITY, total_length = 0;
+    for (long s = 0; s < n; s++) nearest[s] = INFINITY;
+    for (long s = 0; s < n; s++) {
+        const ppcz_post_segment *g = &set->segments[s];
+        double near = distance_to_segment(g, wellbore);
+        long root = find_root(parent, s);
+        nearest[root] = fmin(nearest[root], near);
+        closest = fmin(closest, near);
         total_length += hypot(g->b[0] - g->a[0], g->b[1] - g->a[1]);
     }
-    if (status == 0) {
-        qsort(ends, (size_t)(2 * n), sizeof *ends, compare_ends);
-        for (long k = 1; k < 2 * n; k++)
-            if (ends[k].x == ends[k - 1].x && ends[k].y == ends[k - 1].y) {
-                long a = find_root(parent, ends[k].segment), b = find_root(parent, ends[k - 1].segment);
-                if (a != b) parent[a] = b;
-            }
-        /* the closest approach of each component to the wellbore */
-        double closest = INFINITY, mean_length = total_length / n;
-        for (long s = 0; s < n; s++) component_near[s] = INFINITY;
-        for (long s = 0; s < n; s++) {
-            long r = find_root(parent, s);
-            component_near[r] = fmin(component_near[r], near[s]);
-            closest = fmin(closest, near[s]);
-        }
-        for (long s = 0; s < n; s++)
-            keep[s] = component_near[find_root(parent, s)] <= closest + 2 * mean_length;
-        long kept = compact(set, keep);
-        *dropped = n - kept;
-        set->count = kept;
-    }
+    double mean_length = total_length / n;
+    for (long s = 0; s < n; s++)
+        keep[s] = nearest[find_root(parent, s)] <= closest + 2 * mean_length;
+}
+
+int ppcz_post_fracture_keep_wellbore_network(ppcz_post_fracture_set *set, const double wellbore[2],
+                                             long *dropped)
+{
+    int status = 0;
+    long n = set->count;
+    end_point *ends = NULL;
+    long *parent = NULL;
+    double *nearest = NULL;
+    char *keep = NULL;
+    *dropped = 0;
+    if (n == 0) return 0;
+    ends = malloc((size_t)(2 * n) * sizeof *ends);
+    parent = malloc((size_t)n * sizeof *parent);
+    nearest = malloc((size_t)n * sizeof *nearest);
+    keep = calloc((size_t)n, 1);
+    PPCZ_CHECK_GOTO(ends && parent && nearest && keep, PPCZ_ERR_NOMEM,
+                    "fracture network: no memory for %ld segments", n);
+    join_shared_ends(set, ends, parent);
+    mark_wellbore_components(set, wellbore, parent, nearest, keep);
+    set->count = compact(set, keep);
+    *dropped = n - set->count;
+done:
     free(ends);
     free(parent);
-    free(near);
-    free(component_near);
+    free(nearest);
     free(keep);
     return status;
 }

@@ -10,8 +10,8 @@
 
 #include <math.h>
 
-void ppcz_post_fracture_principal_direction(const ppcz_post_fracture_set *set, const double wellbore[2],
-                                       double direction[2])
+void ppcz_post_fracture_principal_direction(const ppcz_post_fracture_set *set,
+                                            const double wellbore[2], double direction[2])
 {
     double mxx = 0, mxy = 0, myy = 0;
     for (long s = 0; s < set->count; s++) {
@@ -38,7 +38,8 @@ static double side(const double point[2], const double wellbore[2], const double
     return (point[0] - wellbore[0]) * direction[0] + (point[1] - wellbore[1]) * direction[1];
 }
 
-int ppcz_post_wings_split(ppcz_post_fracture_set *set, const double wellbore[2], const double direction[2])
+int ppcz_post_wings_split(ppcz_post_fracture_set *set, const double wellbore[2],
+                          const double direction[2])
 {
     long original = set->count;
     for (long s = 0; s < original; s++) {

@@ -32,30 +32,43 @@ void ppcz_post_metrics_write_json(FILE *out, const ppcz_post_fracture_metrics *m
 
 void ppcz_post_metrics_write_csv_header(FILE *out)
 {
-    fputs("frame,time,step,increment,n_fractured,L1,L2,H1,H2,L,SRS,D,D_R2,box_min,box_max,boxes\n", out);
+    fputs("frame,time,step,increment,n_fractured,L1,L2,H1,H2,L,SRS,D,D_R2,box_min,box_max,boxes\n",
+          out);
 }
 
-void ppcz_post_metrics_write_csv_row(FILE *out, const ppcz_post_frame_info *frame, const ppcz_post_fracture_metrics *m)
+void ppcz_post_metrics_write_csv_row(FILE *out, const ppcz_post_frame_info *frame,
+                                     const ppcz_post_fracture_metrics *m)
 {
     const ppcz_post_box_counting *box = &m->box;
-    fprintf(out, "%ld,%.10g,%ld,%ld,%ld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n",
-            frame->number, frame->time, frame->step, frame->increment, m->n_fractured, m->L1, m->L2,
-            m->H1, m->H2, m->L, m->SRS, m->D, m->D_R2,
-            box->count ? box->box_size[box->count - 1] : NAN, box->count ? box->box_size[0] : NAN,
-            box->count);
+    fprintf(out, "%ld,%.10g,%ld,%ld,%ld,", frame->number, frame->time, frame->step,
+            frame->increment, m->n_fractured);
+    fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,", m->L1, m->L2, m->H1, m->H2,
+            m->L, m->SRS, m->D, m->D_R2);
+    fprintf(out, "%.10g,%.10g,%d\n", box->count ? box->box_size[box->count - 1] : NAN,
+            box->count ? box->box_size[0] : NAN, box->count);
 }
 
-void ppcz_post_metrics_write_summary(FILE *out, const ppcz_post_result *result, const ppcz_post_frame_info *frame,
-                                const ppcz_post_options *options, const ppcz_post_fracture_metrics *m,
-                                const char *wellbore_source)
+/* "wellbore (x, y) m, radius r m, from the results file", the radius only when known. */
+static void write_wellbore(FILE *out, const ppcz_post_wellbore *wellbore)
 {
-    fprintf(out, "%s (run %s), frame %ld (time %g s): %ld fractured cohesive elements (damage >= %g)\n",
-            result->path, result->run_status[0] ? result->run_status : "status not recorded",
-            frame->number, frame->time, m->n_fractured, options->damage_threshold);
+    fprintf(out, "wellbore (%g, %g) m, ", wellbore->centre[0], wellbore->centre[1]);
+    if (isfinite(wellbore->radius)) fprintf(out, "radius %g m, ", wellbore->radius);
+    fprintf(out, "from the %s", wellbore->source);
+}
+
+void ppcz_post_metrics_write_summary(FILE *out, const ppcz_post_result *result,
+                                     const ppcz_post_frame_info *frame,
+                                     const ppcz_post_options *options,
+                                     const ppcz_post_fracture_metrics *m)
+{
+    fprintf(out, "%s (run %s), frame %ld (time %g s): %ld fractured cohesive elements "
+            "(damage >= %g)\n", result->path,
+            result->run_status[0] ? result->run_status : "status not recorded", frame->number,
+            frame->time, m->n_fractured, options->damage_threshold);
     if (options->wellbore_network)
         fprintf(out, "%ld fractured elements not connected to the wellbore left out\n", m->n_dropped);
-    fprintf(out, "wellbore (%g, %g) m, from the %s; fracture direction (%.4f, %.4f)\n", m->wellbore[0],
-            m->wellbore[1], wellbore_source, m->direction[0], m->direction[1]);
+    write_wellbore(out, &m->wellbore);
+    fprintf(out, "; fracture direction (%.4f, %.4f)\n", m->direction[0], m->direction[1]);
     for (int w = 0; w < 2; w++)
         fprintf(out, "wing %d: L%d = %.6g m, H%d = %.6g m (%ld segments)\n", w + 1, w + 1,
                 m->wing[w].length, w + 1, m->wing[w].width, m->wing[w].segment_count);
@@ -82,7 +95,8 @@ static int close_table(const char *path, FILE *out)
     return 0;
 }
 
-int ppcz_post_segments_write_csv(const char *path, const ppcz_post_fracture_set *set, const ppcz_post_mesh *mesh)
+int ppcz_post_segments_write_csv(const char *path, const ppcz_post_fracture_set *set,
+                                 const ppcz_post_mesh *mesh)
 {
     FILE *out;
     PPCZ_CALL(open_table(path, &out));
@@ -103,45 +117,55 @@ int ppcz_post_wings_write_csv(const char *path, const ppcz_post_fracture_metrics
     FILE *out;
     PPCZ_CALL(open_table(path, &out));
     fputs("wing,segments,length,width,direction_x,direction_y,wellbore_x,wellbore_y,"
-          "along_min,along_max,across_min,across_max\n", out);
+          "along_min,along_max,across_min,across_max,wellbore_radius\n", out);
     for (int w = 0; w < 2; w++) {
         const ppcz_post_wing_extent *x = &m->wing[w];
-        fprintf(out, "%d,%ld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", w + 1,
-                x->segment_count, x->length, x->width, x->direction[0], x->direction[1],
-                m->wellbore[0], m->wellbore[1], x->along[0], x->along[1], x->across[0], x->across[1]);
+        fprintf(out, "%d,%ld,%.10g,%.10g,%.10g,%.10g,", w + 1, x->segment_count, x->length,
+                x->width, x->direction[0], x->direction[1]);
+        fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", m->wellbore.centre[0],
+                m->wellbore.centre[1], x->along[0], x->along[1], x->across[0], x->across[1],
+                m->wellbore.radius);
     }
     return close_table(path, out);
 }
 
-/* The fitted sizes, then a scan from twice the trace's extent down to a
- * quarter of the smallest fitted box in steps of 2^(1/4), so that the picture
- * can show how D depends on the range. */
-int ppcz_post_box_counts_write_csv(const char *path, const ppcz_post_segment *segments, long count,
-                              const ppcz_post_fracture_metrics *m)
+/* The scan of box_counts.csv: from twice the trace's extent down to `smallest`
+ * in steps of 2^(1/4), on the fit's grid. */
+static int write_box_scan(FILE *out, const ppcz_post_segment *segments, long count,
+                          const ppcz_post_box_counting *box, double smallest)
 {
-    FILE *out;
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (long s = 0; s < count; s++)
+        for (int d = 0; d < 2; d++) {
+            lo[d] = fmin(lo[d], fmin(segments[s].a[d], segments[s].b[d]));
+            hi[d] = fmax(hi[d], fmax(segments[s].a[d], segments[s].b[d]));
+        }
+    double extent = fmax(hi[0] - lo[0], hi[1] - lo[1]);
+    for (double size = 2 * extent; size >= smallest; size /= pow(2, 0.25)) {
+        long boxes;
+        PPCZ_CALL(ppcz_post_box_count_anchored(segments, count, size,
+                                               box->anchored ? box->anchor : NULL, &boxes));
+        fprintf(out, "%.10g,%ld,0\n", size, boxes);
+    }
+    return 0;
+}
+
+/* The fitted sizes, then a scan from twice the trace's extent down to a
+ * quarter of the smallest fitted box, so that the picture can show how D
+ * depends on the range. */
+int ppcz_post_box_counts_write_csv(const char *path, const ppcz_post_segment *segments, long count,
+                                   const ppcz_post_fracture_metrics *m)
+{
+    int status = 0, closed;
+    FILE *out = NULL;
+    const ppcz_post_box_counting *box = &m->box;
     PPCZ_CALL(open_table(path, &out));
     fputs("box_size,box_count,in_fit\n", out);
-    const ppcz_post_box_counting *box = &m->box;
     for (int k = 0; k < box->count; k++)
         fprintf(out, "%.10g,%ld,1\n", box->box_size[k], box->box_count[k]);
-    int status = 0;
-    if (count > 0 && box->count > 0) {
-        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-        for (long s = 0; s < count; s++)
-            for (int d = 0; d < 2; d++) {
-                lo[d] = fmin(lo[d], fmin(segments[s].a[d], segments[s].b[d]));
-                hi[d] = fmax(hi[d], fmax(segments[s].a[d], segments[s].b[d]));
-            }
-        double extent = fmax(hi[0] - lo[0], hi[1] - lo[1]);
-        double smallest = box->box_size[box->count - 1] / 4;
-        for (double size = 2 * extent; size >= smallest && status == 0; size /= pow(2, 0.25)) {
-            long boxes;
-            status = ppcz_post_box_count_anchored(segments, count, size,
-                                             box->anchored ? box->anchor : NULL, &boxes);
-            if (status == 0) fprintf(out, "%.10g,%ld,0\n", size, boxes);
-        }
-    }
-    int closed = close_table(path, out);
+    if (count > 0 && box->count > 0)
+        PPCZ_CALL_GOTO(write_box_scan(out, segments, count, box, box->box_size[box->count - 1] / 4));
+done:
+    closed = close_table(path, out);
     return status < 0 ? status : closed;
 }

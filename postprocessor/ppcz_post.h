@@ -22,13 +22,15 @@ typedef struct {
     long *bulk;              /* [Eb][4] 0-based rows of nodes */
     int *bulk_elset;         /* [Eb] index into elset_names, -1 if unknown */
     long cohesive_count;     /* Ec */
-    long *cohesive;          /* [Ec][6] 0-based rows: 1,2 bottom, 3 opposite 2, 4 opposite 1, 5,6 middle */
+    long *cohesive;          /* [Ec][6] 0-based rows: 1,2 bottom, 3 opposite 2, 4 opposite 1,
+                                5,6 middle */
     long *cohesive_ids;      /* [Ec] element numbers of the deck (row index + 1 if absent) */
     int *cohesive_elset;     /* [Ec] index into elset_names, -1 if unknown */
     int elset_count;
     char **elset_names;      /* [elset_count] element-set names */
-    int has_wellbore;        /* 1 if the file names the wellbore position */
-    double wellbore[2];      /* from the attribute "wellbore" of / or /mesh */
+    int has_wellbore;        /* 1 if /mesh carries PPCZ_RESULTS_WELLBORE (ppcz_deck_names.h) */
+    double wellbore[2];      /* that attribute: the wellbore's centre, m */
+    double wellbore_radius;  /* PPCZ_RESULTS_WELLBORE_RADIUS of /mesh, m; NaN if absent */
 } ppcz_post_mesh;
 
 typedef struct {
@@ -60,7 +62,8 @@ int ppcz_post_result_open(const char *path, ppcz_post_result **result);
 void ppcz_post_result_close(ppcz_post_result *result);
 /* Position in result->frames of frame number `number`; fails if there is none. */
 int ppcz_post_result_find_frame(const ppcz_post_result *result, long number, long *index);
-int ppcz_post_result_read_frame(const ppcz_post_result *result, long index, ppcz_post_frame_fields *fields);
+int ppcz_post_result_read_frame(const ppcz_post_result *result, long index,
+                                ppcz_post_frame_fields *fields);
 void ppcz_post_frame_fields_free(ppcz_post_frame_fields *fields);
 
 /* ---- fracture trace (fracture_trace.c) ---- */
@@ -81,30 +84,31 @@ typedef struct {
 #define PPCZ_POST_DEFAULT_DAMAGE_THRESHOLD 0.99
 
 int ppcz_post_fracture_set_add(ppcz_post_fracture_set *set, const ppcz_post_segment *segment,
-                          long element, double opening);
+                               long element, double opening);
 void ppcz_post_fracture_set_free(ppcz_post_fracture_set *set);
 /* Every cohesive element with damage >= threshold becomes one segment: its
  * midplane, between the midpoints of nodes 1-4 and 2-3, in the reference
  * position, or in the deformed one (x + U) when deformed != 0. */
 int ppcz_post_fracture_extract(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
-                          double damage_threshold, int deformed, ppcz_post_fracture_set *set,
-                          long *fractured_count);
+                               double damage_threshold, int deformed, ppcz_post_fracture_set *set,
+                               long *fractured_count);
 
 /* Keeps only the components of connected segments that reach as close to the
  * wellbore as the closest segment does (within two mean segment lengths);
  * dropped receives how many segments went (fracture_network.c). */
 int ppcz_post_fracture_keep_wellbore_network(ppcz_post_fracture_set *set, const double wellbore[2],
-                                        long *dropped);
+                                             long *dropped);
 
 /* ---- wellbore and wing split (fracture_wings.c) ---- */
 
 /* Principal direction through the wellbore of the length-weighted second moment
  * of the segments about it, oriented with a positive x (or y) component. */
-void ppcz_post_fracture_principal_direction(const ppcz_post_fracture_set *set, const double wellbore[2],
-                                       double direction[2]);
+void ppcz_post_fracture_principal_direction(const ppcz_post_fracture_set *set,
+                                            const double wellbore[2], double direction[2]);
 /* Wing 1 is the side where (x - wellbore) . direction < 0 ("left"), wing 2 the
  * other; a segment crossing the dividing line is cut there into two. */
-int ppcz_post_wings_split(ppcz_post_fracture_set *set, const double wellbore[2], const double direction[2]);
+int ppcz_post_wings_split(ppcz_post_fracture_set *set, const double wellbore[2],
+                          const double direction[2]);
 
 /* ---- wing geometry (wing_geometry.c) ---- */
 
@@ -116,8 +120,8 @@ typedef struct {
     double along[2], across[2]; /* [min,max] of the projections, relative to the wellbore */
 } ppcz_post_wing_extent;
 
-void ppcz_post_wing_extent_compute(const ppcz_post_fracture_set *set, int wing, const double wellbore[2],
-                              ppcz_post_wing_extent *extent);
+void ppcz_post_wing_extent_compute(const ppcz_post_fracture_set *set, int wing,
+                                   const double wellbore[2], ppcz_post_wing_extent *extent);
 
 /* ---- box counting (box_counting.c) ---- */
 
@@ -143,21 +147,24 @@ typedef struct {
 
 /* Number of square boxes of side box_size, on a grid anchored at the lower-left
  * corner of the segments' bounding box, that a segment meets (exact traversal). */
-int ppcz_post_box_count(const ppcz_post_segment *segments, long count, double box_size, long *boxes);
+int ppcz_post_box_count(const ppcz_post_segment *segments, long count, double box_size,
+                        long *boxes);
 /* The same on a grid whose lower-left corner is anchor (below and left of the trace). */
 int ppcz_post_box_count_anchored(const ppcz_post_segment *segments, long count, double box_size,
-                            const double *anchor, long *boxes);
+                                 const double *anchor, long *boxes);
 /* The paper's reading (Figure 7(b)): a grid over the whole specimen, anchored at
  * its lower-left corner, boxes of specimen side / 2^k for k = 1..6. */
 void ppcz_post_box_range_specimen(const ppcz_post_mesh *mesh, ppcz_post_box_range *range);
 /* The default range: max_box = extent / 4, min_box = 2 x the median segment
  * length (at least two octaves below max_box), steps of 2^(1/2). */
-int ppcz_post_box_range_default(const ppcz_post_segment *segments, long count, ppcz_post_box_range *range);
+int ppcz_post_box_range_default(const ppcz_post_segment *segments, long count,
+                                ppcz_post_box_range *range);
 int ppcz_post_box_counting_dimension(const ppcz_post_segment *segments, long count,
-                                const ppcz_post_box_range *range, ppcz_post_box_counting *result);
+                                     const ppcz_post_box_range *range,
+                                     ppcz_post_box_counting *result);
 /* Least-squares fit of y = a + b x; R^2 of the fit. */
 void ppcz_post_line_fit(const double *x, const double *y, int n, double *intercept, double *slope,
-                   double *r_squared);
+                        double *r_squared);
 
 /* ---- the metrics of one frame (fracture_metrics.c) ---- */
 
@@ -174,51 +181,65 @@ typedef struct {
     ppcz_post_box_range box_range;
 } ppcz_post_options;
 
+/* The wellbore about which the wings are split (wellbore.c). */
+typedef struct {
+    double centre[2];        /* m */
+    double radius;           /* m, NaN unless the results file gives it with the centre */
+    const char *source;      /* where the centre came from, for the summary */
+} ppcz_post_wellbore;
+
 typedef struct {
     double L1, L2, H1, H2, L, SRS, D, D_R2;
     long n_fractured;        /* fractured elements in the measured trace */
     long n_dropped;          /* fractured elements left out by --network wellbore */
-    double wellbore[2];
+    ppcz_post_wellbore wellbore;
     double direction[2];     /* the fracture set's main direction (wing split) */
     ppcz_post_wing_extent wing[2];
     ppcz_post_box_counting box;
 } ppcz_post_fracture_metrics;
 
 void ppcz_post_options_default(ppcz_post_options *options);
-/* The wellbore position and where it came from (wellbore.c): the option, the
- * file's "wellbore" attribute, the highest PF of the last frame, the centre of
- * the last frame's trace, or the origin, in that order. */
+/* The wellbore, from the first source that has it: the --wellbore option; the
+ * results file's centre (and radius) on /mesh; else, for a file without them,
+ * a guess: the centre of the wall joined to the injection node, the node of
+ * highest PF in the last frame, the centre of the last frame's trace, or the
+ * origin.  A malformed attribute has already failed ppcz_post_result_open. */
 int ppcz_post_wellbore_locate(const ppcz_post_result *result, const ppcz_post_options *options,
-                         double wellbore[2], const char **source);
+                              ppcz_post_wellbore *wellbore);
 /* Extract, split and measure one frame about the wellbore; set (may be NULL)
  * receives the split segments, to be freed by the caller. */
-int ppcz_post_fracture_metrics_compute(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
-                                  const ppcz_post_options *options, const double wellbore[2],
-                                  ppcz_post_fracture_metrics *metrics, ppcz_post_fracture_set *set);
+int ppcz_post_fracture_metrics_compute(const ppcz_post_mesh *mesh,
+                                       const ppcz_post_frame_fields *fields,
+                                       const ppcz_post_options *options,
+                                       const ppcz_post_wellbore *wellbore,
+                                       ppcz_post_fracture_metrics *metrics,
+                                       ppcz_post_fracture_set *set);
 
 /* ---- output (metrics_output.c) ---- */
 
 void ppcz_post_metrics_write_json(FILE *out, const ppcz_post_fracture_metrics *metrics);
 /* A few lines for people: the frame, the wellbore and its source, each wing, L, SRS, D. */
-void ppcz_post_metrics_write_summary(FILE *out, const ppcz_post_result *result, const ppcz_post_frame_info *frame,
-                                const ppcz_post_options *options, const ppcz_post_fracture_metrics *m,
-                                const char *wellbore_source);
+void ppcz_post_metrics_write_summary(FILE *out, const ppcz_post_result *result,
+                                     const ppcz_post_frame_info *frame,
+                                     const ppcz_post_options *options,
+                                     const ppcz_post_fracture_metrics *metrics);
 void ppcz_post_metrics_write_csv_header(FILE *out);
 void ppcz_post_metrics_write_csv_row(FILE *out, const ppcz_post_frame_info *frame,
-                                const ppcz_post_fracture_metrics *metrics);
-int ppcz_post_segments_write_csv(const char *path, const ppcz_post_fracture_set *set, const ppcz_post_mesh *mesh);
+                                     const ppcz_post_fracture_metrics *metrics);
+int ppcz_post_segments_write_csv(const char *path, const ppcz_post_fracture_set *set,
+                                 const ppcz_post_mesh *mesh);
 int ppcz_post_box_counts_write_csv(const char *path, const ppcz_post_segment *segments, long count,
-                              const ppcz_post_fracture_metrics *metrics);
+                                   const ppcz_post_fracture_metrics *metrics);
 int ppcz_post_wings_write_csv(const char *path, const ppcz_post_fracture_metrics *metrics);
 
 /* ---- -o DIR (output_directory.c) ---- */
 
-/* Creates directory and writes metrics.csv for every frame of result (about the
- * same wellbore, split along metrics->direction) and the tables of the chosen
- * frame frame_index, whose metrics and split segments are given. */
-int ppcz_post_write_directory(const char *directory, const ppcz_post_result *result, long frame_index,
-                              const ppcz_post_options *options, const double wellbore[2],
-                              const char *wellbore_source, const ppcz_post_fracture_metrics *metrics,
+/* Creates directory and writes metrics.csv for every frame of result (about
+ * metrics->wellbore, split along metrics->direction) and the tables of the
+ * chosen frame frame_index, whose metrics and split segments are given. */
+int ppcz_post_write_directory(const char *directory, const ppcz_post_result *result,
+                              long frame_index, const ppcz_post_options *options,
+                              const ppcz_post_fracture_metrics *metrics,
                               const ppcz_post_fracture_set *set);
 
 #endif

@@ -158,27 +158,25 @@ static void warn_if_damage_capped(const ppcz_post_mesh *mesh, const ppcz_post_fr
 
 static int run(const command_line *cl)
 {
-    ppcz_post_result *result;
-    PPCZ_CALL(ppcz_post_result_open(cl->results, &result));
-    long index = result->frame_count - 1;
-    double wellbore[2];
-    const char *source = "";
+    int status = 0;
+    ppcz_post_result *result = NULL;
+    ppcz_post_wellbore wellbore;
     ppcz_post_frame_fields fields = {0};
     ppcz_post_fracture_set set = {0};
     ppcz_post_fracture_metrics m;
-    int status = cl->frame >= 0 ? ppcz_post_result_find_frame(result, cl->frame, &index) : 0;
-    if (status == 0) status = ppcz_post_wellbore_locate(result, &cl->post, wellbore, &source);
-    if (status == 0) status = ppcz_post_result_read_frame(result, index, &fields);
-    if (status == 0) status = ppcz_post_fracture_metrics_compute(&result->mesh, &fields, &cl->post, wellbore,
-                                                            &m, &set);
-    if (status == 0 && cl->directory)
-        status = ppcz_post_write_directory(cl->directory, result, index, &cl->post, wellbore, source,
-                                           &m, &set);
-    if (status == 0 && m.n_fractured == 0) warn_if_damage_capped(&result->mesh, &fields, &cl->post);
-    if (status == 0) {
-        if (cl->json) ppcz_post_metrics_write_json(stdout, &m);
-        else ppcz_post_metrics_write_summary(stdout, result, &result->frames[index], &cl->post, &m, source);
-    }
+    PPCZ_CALL_GOTO(ppcz_post_result_open(cl->results, &result));
+    long index = result->frame_count - 1;
+    if (cl->frame >= 0) PPCZ_CALL_GOTO(ppcz_post_result_find_frame(result, cl->frame, &index));
+    PPCZ_CALL_GOTO(ppcz_post_wellbore_locate(result, &cl->post, &wellbore));
+    PPCZ_CALL_GOTO(ppcz_post_result_read_frame(result, index, &fields));
+    PPCZ_CALL_GOTO(ppcz_post_fracture_metrics_compute(&result->mesh, &fields, &cl->post, &wellbore,
+                                                      &m, &set));
+    if (cl->directory)
+        PPCZ_CALL_GOTO(ppcz_post_write_directory(cl->directory, result, index, &cl->post, &m, &set));
+    if (m.n_fractured == 0) warn_if_damage_capped(&result->mesh, &fields, &cl->post);
+    if (cl->json) ppcz_post_metrics_write_json(stdout, &m);
+    else ppcz_post_metrics_write_summary(stdout, result, &result->frames[index], &cl->post, &m);
+done:
     ppcz_post_fracture_set_free(&set);
     ppcz_post_frame_fields_free(&fields);
     ppcz_post_result_close(result);

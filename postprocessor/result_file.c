@@ -1,11 +1,15 @@
-/* result_file.c: opening a ppcz-run result, reading its mesh and the list of its
- * frames.  The layout (docs/postprocessor.md, written by the driver):
+/* result_file.c: opening a ppcz-run result, reading its mesh, the wellbore it
+ * records and the list of its frames.  The layout (docs/postprocessor.md,
+ * written by the driver):
  *   /mesh/nodes [N,2], /mesh/bulk [Eb,4], /mesh/cohesive [Ec,6] (0-based rows),
  *   optional /mesh/node_ids, *_ids, *_elset (indices into /mesh/elset_names),
+ *   optional attributes of /mesh: the wellbore's centre and radius
+ *   (PPCZ_RESULTS_WELLBORE, PPCZ_RESULTS_WELLBORE_RADIUS of ppcz_deck_names.h),
  *   /frames/NNNNNN/ with attributes time, step, increment.
  * Optional parts are tolerated when absent; present but malformed is an error. */
 #include "ppcz_post.h"
 #include "post_hdf5.h"
+#include "ppcz_deck_names.h"
 #include "ppcz_error.h"
 
 #include <math.h>
@@ -22,37 +26,46 @@ static int check_rows(const ppcz_post_h5 *file, const char *path, const long *ro
     return 0;
 }
 
-/* An optional per-element elset index; -1 where unknown or out of range. */
-static int read_elset(const ppcz_post_h5 *file, const char *path, long count, int elset_count, int **out)
+/* An optional per-element elset index; -1 where unknown or out of range.
+ * *out belongs to the mesh from the start: ppcz_post_result_close frees it. */
+static int read_elset(const ppcz_post_h5 *file, const char *path, long count, int elset_count,
+                      int **out)
 {
+    int status = 0;
+    long *index = NULL;
     *out = malloc((size_t)(count ? count : 1) * sizeof **out);
-    PPCZ_CHECK(*out, PPCZ_ERR_NOMEM, "%s: no memory for %s", file->name, path);
+    PPCZ_CHECK_GOTO(*out, PPCZ_ERR_NOMEM, "%s: no memory for %s", file->name, path);
     for (long k = 0; k < count; k++) (*out)[k] = -1;
-    if (!ppcz_post_h5_exists(file, path)) return 0;
-    long *index;
-    PPCZ_CALL(ppcz_post_h5_read(file, path, PPCZ_POST_H5_LONG, count, 0, (void **)&index, NULL));
+    if (!ppcz_post_h5_exists(file, path)) goto done;
+    PPCZ_CALL_GOTO(ppcz_post_h5_read(file, path, PPCZ_POST_H5_LONG, count, 0, (void **)&index, NULL));
     for (long k = 0; k < count; k++)
         (*out)[k] = index[k] >= 0 && index[k] < elset_count ? (int)index[k] : -1;
+done:
     free(index);
-    return 0;
+    return status;
 }
 
-static int read_mesh(const ppcz_post_h5 *file, ppcz_post_mesh *mesh)
+/* Nodes and connectivity, each row checked against the node table. */
+static int read_connectivity(const ppcz_post_h5 *file, ppcz_post_mesh *mesh)
 {
-    PPCZ_CALL(ppcz_post_h5_read(file, "/mesh/nodes", PPCZ_POST_H5_DOUBLE, -1, 2, (void **)&mesh->nodes,
-                           &mesh->node_count));
-    PPCZ_CALL(ppcz_post_h5_read(file, "/mesh/cohesive", PPCZ_POST_H5_LONG, -1, 6, (void **)&mesh->cohesive,
-                           &mesh->cohesive_count));
+    PPCZ_CALL(ppcz_post_h5_read(file, "/mesh/nodes", PPCZ_POST_H5_DOUBLE, -1, 2,
+                                (void **)&mesh->nodes, &mesh->node_count));
+    PPCZ_CALL(ppcz_post_h5_read(file, "/mesh/cohesive", PPCZ_POST_H5_LONG, -1, 6,
+                                (void **)&mesh->cohesive, &mesh->cohesive_count));
     PPCZ_CALL(check_rows(file, "/mesh/cohesive", mesh->cohesive, mesh->cohesive_count, 6,
                          mesh->node_count));
-    if (ppcz_post_h5_exists(file, "/mesh/bulk")) {
-        PPCZ_CALL(ppcz_post_h5_read(file, "/mesh/bulk", PPCZ_POST_H5_LONG, -1, 4, (void **)&mesh->bulk,
-                               &mesh->bulk_count));
-        PPCZ_CALL(check_rows(file, "/mesh/bulk", mesh->bulk, mesh->bulk_count, 4, mesh->node_count));
-    }
+    if (!ppcz_post_h5_exists(file, "/mesh/bulk")) return 0;
+    PPCZ_CALL(ppcz_post_h5_read(file, "/mesh/bulk", PPCZ_POST_H5_LONG, -1, 4,
+                                (void **)&mesh->bulk, &mesh->bulk_count));
+    return check_rows(file, "/mesh/bulk", mesh->bulk, mesh->bulk_count, 4, mesh->node_count);
+}
+
+/* The deck's element numbers and element sets, where the file has them. */
+static int read_element_names(const ppcz_post_h5 *file, ppcz_post_mesh *mesh)
+{
     if (ppcz_post_h5_exists(file, "/mesh/cohesive_ids")) {
-        PPCZ_CALL(ppcz_post_h5_read(file, "/mesh/cohesive_ids", PPCZ_POST_H5_LONG, mesh->cohesive_count, 0,
-                               (void **)&mesh->cohesive_ids, NULL));
+        PPCZ_CALL(ppcz_post_h5_read(file, "/mesh/cohesive_ids", PPCZ_POST_H5_LONG,
+                                    mesh->cohesive_count, 0, (void **)&mesh->cohesive_ids, NULL));
     } else {
         mesh->cohesive_ids = malloc((size_t)(mesh->cohesive_count + 1) * sizeof(long));
         PPCZ_CHECK(mesh->cohesive_ids, PPCZ_ERR_NOMEM, "%s: no memory for element ids", file->name);
@@ -65,79 +78,110 @@ static int read_mesh(const ppcz_post_h5 *file, ppcz_post_mesh *mesh)
     }
     PPCZ_CALL(read_elset(file, "/mesh/bulk_elset", mesh->bulk_count, mesh->elset_count,
                          &mesh->bulk_elset));
-    PPCZ_CALL(read_elset(file, "/mesh/cohesive_elset", mesh->cohesive_count, mesh->elset_count,
-                         &mesh->cohesive_elset));
-    /* The wellbore, where the driver records it. */
-    int found = ppcz_post_h5_read_attribute(file, "/mesh", "wellbore", 2, mesh->wellbore);
-    if (found == 0) found = ppcz_post_h5_read_attribute(file, "/", "wellbore", 2, mesh->wellbore);
-    PPCZ_CALL(found);
-    mesh->has_wellbore = found == 1 && isfinite(mesh->wellbore[0]) && isfinite(mesh->wellbore[1]);
+    return read_elset(file, "/mesh/cohesive_elset", mesh->cohesive_count, mesh->elset_count,
+                      &mesh->cohesive_elset);
+}
+
+/* The wellbore as ppcz-run writes it from the deck's *PARAMETER block.  Absent
+ * is allowed (ppcz-post then locates the wellbore itself); present but not a
+ * finite position, or a radius that is not a finite length >= 0, is an error:
+ * a wrong attribute would silently move every wing. */
+static int read_wellbore(const ppcz_post_h5 *file, ppcz_post_mesh *mesh)
+{
+    int found;
+    double radius;
+    mesh->wellbore_radius = NAN;
+    PPCZ_CALL(ppcz_post_h5_read_attribute(file, "/mesh", PPCZ_RESULTS_WELLBORE, 2, mesh->wellbore,
+                                          &found));
+    PPCZ_CHECK(!found || (isfinite(mesh->wellbore[0]) && isfinite(mesh->wellbore[1])),
+               PPCZ_ERR_INPUT, "%s: attribute %s of /mesh is (%g, %g), not a position in metres",
+               file->name, PPCZ_RESULTS_WELLBORE, mesh->wellbore[0], mesh->wellbore[1]);
+    mesh->has_wellbore = found;
+    PPCZ_CALL(ppcz_post_h5_read_attribute(file, "/mesh", PPCZ_RESULTS_WELLBORE_RADIUS, 1, &radius,
+                                          &found));
+    PPCZ_CHECK(!found || (isfinite(radius) && radius >= 0), PPCZ_ERR_INPUT,
+               "%s: attribute %s of /mesh is %g, not a radius in metres", file->name,
+               PPCZ_RESULTS_WELLBORE_RADIUS, radius);
+    if (found) mesh->wellbore_radius = radius;
     return 0;
 }
 
 static int compare_frames(const void *a, const void *b)
 {
-    long x = ((const ppcz_post_frame_info *)a)->number, y = ((const ppcz_post_frame_info *)b)->number;
+    long x = ((const ppcz_post_frame_info *)a)->number;
+    long y = ((const ppcz_post_frame_info *)b)->number;
     return (x > y) - (x < y);
+}
+
+/* The attributes of /frames/<group>; absent ones are NaN or -1. */
+static int read_frame_attributes(const ppcz_post_h5 *file, ppcz_post_frame_info *frame)
+{
+    char path[300];
+    double time, step, increment;
+    int found[3];
+    snprintf(path, sizeof path, "/frames/%s", frame->group);
+    PPCZ_CALL(ppcz_post_h5_read_attribute(file, path, "time", 1, &time, &found[0]));
+    PPCZ_CALL(ppcz_post_h5_read_attribute(file, path, "step", 1, &step, &found[1]));
+    PPCZ_CALL(ppcz_post_h5_read_attribute(file, path, "increment", 1, &increment, &found[2]));
+    frame->time = found[0] ? time : NAN;
+    frame->step = found[1] ? (long)step : -1;
+    frame->increment = found[2] ? (long)increment : -1;
+    return 0;
 }
 
 static int read_frame_list(const ppcz_post_h5 *file, ppcz_post_result *result)
 {
-    PPCZ_CHECK(ppcz_post_h5_exists(file, "/frames"), PPCZ_ERR_INPUT, "%s: no frames (no group /frames)",
-               file->name);
-    long count;
-    char **names;
+    int status = 0;
+    long count = 0;
+    char **names = NULL;
+    PPCZ_CHECK(ppcz_post_h5_exists(file, "/frames"), PPCZ_ERR_INPUT,
+               "%s: no frames (no group /frames)", file->name);
     PPCZ_CALL(ppcz_post_h5_list_groups(file, "/frames", &count, &names));
     result->frames = calloc((size_t)(count ? count : 1), sizeof *result->frames);
-    int status = result->frames ? 0 : PPCZ_FAIL(PPCZ_ERR_NOMEM, "%s: no memory for frames", file->name);
-    for (long k = 0; k < count && status == 0; k++) {
-        char *end, path[300];
+    PPCZ_CHECK_GOTO(result->frames, PPCZ_ERR_NOMEM, "%s: no memory for frames", file->name);
+    for (long k = 0; k < count; k++) {
+        char *end;
         long number = strtol(names[k], &end, 10);
-        if (end == names[k] || *end != '\0' || number < 0 || strlen(names[k]) >= sizeof result->frames->group)
+        if (end == names[k] || *end != '\0' || number < 0 ||
+            strlen(names[k]) >= sizeof result->frames->group)
             continue; /* not a frame */
         ppcz_post_frame_info *frame = &result->frames[result->frame_count];
-        double value[3];
-        snprintf(path, sizeof path, "/frames/%s", names[k]);
         frame->number = number;
         snprintf(frame->group, sizeof frame->group, "%s", names[k]);
-        status = ppcz_post_h5_read_attribute(file, path, "time", 1, &value[0]);
-        frame->time = status == 1 ? value[0] : NAN;
-        if (status >= 0) status = ppcz_post_h5_read_attribute(file, path, "step", 1, &value[1]);
-        frame->step = status == 1 ? (long)value[1] : -1;
-        if (status >= 0) status = ppcz_post_h5_read_attribute(file, path, "increment", 1, &value[2]);
-        frame->increment = status == 1 ? (long)value[2] : -1;
-        if (status >= 0) { status = 0; result->frame_count++; }
+        PPCZ_CALL_GOTO(read_frame_attributes(file, frame));
+        result->frame_count++;
     }
+    PPCZ_CHECK_GOTO(result->frame_count > 0, PPCZ_ERR_INPUT, "%s: no frames in /frames", file->name);
+    qsort(result->frames, (size_t)result->frame_count, sizeof *result->frames, compare_frames);
+done:
     for (long k = 0; k < count; k++) free(names[k]);
     free(names);
-    PPCZ_CALL(status);
-    PPCZ_CHECK(result->frame_count > 0, PPCZ_ERR_INPUT, "%s: no frames in /frames", file->name);
-    qsort(result->frames, (size_t)result->frame_count, sizeof *result->frames, compare_frames);
-    return 0;
+    return status;
 }
 
 int ppcz_post_result_open(const char *path, ppcz_post_result **out)
 {
-    *out = NULL;
-    ppcz_post_result *result = calloc(1, sizeof *result);
-    PPCZ_CHECK(result, PPCZ_ERR_NOMEM, "%s: no memory", path);
+    int status = 0, found;
     ppcz_post_h5 file;
-    int status = ppcz_post_h5_open(path, &file);
-    result->file = file.id;
+    ppcz_post_result *result = calloc(1, sizeof *result);
+    *out = NULL;
+    PPCZ_CHECK_GOTO(result, PPCZ_ERR_NOMEM, "%s: no memory", path);
+    result->file = -1;
     result->path = strdup(path);
-    if (status == 0 && !result->path) status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "%s: no memory", path);
-    if (status == 0) status = read_mesh(&file, &result->mesh);
-    if (status == 0)
-        status = ppcz_post_h5_read_text_attribute(&file, "/", "status", result->run_status,
-                                             sizeof result->run_status);
-    if (status > 0) status = 0;
-    if (status == 0) status = read_frame_list(&file, result);
-    if (status < 0) {
-        ppcz_post_result_close(result);
-        return status;
-    }
+    PPCZ_CHECK_GOTO(result->path, PPCZ_ERR_NOMEM, "%s: no memory", path);
+    PPCZ_CALL_GOTO(ppcz_post_h5_open(path, &file));
+    result->file = file.id;
+    PPCZ_CALL_GOTO(read_connectivity(&file, &result->mesh));
+    PPCZ_CALL_GOTO(read_element_names(&file, &result->mesh));
+    PPCZ_CALL_GOTO(read_wellbore(&file, &result->mesh));
+    PPCZ_CALL_GOTO(ppcz_post_h5_read_text_attribute(&file, "/", "status", result->run_status,
+                                                    sizeof result->run_status, &found));
+    PPCZ_CALL_GOTO(read_frame_list(&file, result));
     *out = result;
-    return 0;
+    result = NULL;
+done:
+    ppcz_post_result_close(result);
+    return status;
 }
 
 void ppcz_post_result_close(ppcz_post_result *result)

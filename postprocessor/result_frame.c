@@ -19,39 +19,45 @@ void ppcz_post_frame_fields_free(ppcz_post_frame_fields *fields)
     *fields = (ppcz_post_frame_fields){0};
 }
 
+/* Fills fields; what it allocates is the caller's, freed with the fields. */
 static int read_fields(const ppcz_post_h5 *file, const char *group, const ppcz_post_mesh *mesh,
                        ppcz_post_frame_fields *fields)
 {
     char path[320];
     long nodes = mesh->node_count, elements = mesh->cohesive_count;
     snprintf(path, sizeof path, "%s/SDEG", group);
-    PPCZ_CALL(ppcz_post_h5_read(file, path, PPCZ_POST_H5_DOUBLE, elements, 0, (void **)&fields->damage, NULL));
+    PPCZ_CALL(ppcz_post_h5_read(file, path, PPCZ_POST_H5_DOUBLE, elements, 0,
+                                (void **)&fields->damage, NULL));
     snprintf(path, sizeof path, "%s/OPENING", group);
-    PPCZ_CALL(ppcz_post_h5_read(file, path, PPCZ_POST_H5_DOUBLE, elements, 0, (void **)&fields->opening, NULL));
+    PPCZ_CALL(ppcz_post_h5_read(file, path, PPCZ_POST_H5_DOUBLE, elements, 0,
+                                (void **)&fields->opening, NULL));
     snprintf(path, sizeof path, "%s/U", group);
     if (ppcz_post_h5_exists(file, path)) {
-        PPCZ_CALL(ppcz_post_h5_read(file, path, PPCZ_POST_H5_DOUBLE, nodes, 2, (void **)&fields->displacement,
-                               NULL));
+        PPCZ_CALL(ppcz_post_h5_read(file, path, PPCZ_POST_H5_DOUBLE, nodes, 2,
+                                    (void **)&fields->displacement, NULL));
     } else {
         fields->displacement = calloc((size_t)(2 * nodes + 1), sizeof(double));
         PPCZ_CHECK(fields->displacement, PPCZ_ERR_NOMEM, "%s: no memory for %s", file->name, path);
     }
     snprintf(path, sizeof path, "%s/PF", group);
     if (ppcz_post_h5_exists(file, path))
-        PPCZ_CALL(ppcz_post_h5_read(file, path, PPCZ_POST_H5_DOUBLE, nodes, 0, (void **)&fields->fluid_pressure,
-                               NULL));
+        PPCZ_CALL(ppcz_post_h5_read(file, path, PPCZ_POST_H5_DOUBLE, nodes, 0,
+                                    (void **)&fields->fluid_pressure, NULL));
     return 0;
 }
 
-int ppcz_post_result_read_frame(const ppcz_post_result *result, long index, ppcz_post_frame_fields *fields)
+int ppcz_post_result_read_frame(const ppcz_post_result *result, long index,
+                                ppcz_post_frame_fields *fields)
 {
+    int status = 0;
+    char group[64];
     *fields = (ppcz_post_frame_fields){0};
     PPCZ_CHECK(index >= 0 && index < result->frame_count, PPCZ_ERR_INTERNAL,
                "%s: frame position %ld outside 0..%ld", result->path, index, result->frame_count - 1);
     ppcz_post_h5 file = {result->file, result->path};
-    char group[64];
     snprintf(group, sizeof group, "/frames/%s", result->frames[index].group);
-    int status = read_fields(&file, group, &result->mesh, fields);
-    if (status < 0) ppcz_post_frame_fields_free(fields);
+    PPCZ_CALL_GOTO(read_fields(&file, group, &result->mesh, fields));
+done:
+    if (status < 0) ppcz_post_frame_fields_free(fields); /* nothing half-read is returned */
     return status;
 }

@@ -11,8 +11,8 @@
 
 #include <math.h>
 
-static void farthest_direction(const ppcz_post_fracture_set *set, int wing, const double wellbore[2],
-                               double direction[2])
+static void farthest_direction(const ppcz_post_fracture_set *set, int wing,
+                               const double wellbore[2], double direction[2])
 {
     double best = -1;
     direction[0] = 1;
@@ -32,8 +32,8 @@ static void farthest_direction(const ppcz_post_fracture_set *set, int wing, cons
     }
 }
 
-void ppcz_post_wing_extent_compute(const ppcz_post_fracture_set *set, int wing, const double wellbore[2],
-                              ppcz_post_wing_extent *extent)
+void ppcz_post_wing_extent_compute(const ppcz_post_fracture_set *set, int wing,
+                                   const double wellbore[2], ppcz_post_wing_extent *extent)
 {
     *extent = (ppcz_post_wing_extent){0};
     farthest_direction(set, wing, wellbore, extent->direction);

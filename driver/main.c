@@ -16,7 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "analysis.h" /* the time report: ppcz-run is part of the driver module */
+#include "analysis/analysis_private.h" /* the time report */
 #include "ppcz_driver.h"
 #include "ppcz_error.h"
 
@@ -127,7 +127,7 @@ static void print_mass_balance(const ppcz_analysis *analysis)
     char line[512];
     ppcz_analysis_solver_report(analysis, line, sizeof line);
     fprintf(stderr, "%s\n", line);
-    analysis_time_report(analysis, line, sizeof line);
+    ppcz_analysis_time_report(analysis, line, sizeof line);
     fprintf(stderr, "%s\n", line);
 }
 
@@ -186,10 +186,10 @@ int main(int argc, char **argv)
         usage(stderr);
         return 1;
     }
-    char *output_owned = output ? NULL : path_with_extension(deck, ".h5");
+    char *output_owned = output ? NULL : ppcz_results_path_with_extension(deck, ".h5");
     options.output_path = output ? output : output_owned;
     char *checkpoint = options.output_path
-                           ? path_with_extension(options.output_path, ".restart.h5") : NULL;
+                           ? ppcz_results_path_with_extension(options.output_path, ".restart.h5") : NULL;
     if (!options.output_path || !checkpoint) {
         fprintf(stderr, "ppcz-run: out of memory\n");
         return 1;
@@ -198,7 +198,7 @@ int main(int argc, char **argv)
     watch_for_stop();
     ppcz_model *model = NULL;
     ppcz_analysis *analysis = NULL;
-    int status = ppcz_model_read(deck, &model);
+    int status = ppcz_deck_read(deck, &model);
     if (status == 0)
         status = ppcz_analysis_create(model, &options, &analysis);
     if (status == 0 && options.restart && !options.quiet)

@@ -9,7 +9,7 @@ DRIVER_TEST_CPPFLAGS := $(DRIVER_CPPFLAGS) -Itests/driver
 $(OBJ)/driver/%.o: CPPFLAGS += $(DRIVER_CPPFLAGS)
 $(OBJ)/tests/driver/%.o: CPPFLAGS += $(DRIVER_TEST_CPPFLAGS)
 
-DRIVER_SRC  := $(filter-out driver/main.c,$(wildcard driver/*.c))
+DRIVER_SRC  := $(wildcard driver/*/*.c)
 DRIVER_OBJ  := $(DRIVER_SRC:%.c=$(OBJ)/%.o)
 DRIVER_A    := $(BUILD)/lib/libppcz_driver.a
 PPCZ_RUN    := $(BUILD)/bin/ppcz-run

@@ -12,7 +12,7 @@
 int main(void)
 {
     ppcz_model *m = NULL;
-    int status = ppcz_model_read("tests/driver/decks/reader.inp", &m);
+    int status = ppcz_deck_read("tests/driver/decks/reader.inp", &m);
     CHECK(status == 0);
     if (status != 0)
         return test_summary();
@@ -63,7 +63,7 @@ int main(void)
     ppcz_model_destroy(m);
     /* the hand-written deck: *NGEN and *ELGEN */
     m = NULL;
-    CHECK(ppcz_model_read("decks/verify-consolidation.inp", &m) == 0);
+    CHECK(ppcz_deck_read("decks/verify-consolidation.inp", &m) == 0);
     if (m) {
         CHECK(m->node_count == 42 && m->element_count == 20);
         int row = ppcz_model_node_row(m, 111);

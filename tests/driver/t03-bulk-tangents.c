@@ -4,21 +4,21 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "bulk_elements.h"
+#include "elements/elements.h"
 #include "test_report.h"
 
 static const double xy[8] = {0.0, 0.0, 1.2, 0.1, 1.0, 0.9, -0.1, 1.1};
 
-static bulk_material material(void)
+static ppcz_bulk_material material(void)
 {
-    bulk_material m = {.lambda = 4e9, .shear = 3e9, .biot = 0.8, .inverse_fluid_bulk = 1 / 2e9,
+    ppcz_bulk_material m = {.lambda = 4e9, .shear = 3e9, .biot = 0.8, .inverse_fluid_bulk = 1 / 2e9,
                        .inverse_grain_bulk = 1 / 40e9, .mobility = 1e-12};
     return m;
 }
 
 static double fd_error_cpe4p(int flow)
 {
-    bulk_material m = material();
+    ppcz_bulk_material m = material();
     double stress0[4] = {-1e6, -2e6, -1.5e6, 3e5}, porosity[4] = {0.1, 0.2, 0.15, 0.12};
     double u[12], u0[12], f[12], k[144], fp[12], fm[12], kk[144];
     for (int i = 0; i < 12; i++) {
@@ -26,7 +26,7 @@ static double fd_error_cpe4p(int flow)
         u0[i] = 0.3 * u[i];
     }
     double dt = 0.7;
-    cpe4p_evaluate(xy, 2.0, &m, stress0, porosity, u, u0, dt, flow, f, k);
+    ppcz_cpe4p_evaluate(xy, 2.0, &m, stress0, porosity, u, u0, dt, flow, f, k);
     double worst = 0, scale = 0;
     for (int i = 0; i < 144; i++)
         scale = fmax(scale, fabs(k[i]));
@@ -34,9 +34,9 @@ static double fd_error_cpe4p(int flow)
         double h = (j % 3 == 2) ? 1.0 : 1e-9;
         double saved = u[j];
         u[j] = saved + h;
-        cpe4p_evaluate(xy, 2.0, &m, stress0, porosity, u, u0, dt, flow, fp, kk);
+        ppcz_cpe4p_evaluate(xy, 2.0, &m, stress0, porosity, u, u0, dt, flow, fp, kk);
         u[j] = saved - h;
-        cpe4p_evaluate(xy, 2.0, &m, stress0, porosity, u, u0, dt, flow, fm, kk);
+        ppcz_cpe4p_evaluate(xy, 2.0, &m, stress0, porosity, u, u0, dt, flow, fm, kk);
         u[j] = saved;
         for (int i = 0; i < 12; i++) {
             /* compare in units of the column (pressure and displacement columns differ by 1e15) */
@@ -53,21 +53,21 @@ static double fd_error_cpe4p(int flow)
 
 int main(void)
 {
-    bulk_material m = material();
+    ppcz_bulk_material m = material();
     double stress0[4] = {0, 0, 0, 0};
     double u[8], f[8], k[64], fp[8], fm[8], kk[64];
     for (int i = 0; i < 8; i++)
         u[i] = 1e-4 * sin(3.0 + i);
-    CHECK(cpe4_evaluate(xy, 1.0, &m, stress0, u, f, k) == 0);
+    CHECK(ppcz_cpe4_evaluate(xy, 1.0, &m, stress0, u, f, k) == 0);
     double worst = 0, kmax = 0;
     for (int i = 0; i < 64; i++)
         kmax = fmax(kmax, fabs(k[i]));
     for (int j = 0; j < 8; j++) {
         double saved = u[j];
         u[j] = saved + 1e-7;
-        cpe4_evaluate(xy, 1.0, &m, stress0, u, fp, kk);
+        ppcz_cpe4_evaluate(xy, 1.0, &m, stress0, u, fp, kk);
         u[j] = saved - 1e-7;
-        cpe4_evaluate(xy, 1.0, &m, stress0, u, fm, kk);
+        ppcz_cpe4_evaluate(xy, 1.0, &m, stress0, u, fm, kk);
         u[j] = saved;
         for (int i = 0; i < 8; i++)
             worst = fmax(worst, fabs((fp[i] - fm[i]) / 2e-7 - k[i + 8 * j]) / kmax);
@@ -85,15 +85,15 @@ int main(void)
         rigid[2 * a] = 1e-3 - 1e-4 * xy[2 * a + 1];
         rigid[2 * a + 1] = -2e-3 + 1e-4 * xy[2 * a];
     }
-    cpe4_evaluate(xy, 1.0, &m, stress0, rigid, fr, kk);
+    ppcz_cpe4_evaluate(xy, 1.0, &m, stress0, rigid, fr, kk);
     double fmax_ = 0;
     for (int i = 0; i < 8; i++)
         fmax_ = fmax(fmax_, fabs(fr[i]));
     test_error_bound("CPE4 rigid-body force / (k u)", fmax_ / (kmax * 1e-4), 1e-10);
-    test_error_bound("CPE4P transient Jacobian vs finite differences", fd_error_cpe4p(CPE4P_TRANSIENT), 1e-6);
-    test_error_bound("CPE4P steady Jacobian vs finite differences", fd_error_cpe4p(CPE4P_STEADY), 1e-6);
+    test_error_bound("CPE4P transient Jacobian vs finite differences", fd_error_cpe4p(PPCZ_CPE4P_TRANSIENT), 1e-6);
+    test_error_bound("CPE4P steady Jacobian vs finite differences", fd_error_cpe4p(PPCZ_CPE4P_STEADY), 1e-6);
     /* an inverted quad is refused */
     double inverted[8] = {0, 0, 0, 1, 1, 1, 1, 0};
-    CHECK(cpe4_evaluate(inverted, 1.0, &m, stress0, u, f, k) < 0);
+    CHECK(ppcz_cpe4_evaluate(inverted, 1.0, &m, stress0, u, f, k) < 0);
     return test_summary();
 }

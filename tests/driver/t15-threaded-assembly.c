@@ -10,7 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "analysis.h"
+#define PPCZ_TESTING /* white-box: the analysis state */
+#include "analysis/analysis_private.h"
 #include "ppcz_error.h"
 #include "ppcz_uel.h"
 #include "test_decks.h"
@@ -41,7 +42,7 @@ static int run(const char *deck, const char *threads, int all_shared, ppcz_model
     options.quiet = 1;
     *analysis = NULL;
     ppcz_error_clear();
-    int status = ppcz_model_read(deck, model);
+    int status = ppcz_deck_read(deck, model);
     if (status == 0)
         status = ppcz_analysis_create(*model, &options, analysis);
     if (status == 0 && all_shared)
@@ -80,11 +81,11 @@ static int colouring_is_valid(const ppcz_analysis *a)
 static int assemble(ppcz_analysis *a, int threads, int shared_colours, double *pnewdt)
 {
     a->shared_colours = shared_colours;
-    assembly_context context = {.procedure = PPCZ_PROCEDURE_CONSOLIDATION,
+    ppcz_assembly_context context = {.procedure = PPCZ_PROCEDURE_CONSOLIDATION,
                                 .lflag_procedure = 65, .dt = a->last_dt, .want_matrix = 1};
     a->threads = threads;
     ppcz_error_clear();
-    return assembly_evaluate(a, &context, pnewdt);
+    return ppcz_assembly_evaluate(a, &context, pnewdt);
 }
 
 /* The residual and Jacobian at a trial state one more increment on. */

@@ -1,5 +1,5 @@
 /* t16-factorization-reuse: GMRES on the LU factors of an earlier matrix.
- * krylov_gmres meets its tolerance on a low-rank update of the identity in
+ * ppcz_krylov_gmres meets its tolerance on a low-rank update of the identity in
  * rank + 1 iterations and leaves x alone when it cannot; the linear solver
  * solves a locally changed convection-diffusion matrix by GMRES without a
  * new factorization, to the forcing asked for, and falls back to a
@@ -13,12 +13,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "analysis.h"
+#define PPCZ_TESTING /* white-box: the analysis state */
+#include "analysis/analysis_private.h"
+#include "solver/solver_private.h"
 #include "ppcz_error.h"
 #include "test_decks.h"
 #include "test_report.h"
 
-/* --- krylov_gmres on A = I + U V^T (rank 3), identity preconditioner --- */
+/* --- ppcz_krylov_gmres on A = I + U V^T (rank 3), identity preconditioner --- */
 enum { SMALL = 60, RANK = 3 };
 typedef struct low_rank { double u[RANK][SMALL], v[RANK][SMALL]; } low_rank;
 
@@ -53,11 +55,11 @@ static void check_gmres(void)
         x_true[i] = 1.0 + 0.01 * i * i;
     }
     low_rank_multiply(&m, x_true, b);
-    krylov_workspace *w = NULL;
-    CHECK(krylov_workspace_create(SMALL, 10, &w) == 0);
-    krylov_operator op = {low_rank_multiply, identity, &m};
+    ppcz_krylov_workspace *w = NULL;
+    CHECK(ppcz_krylov_workspace_create(SMALL, 10, &w) == 0);
+    ppcz_krylov_operator op = {low_rank_multiply, identity, &m};
     double residual;
-    int iterations = krylov_gmres(w, &op, b, x, 10, 1e-12, &residual);
+    int iterations = ppcz_krylov_gmres(w, &op, b, x, 10, 1e-12, &residual);
     double error = 0, size = 0;
     for (int i = 0; i < SMALL; i++) {
         error = fmax(error, fabs(x[i] - x_true[i]));
@@ -69,14 +71,14 @@ static void check_gmres(void)
     test_error_bound("GMRES solution error (max, relative)", error / size, 1e-10);
     for (int i = 0; i < SMALL; i++)
         x[i] = -7.0;
-    iterations = krylov_gmres(w, &op, b, x, RANK - 1, 1e-12, &residual);
+    iterations = ppcz_krylov_gmres(w, &op, b, x, RANK - 1, 1e-12, &residual);
     int untouched = 1;
     for (int i = 0; i < SMALL; i++)
         untouched &= x[i] == -7.0;
     printf("with %d iterations allowed: returns %d, residual %.2e, x %s\n", RANK - 1, iterations,
            residual, untouched ? "untouched" : "CHANGED");
     CHECK(iterations == -1 && untouched && residual > 1e-12);
-    krylov_workspace_destroy(w);
+    ppcz_krylov_workspace_destroy(w);
 }
 
 /* --- the linear solver on a 2D convection-diffusion matrix --- */
@@ -85,7 +87,7 @@ static int node(int i, int j) { return i * GRID + j; }
 
 /* Five-point stencil, upwind convection (unsymmetric), in CSC; columns are
  * sorted.  scale[k] multiplies the off-diagonal couplings of node k. */
-static void build_matrix(sparse_pattern *p, double **values, const double *scale)
+static void build_matrix(ppcz_sparse_pattern *p, double **values, const double *scale)
 {
     int n = GRID * GRID;
     p->n = n;
@@ -120,7 +122,7 @@ static void build_matrix(sparse_pattern *p, double **values, const double *scale
     p->nnz = q;
 }
 
-static void multiply(const sparse_pattern *p, const double *values, const double *x, double *y)
+static void multiply(const ppcz_sparse_pattern *p, const double *values, const double *x, double *y)
 {
     memset(y, 0, sizeof(double) * (size_t)p->n);
     for (int j = 0; j < p->n; j++)
@@ -128,7 +130,7 @@ static void multiply(const sparse_pattern *p, const double *values, const double
             y[p->row[q]] += values[q] * x[j];
 }
 
-static double relative_residual(const sparse_pattern *p, const double *values, const double *x,
+static double relative_residual(const ppcz_sparse_pattern *p, const double *values, const double *x,
                                 const double *b)
 {
     double *y = malloc(sizeof(double) * (size_t)p->n), r = 0, s = 0;
@@ -139,6 +141,50 @@ static double relative_residual(const sparse_pattern *p, const double *values, c
     }
     free(y);
     return sqrt(r / s);
+}
+
+/* The interface's steps one by one, as a second backend must take them:
+ * a solve before any factorization is refused, analyse + factor + solve
+ * gives the same bits as Newton's one call, a reuse declines without
+ * factors or when not enabled, and an unknown backend is named. */
+static void check_interface_steps(const ppcz_sparse_pattern *p0, const double *a0,
+                                  const ppcz_sparse_pattern *p1, const double *a1,
+                                  const double *b)
+{
+    int n = p0->n;
+    double *x = calloc((size_t)n, sizeof(double)), *y = calloc((size_t)n, sizeof(double));
+    ppcz_solver_options options = {.backend = "umfpack", .ordering = PPCZ_ORDERING_METIS,
+                                   .reuse_factorization = 1, .threads = 1};
+    ppcz_solver *steps = NULL, *system = NULL;
+    CHECK(ppcz_solver_create(p0, &options, &steps) == 0);
+    CHECK(ppcz_solver_create(p0, &options, &system) == 0);
+    CHECK_MSG(ppcz_solver_solve(steps, b, x) == PPCZ_ERR_INTERNAL,
+              "a solve without factors is refused");
+    ppcz_error_clear();
+    CHECK_MSG(ppcz_solver_reuse(steps, a0, b, 1e-10, x) == 0, "no factors: the reuse declines");
+    CHECK(ppcz_solver_analyse(steps, a0) == 0);
+    CHECK(ppcz_solver_factor(steps, a0) == 0);
+    CHECK(ppcz_solver_solve(steps, b, x) == 0);
+    CHECK(ppcz_solver_solve_system(system, a0, b, 1e-10, y) == 0);
+    CHECK_MSG(memcmp(x, y, sizeof(double) * (size_t)n) == 0,
+              "analyse + factor + solve: the same bits as one solve_system");
+    CHECK_MSG(ppcz_solver_reuse(steps, a1, b, 1e-10, x) == 1,
+              "with factors of a nearby matrix the reuse solves");
+    test_error_bound("explicit reuse: relative residual", relative_residual(p1, a1, x, b), 1e-9);
+    ppcz_solver_stats st;
+    ppcz_solver_statistics(steps, &st);
+    CHECK(st.factorizations == 1 && st.krylov_solves == 1 && strcmp(st.backend, "umfpack") == 0);
+    ppcz_solver_destroy(steps);
+    ppcz_solver_destroy(system);
+    options.backend = "no-such-solver";
+    ppcz_solver *bad = NULL;
+    CHECK(ppcz_solver_create(p0, &options, &bad) == PPCZ_ERR_INPUT && bad == NULL);
+    CHECK_MSG(strstr(ppcz_error_message(), "no-such-solver") != NULL,
+              "an unknown backend is named in the message");
+    ppcz_error_clear();
+    ppcz_solver_destroy(NULL);
+    free(x);
+    free(y);
 }
 
 /* preconditioner: "umfpack" (UMFPACK's solve of the old factors) or
@@ -154,7 +200,7 @@ static void check_linear_solver(const char *preconditioner)
         scale[k] = 1.0;
         b[k] = 1.0 + sin(0.37 * k);
     }
-    sparse_pattern p0, p1, p2;
+    ppcz_sparse_pattern p0, p1, p2;
     double *a0, *a1, *a2;
     build_matrix(&p0, &a0, scale);
     /* a damaged patch: 4 nodes whose couplings weaken by 40 % (a change of
@@ -169,18 +215,23 @@ static void check_linear_solver(const char *preconditioner)
         scale[k] = 0.5 + 0.4 * sin(0.11 * k);
     build_matrix(&p2, &a2, scale);
 
-    linear_solver *reuse = NULL, *direct = NULL;
-    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 1, single, NULL, 1, &reuse) == 0);
-    CHECK(linear_solver_create(&p0, PPCZ_ORDERING_METIS, 0, single, NULL, 1, &direct) == 0);
-    linear_solver_stats st;
-    CHECK(linear_solver_solve(reuse, a0, b, 1e-10, x) == 0);
-    linear_solver_statistics(reuse, &st);
+    ppcz_solver *reuse = NULL, *direct = NULL;
+    ppcz_solver_options options = {
+        .backend = "umfpack", .ordering = PPCZ_ORDERING_METIS, .reuse_factorization = 1,
+        .reuse_solve = single ? PPCZ_REUSE_SOLVE_SINGLE : PPCZ_REUSE_SOLVE_UMFPACK,
+        .row_field = NULL, .threads = 1};
+    CHECK(ppcz_solver_create(&p0, &options, &reuse) == 0);
+    options.reuse_factorization = 0;
+    CHECK(ppcz_solver_create(&p0, &options, &direct) == 0);
+    ppcz_solver_stats st;
+    CHECK(ppcz_solver_solve_system(reuse, a0, b, 1e-10, x) == 0);
+    ppcz_solver_statistics(reuse, &st);
     CHECK(st.factorizations == 1 && st.krylov_solves == 0);
     test_error_bound("first solve (a factorization), relative residual",
                      relative_residual(&p0, a0, x, b), 1e-12);
 
-    CHECK(linear_solver_solve(reuse, a1, b, 1e-2, x) == 0);
-    linear_solver_statistics(reuse, &st);
+    CHECK(ppcz_solver_solve_system(reuse, a1, b, 1e-2, x) == 0);
+    ppcz_solver_statistics(reuse, &st);
     double loose = relative_residual(&p1, a1, x, b);
     printf("locally changed matrix, forcing 1e-2: %d factorizations, %d GMRES solves, %d "
            "iterations, relative residual %.2e\n", st.factorizations, st.krylov_solves,
@@ -190,9 +241,9 @@ static void check_linear_solver(const char *preconditioner)
     test_error_bound("forcing 1e-2: relative residual", loose, 1e-2);
     int loose_iterations = st.krylov_iterations;
 
-    CHECK(linear_solver_solve(reuse, a1, b, 1e-10, x) == 0);
-    CHECK(linear_solver_solve(direct, a1, b, 1e-10, x_direct) == 0);
-    linear_solver_statistics(reuse, &st);
+    CHECK(ppcz_solver_solve_system(reuse, a1, b, 1e-10, x) == 0);
+    CHECK(ppcz_solver_solve_system(direct, a1, b, 1e-10, x_direct) == 0);
+    ppcz_solver_statistics(reuse, &st);
     printf("the same, forcing 1e-10: %d factorizations, %d GMRES solves, %d iterations\n",
            st.factorizations, st.krylov_solves, st.krylov_iterations - loose_iterations);
     CHECK(st.factorizations == 1 && st.krylov_solves == 2);
@@ -216,8 +267,8 @@ static void check_linear_solver(const char *preconditioner)
      * (its iterations are cheaper): GMRES tries that matrix, changed
      * everywhere, gives up and factors it. */
     int umfpack = strcmp(preconditioner, "umfpack") == 0;
-    CHECK(linear_solver_solve(reuse, a2, b, 1e-10, x) == 0);
-    linear_solver_statistics(reuse, &st);
+    CHECK(ppcz_solver_solve_system(reuse, a2, b, 1e-10, x) == 0);
+    ppcz_solver_statistics(reuse, &st);
     int given_up = st.krylov_failures;
     printf("matrix changed everywhere: %d factorizations, %d GMRES solves, %d given up\n",
            st.factorizations, st.krylov_solves, given_up);
@@ -227,17 +278,19 @@ static void check_linear_solver(const char *preconditioner)
     test_error_bound("that factorization: relative residual", relative_residual(&p2, a2, x, b),
                      1e-12);
     /* the first matrix on the factors of the last: changed everywhere */
-    CHECK(linear_solver_solve(reuse, a0, b, 1e-10, x) == 0);
-    linear_solver_statistics(reuse, &st);
+    CHECK(ppcz_solver_solve_system(reuse, a0, b, 1e-10, x) == 0);
+    ppcz_solver_statistics(reuse, &st);
     printf("and back: %d factorizations, %d GMRES solves, %d given up\n",
            st.factorizations, st.krylov_solves, st.krylov_failures);
     CHECK_MSG(st.factorizations == 3 && st.krylov_failures == given_up + 1,
               "GMRES gives up on a matrix changed everywhere, and a factorization solves it");
     test_error_bound("after giving up: relative residual", relative_residual(&p0, a0, x, b),
                      1e-12);
-    linear_solver_destroy(reuse);
-    linear_solver_destroy(direct);
-    sparse_pattern *patterns[3] = {&p0, &p1, &p2};
+    if (single)
+        check_interface_steps(&p0, a0, &p1, a1, b);
+    ppcz_solver_destroy(reuse);
+    ppcz_solver_destroy(direct);
+    ppcz_sparse_pattern *patterns[3] = {&p0, &p1, &p2};
     double *values[3] = {a0, a1, a2};
     for (int k = 0; k < 3; k++) {
         free(patterns[k]->column_start);
@@ -274,7 +327,7 @@ static int run(const char *deck, int reuse, ppcz_model **model, ppcz_analysis **
     options.reuse_factorization = reuse;
     *analysis = NULL;
     ppcz_error_clear();
-    int status = ppcz_model_read(deck, model);
+    int status = ppcz_deck_read(deck, model);
     if (status == 0)
         status = ppcz_analysis_create(*model, &options, analysis);
     if (status == 0)
@@ -294,9 +347,9 @@ static void check_run(void)
     CHECK(run(deck, 1, &model[1], &analysis[1]) == 0);
     if (!analysis[0] || !analysis[1])
         return;
-    linear_solver_stats st[2];
+    ppcz_solver_stats st[2];
     for (int k = 0; k < 2; k++)
-        linear_solver_statistics(analysis[k]->solver, &st[k]);
+        ppcz_solver_statistics(analysis[k]->solver, &st[k]);
     const ppcz_analysis *a = analysis[0], *b = analysis[1];
     printf("%d dofs; without reuse: %d increments, %d Newton iterations, %d factorizations; "
            "with: %d increments, %d iterations, %d factorizations, %d GMRES solves (%d "

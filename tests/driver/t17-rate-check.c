@@ -8,7 +8,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "analysis.h"
+#define PPCZ_TESTING /* white-box: the analysis state */
+#include "analysis/analysis_private.h"
 #include "test_report.h"
 
 enum { MAX_ITERATIONS = 16, CHECK_FROM = 8, LONGEST = 16 };
@@ -49,7 +50,7 @@ static int given_up_at(const double *ratios, int check_from)
     double last = INFINITY;
     for (int it = 1; it <= LONGEST && ratios[it - 1] > 0; it++) {
         double excess = ratios[it - 1] / TOLERANCE;
-        if (newton_converging_too_slowly(check_from, MAX_ITERATIONS, it, excess, last))
+        if (ppcz_newton_converging_too_slowly(check_from, MAX_ITERATIONS, it, excess, last))
             return it;
         last = excess;
     }
@@ -101,12 +102,12 @@ int main(void)
                   "an attempt whose residual rose 8- and 360-fold at iteration 8 given up there");
     /* the rule itself: quadratic convergence goes on; a residual at a linear
      * rate of 0.5 with 2^10 to go at iteration 8 would need 18 iterations */
-    CHECK(!newton_converging_too_slowly(8, 16, 10, 100, 1e4));
-    CHECK(newton_converging_too_slowly(8, 16, 8, 1024, 2048));
-    CHECK(!newton_converging_too_slowly(8, 16, 8, 64, 128));
-    CHECK(!newton_converging_too_slowly(8, 16, 7, 1e6, 1e5));
-    CHECK(newton_converging_too_slowly(8, 16, 8, 1e6, 1e5));
-    CHECK(!newton_converging_too_slowly(8, 16, 12, 0.9, 1e5));
+    CHECK(!ppcz_newton_converging_too_slowly(8, 16, 10, 100, 1e4));
+    CHECK(ppcz_newton_converging_too_slowly(8, 16, 8, 1024, 2048));
+    CHECK(!ppcz_newton_converging_too_slowly(8, 16, 8, 64, 128));
+    CHECK(!ppcz_newton_converging_too_slowly(8, 16, 7, 1e6, 1e5));
+    CHECK(ppcz_newton_converging_too_slowly(8, 16, 8, 1e6, 1e5));
+    CHECK(!ppcz_newton_converging_too_slowly(8, 16, 12, 0.9, 1e5));
     /* PPCZ_RATE_CHECK_FROM: a number moves the check, 0 turns it off, anything
      * else is marked (-1) for ppcz_analysis_create to report */
     const char *from[] = {NULL, "12", "0", "eight", "-3", "8x"};

@@ -12,7 +12,9 @@
 #include <string.h>
 #include <umfpack.h>
 
-#include "analysis.h"
+#define PPCZ_TESTING /* white-box: the analysis state */
+#include "analysis/analysis_private.h"
+#include "solver/solver_private.h"
 #include "test_report.h"
 
 typedef struct csc {
@@ -111,12 +113,12 @@ static double check_copy(const char *name, const csc *m, int ordering)
     CHECK_MSG(numeric != NULL, name);
     if (!numeric)
         return -1;
-    lu_factors *copy = NULL, *copy_two = NULL;
-    CHECK(lu_factors_copy(numeric, m->n, 1, &copy) == 0);
-    CHECK(lu_factors_copy(numeric, m->n, 2, &copy_two) == 0);
+    ppcz_lu_factors *copy = NULL, *copy_two = NULL;
+    CHECK(ppcz_lu_factors_copy(numeric, m->n, 1, &copy) == 0);
+    CHECK(ppcz_lu_factors_copy(numeric, m->n, 2, &copy_two) == 0);
     if (!copy || !copy_two) {
-        lu_factors_destroy(copy);
-        lu_factors_destroy(copy_two);
+        ppcz_lu_factors_destroy(copy);
+        ppcz_lu_factors_destroy(copy_two);
         umfpack_di_free_numeric(&numeric);
         return -1;
     }
@@ -130,14 +132,14 @@ static double check_copy(const char *name, const csc *m, int ordering)
     control[UMFPACK_IRSTEP] = 0;
     CHECK(umfpack_di_solve(UMFPACK_A, m->start, m->row, m->value, exact, b, numeric, control,
                            NULL) == UMFPACK_OK);
-    lu_factors_solve(copy, 1, b, one);
-    lu_factors_solve(copy_two, 2, b, two);
+    ppcz_lu_factors_solve(copy, 1, b, one);
+    ppcz_lu_factors_solve(copy_two, 2, b, two);
     double difference = 0, size = 0;
     for (size_t i = 0; i < n; i++) {
         difference = fmax(difference, fabs(one[i] - exact[i]));
         size = fmax(size, fabs(exact[i]));
     }
-    double share = lu_factors_parallel_share(copy);
+    double share = ppcz_lu_factors_parallel_share(copy);
     printf("%s: %d dofs, %.0f %% of the factors' entries on two threads\n", name, m->n,
            100 * share);
     char what[160];
@@ -147,8 +149,8 @@ static double check_copy(const char *name, const csc *m, int ordering)
     test_error_bound(what, difference / size, 1e-6);
     snprintf(what, sizeof what, "%s: the same bits copied and solved on 1 and on 2 threads", name);
     CHECK_MSG(memcmp(one, two, sizeof(double) * n) == 0, what);
-    lu_factors_destroy(copy);
-    lu_factors_destroy(copy_two);
+    ppcz_lu_factors_destroy(copy);
+    ppcz_lu_factors_destroy(copy_two);
     umfpack_di_free_numeric(&numeric);
     free(b), free(exact), free(one), free(two);
     return share;

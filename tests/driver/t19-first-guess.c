@@ -6,7 +6,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "analysis.h"
+#define PPCZ_TESTING /* white-box: the analysis state */
+#include "analysis/analysis_private.h"
 #include "test_report.h"
 
 enum { DOFS = 3 };
@@ -37,7 +38,7 @@ int main(void)
 
     /* an increment after one of 0.01 s: the same rate for 0.005 s */
     a.last_dt = 0.01;
-    newton_first_guess(&a, &step, 0.005);
+    ppcz_newton_first_guess(&a, &step, 0.005);
     double expected[DOFS];
     for (int g = 0; g < DOFS; g++)
         expected[g] = x_start[g] + 0.5 * last_change[g];
@@ -46,7 +47,7 @@ int main(void)
     /* a repeat of an attempt of 0.008 s at 0.006 s: 3/4 of that attempt, and
      * nothing of the last increment */
     a.repeat_dt = 0.008;
-    newton_first_guess(&a, &step, 0.006);
+    ppcz_newton_first_guess(&a, &step, 0.006);
     for (int g = 0; g < DOFS; g++)
         expected[g] = x_start[g] + 0.75 * repeat_change[g];
     test_error_bound("repeat guess", largest_difference(x, expected), 1e-9);
@@ -55,18 +56,18 @@ int main(void)
 
     /* EXTRAPOLATION=NO: the start, repeat or not */
     step.extrapolate = 0;
-    newton_first_guess(&a, &step, 0.006);
+    ppcz_newton_first_guess(&a, &step, 0.006);
     test_error_bound("no extrapolation: repeat starts at x_start", largest_difference(x, x_start),
                      0);
     a.repeat_dt = 0;
-    newton_first_guess(&a, &step, 0.006);
+    ppcz_newton_first_guess(&a, &step, 0.006);
     test_error_bound("no extrapolation: increment starts at x_start",
                      largest_difference(x, x_start), 0);
 
     /* the first increment of a step has nothing to continue */
     step.extrapolate = 1;
     a.last_dt = 0;
-    newton_first_guess(&a, &step, 0.006);
+    ppcz_newton_first_guess(&a, &step, 0.006);
     test_error_bound("first increment starts at x_start", largest_difference(x, x_start), 0);
     return test_summary();
 }

@@ -18,7 +18,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "analysis.h"
+#define PPCZ_TESTING /* white-box: the analysis state */
+#include "analysis/analysis_private.h"
 #include "ppcz_error.h"
 #include "test_decks.h"
 #include "test_report.h"

@@ -10,7 +10,8 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "analysis.h"
+#define PPCZ_TESTING /* white-box: the analysis state */
+#include "analysis/analysis_private.h"
 #include "test_report.h"
 
 typedef struct traced_iteration {
@@ -30,9 +31,9 @@ static const traced_iteration converging[] = {
     {5.059e-05, 3.415e+04, 9.928e-15, 5.235e-09},
 };
 
-static newton_verdict judge(newton_progress *p, int it, const traced_iteration *t)
+static ppcz_newton_verdict judge(ppcz_newton_progress *p, int it, const traced_iteration *t)
 {
-    return newton_progress_judge(p, it, (double[2]){t->force_residual, t->flow_residual},
+    return ppcz_newton_progress_judge(p, it, (double[2]){t->force_residual, t->flow_residual},
                                  (double[2]){t->force_flux, t->flow_flux});
 }
 
@@ -44,43 +45,43 @@ static double current_ratio(const traced_iteration *t)
 
 int main(void)
 {
-    newton_progress p;
-    newton_progress_start(&p);
-    CHECK(judge(&p, 1, &diverging[0]) == NEWTON_GOES_ON);
-    CHECK(judge(&p, 2, &diverging[1]) == NEWTON_GOES_ON);
+    ppcz_newton_progress p;
+    ppcz_newton_progress_start(&p);
+    CHECK(judge(&p, 1, &diverging[0]) == PPCZ_NEWTON_GOES_ON);
+    CHECK(judge(&p, 2, &diverging[1]) == PPCZ_NEWTON_GOES_ON);
     double at2 = p.worst;
-    newton_verdict third = judge(&p, 3, &diverging[2]);
+    ppcz_newton_verdict third = judge(&p, 3, &diverging[2]);
     printf("increment 909, iteration 3: worst ratio %.3g after %.3g against the first fluxes; "
            "%.3g after %.3g against its own\n", p.worst, at2, current_ratio(&diverging[2]),
            current_ratio(&diverging[1]));
     CHECK_MSG(current_ratio(&diverging[2]) < current_ratio(&diverging[1]),
               "the trace shows what fooled the old judgement");
-    CHECK_MSG(third == NEWTON_STEPS_BACK, "the grown residual is stepped back at iteration 3");
+    CHECK_MSG(third == PPCZ_NEWTON_STEPS_BACK, "the grown residual is stepped back at iteration 3");
 
-    newton_progress_start(&p);
+    ppcz_newton_progress_start(&p);
     int verdicts_on = 0;
     for (int it = 1; it <= (int)(sizeof converging / sizeof converging[0]); it++)
-        verdicts_on += judge(&p, it, &converging[it - 1]) == NEWTON_GOES_ON;
+        verdicts_on += judge(&p, it, &converging[it - 1]) == PPCZ_NEWTON_GOES_ON;
     CHECK_MSG(verdicts_on == 7, "the converging attempt goes on at every iteration");
 
     /* the rule: a worse residual is stepped back twice; the third time it
      * counts as a growth, and two growths in a row diverge */
     const double ratios[] = {1, 0.5, 2, 4, 8, 16, 32, 64};
-    const newton_verdict expected[] = {NEWTON_GOES_ON,    NEWTON_GOES_ON,    NEWTON_STEPS_BACK,
-                                       NEWTON_STEPS_BACK, NEWTON_GOES_ON,    NEWTON_STEPS_BACK,
-                                       NEWTON_STEPS_BACK, NEWTON_DIVERGES};
-    newton_progress_start(&p);
+    const ppcz_newton_verdict expected[] = {PPCZ_NEWTON_GOES_ON,    PPCZ_NEWTON_GOES_ON,    PPCZ_NEWTON_STEPS_BACK,
+                                       PPCZ_NEWTON_STEPS_BACK, PPCZ_NEWTON_GOES_ON,    PPCZ_NEWTON_STEPS_BACK,
+                                       PPCZ_NEWTON_STEPS_BACK, PPCZ_NEWTON_DIVERGES};
+    ppcz_newton_progress_start(&p);
     for (int it = 1; it <= 8; it++) {
-        newton_verdict v = newton_progress_judge(&p, it, (double[2]){ratios[it - 1], 0},
+        ppcz_newton_verdict v = ppcz_newton_progress_judge(&p, it, (double[2]){ratios[it - 1], 0},
                                                  (double[2]){1, 1});
         char what[64];
         snprintf(what, sizeof what, "growing sequence, iteration %d", it);
         CHECK_MSG(v == expected[it - 1], what);
     }
     /* a field without flux at the first iteration takes its first flux */
-    newton_progress_start(&p);
-    newton_progress_judge(&p, 1, (double[2]){1, 0}, (double[2]){2, 0});
-    newton_progress_judge(&p, 2, (double[2]){1, 3}, (double[2]){2, 1e-3});
+    ppcz_newton_progress_start(&p);
+    ppcz_newton_progress_judge(&p, 1, (double[2]){1, 0}, (double[2]){2, 0});
+    ppcz_newton_progress_judge(&p, 2, (double[2]){1, 3}, (double[2]){2, 1e-3});
     CHECK(p.reference[0] == 2 && p.reference[1] == 1e-3);
     CHECK(fabs(p.worst - 3000) < 1e-9);
     return test_summary();

@@ -96,7 +96,7 @@ int test_run(const char *deck, ppcz_run_options *options, ppcz_model **model,
     *model = NULL;
     *analysis = NULL;
     ppcz_error_clear();
-    int status = ppcz_model_read(deck, model);
+    int status = ppcz_deck_read(deck, model);
     if (status == 0)
         status = ppcz_analysis_create(*model, options, analysis);
     if (status == 0)

@@ -1,0 +1,216 @@
+/* loads.c: the loads and boundary conditions in force during a step.  At the
+ * start of a step the definitions of earlier steps carry over (Abaqus
+ * OP=MOD), OP=NEW removes those of its kind, and each value varies over the
+ * step from its start value to its new one (RAMP), jumps (STEP), or follows
+ * a named *AMPLITUDE times its magnitude.
+ *
+ * Signs: *CFLOW is positive INTO the model (injection), like the RHS of a
+ * flow row; *DLOAD Pn is a pressure pushing into face n (compression). */
+#include "analysis_private.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ppcz_error.h"
+
+double ppcz_amplitude_value(const ppcz_amplitude *amp, double t)
+{
+    if (t <= amp->time[0])
+        return amp->value[0];
+    for (int i = 1; i < amp->count; i++) {
+        if (t <= amp->time[i]) {
+            double span = amp->time[i] - amp->time[i - 1];
+            if (span <= 0)
+                return amp->value[i];
+            return amp->value[i - 1] +
+                   (amp->value[i] - amp->value[i - 1]) * (t - amp->time[i - 1]) / span;
+        }
+    }
+    return amp->value[amp->count - 1];
+}
+
+void ppcz_loads_free(ppcz_load_state *l)
+{
+    free(l->prescribed);
+    free(l->bc_start);
+    free(l->bc_end);
+    free(l->bc_amplitude);
+    free(l->load_start);
+    free(l->load_end);
+    free(l->load_amplitude);
+    free(l->pressure_start);
+    free(l->pressure_end);
+    free(l->pressure_amplitude);
+    memset(l, 0, sizeof *l);
+}
+
+int ppcz_loads_allocate(ppcz_analysis *a)
+{
+    ppcz_load_state *l = &a->loads;
+    size_t n = (size_t)a->dof_count + 1, f = 4 * (size_t)a->model->element_count + 1;
+    l->prescribed = calloc(n, 1);
+    l->bc_start = calloc(n, sizeof(double));
+    l->bc_end = calloc(n, sizeof(double));
+    l->bc_amplitude = malloc(n * sizeof(int));
+    l->load_start = calloc(n, sizeof(double));
+    l->load_end = calloc(n, sizeof(double));
+    l->load_amplitude = malloc(n * sizeof(int));
+    l->pressure_start = calloc(f, sizeof(double));
+    l->pressure_end = calloc(f, sizeof(double));
+    l->pressure_amplitude = malloc(f * sizeof(int));
+    if (!l->prescribed || !l->bc_start || !l->bc_end || !l->bc_amplitude || !l->load_start ||
+        !l->load_end || !l->load_amplitude || !l->pressure_start || !l->pressure_end ||
+        !l->pressure_amplitude)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for the loads");
+    for (size_t i = 0; i < n; i++)
+        l->bc_amplitude[i] = l->load_amplitude[i] = -1;
+    for (size_t i = 0; i < f; i++)
+        l->pressure_amplitude[i] = -1;
+    l->injection_dof = -1;
+    return 0;
+}
+
+static int amplitude_row(const ppcz_model *m, const char *name)
+{
+    if (!name[0])
+        return -1;
+    for (int i = 0; i < m->amplitude_count; i++)
+        if (strcmp(m->amplitudes[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+static int dof_of(const ppcz_analysis *a, int node, int dof, const ppcz_load *load)
+{
+    int slot = dof == 8 ? 2 : dof - 1;
+    int g = a->node_dof[3 * node + slot];
+    if (g < 0)
+        ppcz_model_warn(a->model, &load->where, "node %d has no dof %d (no element uses it): "
+                        "ignored", a->model->node_ids[node], dof);
+    return g;
+}
+
+/* Apply one step's definitions (in deck order) on top of those in force. */
+static int apply_definitions(ppcz_analysis *a, const ppcz_step *defs)
+{
+    const ppcz_model *m = a->model;
+    ppcz_load_state *l = &a->loads;
+    for (int i = 0; i < defs->load_count; i++) {
+        const ppcz_load *load = &defs->loads[i];
+        int amp = amplitude_row(m, load->amplitude);
+        if (!load->target[0]) { /* OP=NEW: remove earlier ones of this kind */
+            for (int g = 0; g < a->dof_count; g++) {
+                if (load->kind == PPCZ_LOAD_BOUNDARY)
+                    l->prescribed[g] = 0;
+                else if ((load->kind == PPCZ_LOAD_CFLOW) == (a->dof_field[g] == 1))
+                    l->load_end[g] = 0, l->load_amplitude[g] = -1;
+            }
+            if (load->kind == PPCZ_LOAD_DLOAD)
+                for (int f = 0; f < 4 * m->element_count; f++)
+                    l->pressure_end[f] = 0, l->pressure_amplitude[f] = -1;
+            continue;
+        }
+        int *rows = NULL, count = 0;
+        if (load->kind == PPCZ_LOAD_DLOAD) {
+            PPCZ_CALL(ppcz_model_target_elements(m, load->target, &load->where, &rows, &count));
+            for (int k = 0; k < count; k++) {
+                int f = 4 * rows[k] + load->dof - 1;
+                l->pressure_end[f] = load->magnitude;
+                l->pressure_amplitude[f] = amp;
+            }
+            free(rows);
+            continue;
+        }
+        PPCZ_CALL(ppcz_model_target_nodes(m, load->target, &load->where, &rows, &count));
+        for (int k = 0; k < count; k++) {
+            int g = dof_of(a, rows[k], load->dof, load);
+            if (g < 0)
+                continue;
+            if (load->kind == PPCZ_LOAD_BOUNDARY) {
+                if (!l->prescribed[g])
+                    l->bc_start[g] = a->x[g]; /* a new condition ramps from the current value */
+                l->prescribed[g] = 1;
+                l->bc_end[g] = load->magnitude;
+                l->bc_amplitude[g] = amp;
+            } else {
+                l->load_end[g] = load->magnitude;
+                l->load_amplitude[g] = amp;
+                if (load->kind == PPCZ_LOAD_CFLOW && l->injection_dof < 0)
+                    l->injection_dof = g;
+            }
+        }
+        free(rows);
+    }
+    return 0;
+}
+
+int ppcz_loads_begin_step(ppcz_analysis *a, int step_row)
+{
+    ppcz_load_state *l = &a->loads;
+    if (!l->prescribed)
+        PPCZ_CALL(ppcz_loads_allocate(a));
+    /* values in force now become the start values of this step */
+    for (int g = 0; g < a->dof_count; g++) {
+        l->bc_start[g] = a->x[g];
+        l->load_start[g] = l->load_end[g]; /* unused under a named amplitude */
+    }
+    for (int f = 0; f < 4 * a->model->element_count; f++)
+        l->pressure_start[f] = l->pressure_end[f];
+    if (step_row == 0)
+        PPCZ_CALL(apply_definitions(a, &a->model->base));
+    return apply_definitions(a, &a->model->steps[step_row]);
+}
+
+/* Value at step time t of a quantity going from start to end. */
+static double vary(const ppcz_model *m, double start, double end, int amp, double t,
+                   double period, int amplitude_step)
+{
+    if (amp >= 0)
+        return end * ppcz_amplitude_value(&m->amplitudes[amp], t);
+    if (amplitude_step)
+        return end;
+    return start + (end - start) * (period > 0 ? t / period : 1.0);
+}
+
+int ppcz_loads_apply(ppcz_analysis *a, double t, double period, int amplitude_step)
+{
+    const ppcz_model *m = a->model;
+    ppcz_load_state *l = &a->loads;
+    memset(a->external, 0, sizeof(double) * (size_t)a->dof_count);
+    for (int g = 0; g < a->dof_count; g++) {
+        if (l->prescribed[g])
+            a->x[g] = vary(m, l->bc_start[g], l->bc_end[g], l->bc_amplitude[g], t, period,
+                           amplitude_step);
+        if (l->load_end[g] != 0 || l->load_start[g] != 0)
+            a->external[g] += vary(m, l->load_start[g], l->load_end[g], l->load_amplitude[g],
+                                   t, period, amplitude_step);
+    }
+    for (int e = 0; e < m->element_count; e++) {
+        const ppcz_element *el = &m->elements[e];
+        if (el->kind == PPCZ_USER)
+            continue;
+        for (int face = 0; face < 4; face++) {
+            int f = 4 * e + face;
+            if (l->pressure_end[f] == 0 && l->pressure_start[f] == 0)
+                continue;
+            double p = vary(m, l->pressure_start[f], l->pressure_end[f],
+                            l->pressure_amplitude[f], t, period, amplitude_step);
+            int na = el->nodes[face], nb = el->nodes[(face + 1) % 4];
+            double tx = m->coords[2 * nb] - m->coords[2 * na];
+            double ty = m->coords[2 * nb + 1] - m->coords[2 * na + 1];
+            /* outward normal times length is (ty, -tx) for a counter-clockwise
+             * element; the pressure pushes against it, half to each node */
+            double fx = -0.5 * p * ty * el->thickness, fy = 0.5 * p * tx * el->thickness;
+            int nodes[2] = {na, nb};
+            for (int k = 0; k < 2; k++) {
+                int gx = a->node_dof[3 * nodes[k]], gy = a->node_dof[3 * nodes[k] + 1];
+                if (gx >= 0)
+                    a->external[gx] += fx;
+                if (gy >= 0)
+                    a->external[gy] += fy;
+            }
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,18 @@
+/* deck.h: the interface of driver/deck/: an Abaqus-style input file (and its
+ * *INCLUDEs) read into a model, every reference resolved.  Errors name the
+ * file and line ("deck.inp:812: *ELASTIC needs 2 values, got 1").
+ *
+ *   deck_lines.c      logical lines: comments, continuation, *INCLUDE, parameters
+ *   deck_reader.c     the keyword table and the mesh keywords
+ *   deck_materials.c  materials, sections, initial conditions, amplitudes, equations
+ *   deck_steps.c      history keywords (*STEP ... *END STEP) */
+#ifndef PPCZ_DECK_H
+#define PPCZ_DECK_H
+
+#include "model/model.h"
+
+/* Read the deck at path into a new model (resolved).  On failure *model is
+ * NULL and the message names the file and line. */
+int ppcz_deck_read(const char *path, ppcz_model **model);
+
+#endif

@@ -1,0 +1,416 @@
+/* deck_steps.c: the history data of a deck: *STEP ... *END STEP with its
+ * procedure (*STATIC, *GEOSTATIC, *SOILS), loads and boundary conditions,
+ * output requests and solution controls. */
+#include "deck_private.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ppcz_error.h"
+
+#define WHERE(card) (card)->where.file, (card)->where.line
+
+static int skip_data(const ppcz_deck_card *card, void *context)
+{
+    (void)card;
+    (void)context;
+    return 0;
+}
+
+static int add_load(ppcz_step *step, const ppcz_load *load)
+{
+    PPCZ_CALL(PPCZ_MODEL_GROW(step->loads, step->load_capacity, step->load_count + 1));
+    step->loads[step->load_count++] = *load;
+    return 0;
+}
+
+typedef struct load_context {
+    ppcz_step *step;
+    ppcz_load prototype; /* kind, amplitude, op_new from the keyword line */
+} load_context;
+
+/* *BOUNDARY: node, first dof[, last dof[, value]] or node, TYPE */
+static int boundary_data(const ppcz_deck_card *card, void *context)
+{
+    load_context *c = context;
+    ppcz_load load = c->prototype;
+    load.where = card->where;
+    PPCZ_CALL(ppcz_deck_copy_name(load.target, card->fields[0], card, "node or node set"));
+    if (card->field_count < 2)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *BOUNDARY needs a node and a dof",
+                         WHERE(card));
+    char type[PPCZ_NAME_MAX];
+    snprintf(type, sizeof type, "%s", card->fields[1]);
+    ppcz_deck_upper(type);
+    int first, last;
+    if (strcmp(type, "XSYMM") == 0 || strcmp(type, "YASYMM") == 0) {
+        first = last = 1;
+    } else if (strcmp(type, "YSYMM") == 0 || strcmp(type, "XASYMM") == 0) {
+        first = last = 2;
+    } else if (strcmp(type, "ENCASTRE") == 0 || strcmp(type, "PINNED") == 0) {
+        first = 1;
+        last = 2;
+    } else {
+        PPCZ_CALL(ppcz_deck_field_int(card, "BOUNDARY", 1, &first));
+        last = first;
+        if (!ppcz_deck_field_is_blank(card, 2))
+            PPCZ_CALL(ppcz_deck_field_int(card, "BOUNDARY", 2, &last));
+        load.magnitude = 0.0;
+        if (!ppcz_deck_field_is_blank(card, 3))
+            PPCZ_CALL(ppcz_deck_field_double(card, "BOUNDARY", 3, &load.magnitude));
+    }
+    if (last < first)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *BOUNDARY: last dof %d before first %d",
+                         WHERE(card), last, first);
+    for (int dof = first; dof <= last; dof++) {
+        if (dof >= 3 && dof <= 7)
+            continue; /* rotations and dof 3 (uz) do not exist in plane strain */
+        if (dof != 1 && dof != 2 && dof != 8)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *BOUNDARY: dof %d; this driver knows "
+                             "1, 2, 8", WHERE(card), dof);
+        load.dof = dof;
+        PPCZ_CALL(add_load(c->step, &load));
+    }
+    return 0;
+}
+
+/* *CFLOW: node, [dof], magnitude;  *CLOAD: node, dof, magnitude */
+static int concentrated_data(const ppcz_deck_card *card, void *context)
+{
+    load_context *c = context;
+    ppcz_load load = c->prototype;
+    load.where = card->where;
+    const char *keyword = load.kind == PPCZ_LOAD_CFLOW ? "CFLOW" : "CLOAD";
+    PPCZ_CALL(ppcz_deck_copy_name(load.target, card->fields[0], card, "node or node set"));
+    if (load.kind == PPCZ_LOAD_CFLOW) {
+        load.dof = 8;
+        if (!ppcz_deck_field_is_blank(card, 1)) {
+            int dof;
+            PPCZ_CALL(ppcz_deck_field_int(card, keyword, 1, &dof));
+            if (dof != 8)
+                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CFLOW: dof %d (leave blank or 8)",
+                                 WHERE(card), dof);
+        }
+    } else {
+        PPCZ_CALL(ppcz_deck_field_int(card, keyword, 1, &load.dof));
+        if (load.dof != 1 && load.dof != 2)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CLOAD: dof %d (1 or 2)", WHERE(card),
+                             load.dof);
+    }
+    PPCZ_CALL(ppcz_deck_field_double(card, keyword, 2, &load.magnitude));
+    if (card->field_count > 3)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s needs 3 fields, got %d", WHERE(card),
+                         keyword, card->field_count);
+    return add_load(c->step, &load);
+}
+
+/* *DLOAD: element, Pn, magnitude (n = face 1..4) */
+static int dload_data(const ppcz_deck_card *card, void *context)
+{
+    load_context *c = context;
+    ppcz_load load = c->prototype;
+    load.where = card->where;
+    PPCZ_CALL(ppcz_deck_copy_name(load.target, card->fields[0], card, "element or element set"));
+    if (card->field_count != 3)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *DLOAD needs 3 fields, got %d", WHERE(card),
+                         card->field_count);
+    char type[16];
+    snprintf(type, sizeof type, "%s", card->fields[1]);
+    ppcz_deck_upper(type);
+    if (type[0] != 'P' || type[1] < '1' || type[1] > '4' || type[2] != '\0')
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *DLOAD type %s: only face pressures P1-P4",
+                         WHERE(card), card->fields[1]);
+    load.dof = type[1] - '0';
+    PPCZ_CALL(ppcz_deck_field_double(card, "DLOAD", 2, &load.magnitude));
+    return add_load(c->step, &load);
+}
+
+int ppcz_deck_read_loads(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card)
+{
+    (void)model;
+    load_context c = {.step = step};
+    const char *amplitude = ppcz_deck_param(card, "AMPLITUDE");
+    if (amplitude)
+        PPCZ_CALL(ppcz_deck_copy_name(c.prototype.amplitude, amplitude, card, "amplitude"));
+    const char *op = ppcz_deck_param(card, "OP");
+    if (op) {
+        char upper[16];
+        snprintf(upper, sizeof upper, "%s", op);
+        ppcz_deck_upper(upper);
+        if (strcmp(upper, "NEW") == 0)
+            c.prototype.op_new = 1;
+        else if (strcmp(upper, "MOD") != 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s, OP=%s (MOD or NEW)", WHERE(card),
+                             card->keyword, op);
+    }
+    for (int i = 0; i < card->param_count; i++) {
+        const char *name = card->param_name[i];
+        if (strcmp(name, "AMPLITUDE") && strcmp(name, "OP"))
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: parameter %s is not supported",
+                             WHERE(card), card->keyword, name);
+    }
+    int (*handle)(const ppcz_deck_card *, void *);
+    if (strcmp(card->keyword, "BOUNDARY") == 0) {
+        c.prototype.kind = PPCZ_LOAD_BOUNDARY;
+        handle = boundary_data;
+    } else if (strcmp(card->keyword, "CFLOW") == 0) {
+        c.prototype.kind = PPCZ_LOAD_CFLOW;
+        handle = concentrated_data;
+    } else if (strcmp(card->keyword, "CLOAD") == 0) {
+        c.prototype.kind = PPCZ_LOAD_CLOAD;
+        handle = concentrated_data;
+    } else {
+        c.prototype.kind = PPCZ_LOAD_DLOAD;
+        handle = dload_data;
+    }
+    if (c.prototype.op_new) {
+        /* a marker load with an empty target: "remove earlier loads of this kind" */
+        ppcz_load marker = c.prototype;
+        marker.target[0] = '\0';
+        marker.where = card->where;
+        PPCZ_CALL(add_load(step, &marker));
+    }
+    return ppcz_deck_each_data(lines, card, handle, &c);
+}
+
+/* Data line of a procedure: dt0, T, dtmin, dtmax (any may be blank). */
+static int procedure_data(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_step *step)
+{
+    const char *keyword = step->procedure == PPCZ_PROCEDURE_STATIC ? "STATIC"
+                          : step->procedure == PPCZ_PROCEDURE_GEOSTATIC ? "GEOSTATIC"
+                                                                        : "SOILS";
+    int got = ppcz_deck_lines_next(lines, card);
+    if (got < 0)
+        return got;
+    if (got == 0 || card->is_keyword) {
+        if (got)
+            ppcz_deck_lines_unread(lines, card);
+        return 0;
+    }
+    double *slots[4] = {&step->initial_increment, &step->period, &step->min_increment,
+                        &step->max_increment};
+    if (card->field_count > 4)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s needs at most 4 values, got %d",
+                         WHERE(card), keyword, card->field_count);
+    for (int i = 0; i < card->field_count; i++)
+        if (!ppcz_deck_field_is_blank(card, i))
+            PPCZ_CALL(ppcz_deck_field_double(card, keyword, i, slots[i]));
+    return 0;
+}
+
+static int read_procedure(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_step *step)
+{
+    if (step->procedure)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: a second procedure in step %s",
+                         WHERE(card), step->name);
+    if (strcmp(card->keyword, "STATIC") == 0) {
+        step->procedure = PPCZ_PROCEDURE_STATIC;
+        step->automatic = ppcz_deck_param(card, "DIRECT") == NULL;
+    } else if (strcmp(card->keyword, "GEOSTATIC") == 0) {
+        step->procedure = PPCZ_PROCEDURE_GEOSTATIC;
+        step->automatic = 0;
+    } else {
+        step->procedure = ppcz_deck_param(card, "CONSOLIDATION") ? PPCZ_PROCEDURE_CONSOLIDATION
+                                                            : PPCZ_PROCEDURE_STEADY;
+        if (ppcz_deck_param(card, "UTOL"))
+            PPCZ_CALL(ppcz_deck_param_double(card, "UTOL", &step->utol));
+        /* Abaqus: consolidation is automatic only with UTOL; steady like *STATIC */
+        step->automatic = step->procedure == PPCZ_PROCEDURE_CONSOLIDATION
+                              ? step->utol > 0
+                              : ppcz_deck_param(card, "DIRECT") == NULL;
+        if (step->procedure == PPCZ_PROCEDURE_CONSOLIDATION && ppcz_deck_param(card, "UTOL") &&
+            !(step->utol > 0))
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *SOILS: UTOL must be positive",
+                             WHERE(card));
+    }
+    for (int i = 0; i < card->param_count; i++) {
+        const char *p = card->param_name[i];
+        if (strcmp(p, "DIRECT") && strcmp(p, "CONSOLIDATION") && strcmp(p, "UTOL") &&
+            strcmp(p, "END") && strcmp(p, "PERIOD"))
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: parameter %s is not supported",
+                             WHERE(card), card->keyword, p);
+    }
+    return procedure_data(lines, card, step);
+}
+
+static int read_output(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_step *step)
+{
+    int history = ppcz_deck_param(card, "HISTORY") != NULL;
+    if (ppcz_deck_param(card, "FREQUENCY") && !history) {
+        int frequency;
+        PPCZ_CALL(ppcz_deck_param_int(card, "FREQUENCY", &frequency));
+        if (frequency < 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: FREQUENCY must not be negative",
+                             WHERE(card), card->keyword);
+        step->output_frequency = frequency;
+    }
+    if (ppcz_deck_param(card, "TIME INTERVAL") || ppcz_deck_param(card, "NUMBER INTERVAL"))
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: only FREQUENCY= is supported",
+                         WHERE(card), card->keyword);
+    return ppcz_deck_each_data(lines, card, skip_data, NULL); /* variable lists: we write all */
+}
+
+static int read_controls(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_step *step)
+{
+    const char *parameters = ppcz_deck_param(card, "PARAMETERS");
+    char upper[64] = "";
+    if (parameters)
+        snprintf(upper, sizeof upper, "%s", parameters);
+    ppcz_deck_upper(upper);
+    if (ppcz_deck_param(card, "RESET")) {
+        step->force_tolerance = step->flow_tolerance = 5e-3;
+        step->correction_tolerance = step->flow_correction_tolerance = 1e-2;
+        if (!parameters)
+            return 0;
+    }
+    if (strcmp(upper, "FIELD") != 0)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CONTROLS: only PARAMETERS=FIELD (R_n, C_n) "
+                         "is supported", WHERE(card));
+    const char *field = ppcz_deck_param(card, "FIELD");
+    char which[64] = "GLOBAL";
+    if (field)
+        snprintf(which, sizeof which, "%s", field);
+    ppcz_deck_upper(which);
+    int displacement = strcmp(which, "GLOBAL") == 0 || strcmp(which, "DISPLACEMENT") == 0;
+    int flow = strcmp(which, "GLOBAL") == 0 || strcmp(which, "PORE FLUID") == 0;
+    if (!displacement && !flow)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CONTROLS, FIELD=%s (GLOBAL, DISPLACEMENT or "
+                         "PORE FLUID)", WHERE(card), which);
+    int got = ppcz_deck_lines_next(lines, card);
+    if (got <= 0 || card->is_keyword)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CONTROLS, PARAMETERS=FIELD needs R_n, C_n",
+                         WHERE(card));
+    double r = 5e-3, c = 1e-2;
+    if (!ppcz_deck_field_is_blank(card, 0))
+        PPCZ_CALL(ppcz_deck_field_double(card, "CONTROLS", 0, &r));
+    if (!ppcz_deck_field_is_blank(card, 1))
+        PPCZ_CALL(ppcz_deck_field_double(card, "CONTROLS", 1, &c));
+    if (!(r > 0) || !(c > 0))
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CONTROLS: tolerances must be positive",
+                         WHERE(card));
+    if (displacement) {
+        step->force_tolerance = r;
+        step->correction_tolerance = c;
+    }
+    if (flow) {
+        step->flow_tolerance = r;
+        step->flow_correction_tolerance = c;
+    }
+    /* further lines of the same block are not used */
+    return ppcz_deck_each_data(lines, card, skip_data, NULL);
+}
+
+static int finish_step(ppcz_step *step, const ppcz_source *where)
+{
+    if (!step->procedure)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: step %s has no procedure (*STATIC, "
+                         "*GEOSTATIC, *SOILS)", where->file, where->line, step->name);
+    if (!(step->period > 0))
+        step->period = 1.0;
+    if (!(step->initial_increment > 0))
+        step->initial_increment = step->period;
+    if (step->initial_increment > step->period)
+        step->initial_increment = step->period;
+    if (!(step->max_increment > 0))
+        step->max_increment = step->period;
+    if (!(step->min_increment > 0))
+        step->min_increment = fmin(step->initial_increment, 1e-5 * step->period);
+    if (step->min_increment > step->initial_increment)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: step %s: minimum increment %g above the "
+                         "initial %g", where->file, where->line, step->name,
+                         step->min_increment, step->initial_increment);
+    return 0;
+}
+
+int ppcz_deck_read_step(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card)
+{
+    PPCZ_CALL(PPCZ_MODEL_GROW(model->steps, model->step_capacity, model->step_count + 1));
+    ppcz_step *step = &model->steps[model->step_count++];
+    memset(step, 0, sizeof *step);
+    step->where = card->where;
+    step->max_increments = 100;
+    step->output_frequency = 1;
+    step->force_tolerance = step->flow_tolerance = 5e-3;
+    step->correction_tolerance = step->flow_correction_tolerance = 1e-2;
+    const char *name = ppcz_deck_param(card, "NAME");
+    snprintf(step->name, sizeof step->name, "%s", name && name[0] ? name : "");
+    if (!step->name[0])
+        snprintf(step->name, sizeof step->name, "Step-%d", model->step_count);
+    if (ppcz_deck_param(card, "INC"))
+        PPCZ_CALL(ppcz_deck_param_int(card, "INC", &step->max_increments));
+    if (step->max_increments < 1)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP: INC=%d must be positive", WHERE(card),
+                         step->max_increments);
+    const char *amplitude = ppcz_deck_param(card, "AMPLITUDE");
+    step->amplitude_step = -1; /* procedure default, settled below */
+    if (amplitude) {
+        char upper[16];
+        snprintf(upper, sizeof upper, "%s", amplitude);
+        ppcz_deck_upper(upper);
+        if (strcmp(upper, "STEP") == 0)
+            step->amplitude_step = 1;
+        else if (strcmp(upper, "RAMP") == 0)
+            step->amplitude_step = 0;
+        else
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP, AMPLITUDE=%s (RAMP or STEP)",
+                             WHERE(card), amplitude);
+    }
+    step->extrapolate = 1;
+    const char *extrapolation = ppcz_deck_param(card, "EXTRAPOLATION");
+    if (extrapolation) {
+        char upper[16];
+        snprintf(upper, sizeof upper, "%s", extrapolation);
+        ppcz_deck_upper(upper);
+        if (strcmp(upper, "NO") == 0)
+            step->extrapolate = 0;
+        else if (strcmp(upper, "LINEAR") != 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP, EXTRAPOLATION=%s (LINEAR or NO)",
+                             WHERE(card), extrapolation);
+    }
+    const char *nlgeom = ppcz_deck_param(card, "NLGEOM");
+    if (nlgeom && (nlgeom[0] == '\0' || nlgeom[0] == 'Y' || nlgeom[0] == 'y'))
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP, NLGEOM: only small displacements",
+                         WHERE(card));
+    ppcz_source step_where = card->where;
+    for (;;) {
+        int got = ppcz_deck_lines_next(lines, card);
+        if (got < 0)
+            return got;
+        if (got == 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP %s has no *END STEP",
+                             step_where.file, step_where.line, step->name);
+        if (!card->is_keyword)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: data line '%.40s' without a keyword "
+                             "that takes it", WHERE(card), card->text);
+        const char *k = card->keyword;
+        int status;
+        if (strcmp(k, "END STEP") == 0)
+            break;
+        if (strcmp(k, "STATIC") == 0 || strcmp(k, "GEOSTATIC") == 0 ||
+            strcmp(k, "SOILS") == 0)
+            status = read_procedure(lines, card, step);
+        else if (strcmp(k, "BOUNDARY") == 0 || strcmp(k, "CFLOW") == 0 ||
+                 strcmp(k, "CLOAD") == 0 || strcmp(k, "DLOAD") == 0)
+            status = ppcz_deck_read_loads(lines, model, step, card);
+        else if (strcmp(k, "OUTPUT") == 0 || strcmp(k, "NODE OUTPUT") == 0 ||
+                 strcmp(k, "ELEMENT OUTPUT") == 0)
+            status = read_output(lines, card, step);
+        else if (strcmp(k, "CONTROLS") == 0)
+            status = read_controls(lines, card, step);
+        else if (strcmp(k, "STEP") == 0)
+            status = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP inside step %s (missing *END "
+                               "STEP)", WHERE(card), step->name);
+        else if (ppcz_deck_is_harmless(k)) {
+            ppcz_model_warn(model, &card->where, "*%s has no effect in ppcz-run: skipped", k);
+            status = ppcz_deck_each_data(lines, card, skip_data, NULL);
+        } else
+            status = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: unknown keyword *%s in a step",
+                               WHERE(card), k);
+        if (status < 0)
+            return status;
+    }
+    if (step->amplitude_step < 0)
+        step->amplitude_step = 0; /* RAMP, the Abaqus default of these procedures */
+    return finish_step(step, &step_where);
+}

@@ -1,0 +1,66 @@
+/* output.h: the interface of driver/output/: RESULTS.h5 and RESULTS.xdmf.
+ *
+ * Layout (docs/driver.md): /status ("running", "complete", "not converged",
+ * "stopped", "failed"); /mesh (nodes, bulk and cohesive connectivity, ids,
+ * element sets, the wellbore's centre and radius when the deck gives them);
+ * /frames/NNNNNN (U, POR, PF, SDEG, OPENING; attributes time, step,
+ * increment); /history (one row an increment).  The XDMF beside it names
+ * the frames for ParaView.  The file is flushed after every increment, so a
+ * run killed outright leaves frames a restart can go on from.
+ *
+ *   results.c  the results file: create, reopen, frames, history, close
+ *   hdf5.c     the HDF5 writers the checkpoint shares (HDF5's convention,
+ *              negative ids, translated here and nowhere else in the driver) */
+#ifndef PPCZ_OUTPUT_H
+#define PPCZ_OUTPUT_H
+
+#include <hdf5.h>
+
+#include "model/model.h"
+
+typedef struct ppcz_results ppcz_results;
+
+/* The state of one frame: dof values at the end of an accepted increment. */
+typedef struct ppcz_results_frame {
+    double time;
+    int step, increment;
+    const double *x;           /* [dofs] */
+    const int *node_dof;       /* [3 * nodes]: dof of (ux, uy, p) or -1 */
+    const char *fracture_node; /* [nodes]: 1 where p is fracture-fluid pressure */
+    /* opening (m) and damage of a cohesive element row; negative when the
+     * element has no PPCZ state (then NaN is written) */
+    int (*cohesive_state)(const void *context, int element_row, double *opening,
+                          double *damage);
+    const void *context;
+} ppcz_results_frame;
+
+/* One /history row: the increment just accepted. */
+typedef struct ppcz_results_history {
+    double time, injection_pressure, injected_volume, fracture_volume, leakoff_volume;
+    int newton_iterations, cutbacks;
+    double wall_seconds, vented_volume;
+} ppcz_results_history;
+
+/* A new results file of the model (borrowed: it must outlive the file). */
+int ppcz_results_open(const char *path, const ppcz_model *model, ppcz_results **results);
+/* An existing one, to go on from a checkpoint that had written history_rows
+ * rows and `frames` frames: the later ones are dropped. */
+int ppcz_results_reopen(const char *path, const ppcz_model *model, int history_rows,
+                        int frames, ppcz_results **results);
+int ppcz_results_write_frame(ppcz_results *results, const ppcz_results_frame *frame);
+int ppcz_results_write_history(ppcz_results *results, const ppcz_results_history *row);
+/* Close; status is "complete", "not converged", "stopped" or NULL to delete
+ * the files (a file reopened by a restart is kept, its status "failed").
+ * NULL results is fine. */
+int ppcz_results_close(ppcz_results *results, const char *status);
+
+/* path with its extension replaced (malloc'd): field.h5 -> field.xdmf */
+char *ppcz_results_path_with_extension(const char *path, const char *extension);
+
+/* A dataset of `rank` dimensions, a scalar attribute: 0 or a PPCZ_ERR_IO
+ * naming what could not be written (path: the file, for the message). */
+int ppcz_hdf5_write_dataset(hid_t where, const char *name, hid_t type, int rank,
+                            const hsize_t *dims, const void *data, const char *path);
+int ppcz_hdf5_write_attribute(hid_t where, const char *name, hid_t type, const void *value);
+
+#endif

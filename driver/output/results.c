@@ -1,0 +1,603 @@
+/* results.c: RESULTS.h5 and its RESULTS.xdmf companion.  Layout, read by other code, kept exact:
+ *
+ *   /mesh/nodes [N,2] f64, /mesh/node_ids [N] i32
+ *   /mesh/bulk [Eb,4] i32 (0-based node rows), /mesh/bulk_ids, /mesh/bulk_elset
+ *   /mesh/cohesive [Ec,6], /mesh/cohesive_ids, /mesh/cohesive_elset,
+ *   /mesh/elset_names [S] (fixed-length strings; *_elset index it, -1 = none)
+ *   /mesh attributes "wellbore" [2] f64 and "wellbore_radius" f64, when the deck
+ *         has them (ppcz_deck_names.h)
+ *   /frames/NNNNNN/ (attrs time, step, increment): U [N,2], POR [N], PF [N],
+ *                   SDEG [Ec], OPENING [Ec]   (NaN where a node has no such value)
+ *   /history/time, injection_pressure, injected_volume, fracture_volume,
+ *            leakoff_volume, wall_seconds, vented_volume (f64), newton_iterations,
+ *            cutbacks (i32) [M]
+ *   root attribute "status": "running", then "complete", "not converged",
+ *   "stopped" (a checkpoint to go on from) or, after a restart, "failed"
+ *
+ * Each history row and frame is flushed (H5Fflush) and the XDMF rewritten
+ * (via a temporary file and rename) after a frame, so a killed run leaves
+ * both readable. */
+#include "output.h"
+
+#include <hdf5.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ppcz_deck_names.h"
+#include "ppcz_error.h"
+#include "ppcz_uel.h"
+
+typedef struct ppcz_results results_file;
+struct ppcz_results {
+    const ppcz_model *model;
+    hid_t file, frames, history;
+    char *h5_path, *xdmf_path, *h5_name; /* h5_name: as the XDMF refers to it */
+    int bulk_count, cohesive_count;
+    int *cohesive_rows;                  /* element rows of the cohesive elements */
+    double *frame_times;
+    int history_count, frame_count;
+    int reopened; /* by a restart: never removed, even on bad input */
+};
+
+#define RESULTS_CHECK(expr, ...) \
+    do { if ((expr) < 0) return PPCZ_FAIL(PPCZ_ERR_IO, __VA_ARGS__); } while (0)
+
+static int write_status(results_file *r, const char *status)
+{
+    hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, 32);
+    char text[32] = {0};
+    snprintf(text, sizeof text, "%s", status);
+    if (H5Aexists(r->file, "status") > 0)
+        H5Adelete(r->file, "status");
+    int s = ppcz_hdf5_write_attribute(r->file, "status", type, text);
+    H5Tclose(type);
+    return s;
+}
+
+/* The bulk and cohesive counts and the element rows of the cohesive ones. */
+static int count_elements(const ppcz_model *m, results_file *r)
+{
+    int eb = 0, ec = 0;
+    for (int i = 0; i < m->element_count; i++) {
+        const ppcz_element *e = &m->elements[i];
+        if (e->kind != PPCZ_USER)
+            eb++;
+        else if (e->node_count == 6)
+            ec++;
+    }
+    r->bulk_count = eb;
+    r->cohesive_count = ec;
+    r->cohesive_rows = malloc(sizeof(int) * ((size_t)ec + 1));
+    if (!r->cohesive_rows)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory writing the mesh");
+    ec = 0;
+    for (int i = 0; i < m->element_count; i++)
+        if (m->elements[i].kind == PPCZ_USER && m->elements[i].node_count == 6)
+            r->cohesive_rows[ec++] = i;
+    return 0;
+}
+
+/* The wellbore's centre and radius, when the deck gives them (ppcz-prep's
+ * *PARAMETER block): the post-processor splits the wings there. */
+static int write_wellbore(const ppcz_model *m, hid_t mesh, const results_file *r)
+{
+    const ppcz_parameter *x = ppcz_model_parameter(m, PPCZ_PARAM_WELLBORE_X);
+    const ppcz_parameter *y = ppcz_model_parameter(m, PPCZ_PARAM_WELLBORE_Y);
+    const ppcz_parameter *radius = ppcz_model_parameter(m, PPCZ_PARAM_WELLBORE_RADIUS);
+    if (!x || !y)
+        return 0;
+    double centre[2] = {x->value, y->value};
+    hsize_t two[1] = {2};
+    hid_t space = H5Screate_simple(1, two, NULL);
+    hid_t attribute = space < 0 ? -1 : H5Acreate2(mesh, PPCZ_RESULTS_WELLBORE, H5T_NATIVE_DOUBLE,
+                                                  space, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t written = attribute < 0 ? -1 : H5Awrite(attribute, H5T_NATIVE_DOUBLE, centre);
+    if (attribute >= 0)
+        H5Aclose(attribute);
+    if (space >= 0)
+        H5Sclose(space);
+    RESULTS_CHECK(written, "%s: cannot write the wellbore's centre", r->h5_path);
+    if (radius)
+        PPCZ_CALL(ppcz_hdf5_write_attribute(mesh, PPCZ_RESULTS_WELLBORE_RADIUS, H5T_NATIVE_DOUBLE,
+                                       &radius->value));
+    return 0;
+}
+
+static int write_mesh(results_file *r)
+{
+    const ppcz_model *m = r->model;
+    PPCZ_CALL(count_elements(m, r));
+    hid_t mesh = H5Gcreate2(r->file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    RESULTS_CHECK(mesh, "%s: cannot create /mesh", r->h5_path);
+    int eb = r->bulk_count, ec = r->cohesive_count;
+    int *bulk = malloc(sizeof(int) * (4 * (size_t)eb + 1));
+    int *bulk_ids = malloc(sizeof(int) * ((size_t)eb + 1));
+    int *bulk_elset = malloc(sizeof(int) * ((size_t)eb + 1));
+    int *coh = malloc(sizeof(int) * (6 * (size_t)ec + 1));
+    int *coh_ids = malloc(sizeof(int) * ((size_t)ec + 1));
+    int *coh_elset = malloc(sizeof(int) * ((size_t)ec + 1));
+    char *names = calloc((size_t)m->elset_count + 1, PPCZ_NAME_MAX);
+    int status = 0;
+    if (!bulk || !bulk_ids || !bulk_elset || !coh || !coh_ids || !coh_elset || !names) {
+        status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory writing the mesh");
+        goto done;
+    }
+    eb = ec = 0;
+    for (int i = 0; i < m->element_count; i++) {
+        const ppcz_element *e = &m->elements[i];
+        if (e->kind != PPCZ_USER) {
+            for (int k = 0; k < 4; k++)
+                bulk[4 * eb + k] = e->nodes[k];
+            bulk_ids[eb] = e->id;
+            bulk_elset[eb++] = e->elset;
+        } else if (e->node_count == 6) {
+            for (int k = 0; k < 6; k++)
+                coh[6 * ec + k] = e->nodes[k];
+            coh_ids[ec] = e->id;
+            coh_elset[ec++] = e->elset;
+        }
+    }
+    for (int s = 0; s < m->elset_count; s++)
+        memcpy(names + (size_t)s * PPCZ_NAME_MAX, m->elsets[s].name, PPCZ_NAME_MAX);
+    hsize_t n2[2] = {(hsize_t)m->node_count, 2}, n1[1] = {(hsize_t)m->node_count};
+    hsize_t b2[2] = {(hsize_t)eb, 4}, b1[1] = {(hsize_t)eb};
+    hsize_t c2[2] = {(hsize_t)ec, 6}, c1[1] = {(hsize_t)ec}, s1[1] = {(hsize_t)m->elset_count};
+    hid_t string = H5Tcopy(H5T_C_S1);
+    H5Tset_size(string, PPCZ_NAME_MAX);
+    if ((status = ppcz_hdf5_write_dataset(mesh, "nodes", H5T_NATIVE_DOUBLE, 2, n2, m->coords, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "node_ids", H5T_NATIVE_INT, 1, n1, m->node_ids, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "bulk", H5T_NATIVE_INT, 2, b2, bulk, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "bulk_ids", H5T_NATIVE_INT, 1, b1, bulk_ids, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "bulk_elset", H5T_NATIVE_INT, 1, b1, bulk_elset, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "cohesive", H5T_NATIVE_INT, 2, c2, coh, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "cohesive_ids", H5T_NATIVE_INT, 1, c1, coh_ids, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "cohesive_elset", H5T_NATIVE_INT, 1, c1, coh_elset, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "elset_names", string, 1, s1, names, r->h5_path))) {
+        /* status holds the first failure */
+    }
+    H5Tclose(string);
+    if (status == 0)
+        status = write_wellbore(m, mesh, r);
+done:
+    H5Gclose(mesh);
+    free(bulk); free(bulk_ids); free(bulk_elset);
+    free(coh); free(coh_ids); free(coh_elset); free(names);
+    return status;
+}
+
+static const char *const history_names[] = {"time", "injection_pressure", "injected_volume",
+                                            "fracture_volume", "leakoff_volume",
+                                            "newton_iterations", "cutbacks", "wall_seconds",
+                                            "vented_volume"};
+enum { HISTORY_COUNT = 9, HISTORY_VENTED = 8 };
+
+/* An empty, growable /history column; `rows` zeros when a restart meets a
+ * file written before the column existed. */
+static int create_history_column(results_file *r, int i, hsize_t rows)
+{
+    hsize_t size[1] = {rows}, unlimited[1] = {H5S_UNLIMITED}, chunk[1] = {256};
+    hid_t type = (i == 5 || i == 6) ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
+    hid_t space = H5Screate_simple(1, size, unlimited);
+    hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(plist, 1, chunk);
+    hid_t set = H5Dcreate2(r->history, history_names[i], type, space, H5P_DEFAULT, plist,
+                           H5P_DEFAULT);
+    H5Pclose(plist);
+    H5Sclose(space);
+    RESULTS_CHECK(set, "%s: cannot create /history/%s", r->h5_path, history_names[i]);
+    herr_t status = 0;
+    if (rows > 0) { /* only the vented volume is added this way: a double */
+        double *zeros = calloc((size_t)rows, sizeof *zeros);
+        status = zeros ? H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, zeros)
+                       : -1;
+        free(zeros);
+    }
+    H5Dclose(set);
+    RESULTS_CHECK(status, "%s: cannot fill /history/%s", r->h5_path, history_names[i]);
+    return 0;
+}
+
+static int create_history(results_file *r)
+{
+    r->history = H5Gcreate2(r->file, "history", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    RESULTS_CHECK(r->history, "%s: cannot create /history", r->h5_path);
+    for (int i = 0; i < HISTORY_COUNT; i++)
+        PPCZ_CALL(create_history_column(r, i, 0));
+    return 0;
+}
+
+static int append_history(results_file *r, int index, hid_t type, const void *value)
+{
+    hid_t set = H5Dopen2(r->history, history_names[index], H5P_DEFAULT);
+    RESULTS_CHECK(set, "%s: cannot open /history/%s", r->h5_path, history_names[index]);
+    hsize_t size[1] = {(hsize_t)r->history_count + 1}, start[1] = {(hsize_t)r->history_count};
+    hsize_t one[1] = {1};
+    herr_t status = H5Dset_extent(set, size);
+    hid_t file_space = H5Dget_space(set);
+    hid_t memory = H5Screate_simple(1, one, NULL);
+    if (status >= 0)
+        status = H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, NULL, one, NULL);
+    if (status >= 0)
+        status = H5Dwrite(set, type, memory, file_space, H5P_DEFAULT, value);
+    H5Sclose(memory);
+    H5Sclose(file_space);
+    H5Dclose(set);
+    RESULTS_CHECK(status, "%s: cannot append to /history/%s", r->h5_path, history_names[index]);
+    return 0;
+}
+
+int ppcz_results_write_history(results_file *r, const ppcz_results_history *row)
+{
+    double values[HISTORY_COUNT] = {
+        row->time, row->injection_pressure, row->injected_volume, row->fracture_volume,
+        row->leakoff_volume, 0, 0, row->wall_seconds, row->vented_volume};
+    for (int i = 0; i < HISTORY_COUNT; i++) {
+        if (i == 5)
+            PPCZ_CALL(append_history(r, i, H5T_NATIVE_INT, &row->newton_iterations));
+        else if (i == 6)
+            PPCZ_CALL(append_history(r, i, H5T_NATIVE_INT, &row->cutbacks));
+        else
+            PPCZ_CALL(append_history(r, i, H5T_NATIVE_DOUBLE, &values[i]));
+    }
+    r->history_count++;
+    /* flushed each increment: a run killed outright leaves a file that a
+     * restart from its last checkpoint can open and cut back */
+    RESULTS_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", r->h5_path);
+    return 0;
+}
+
+/* XDMF: a temporal collection of (bulk, cohesive) spatial collections. */
+static void xdmf_item(FILE *f, const char *h5, const char *path, const char *dims,
+                      const char *type, int precision)
+{
+    fprintf(f, "        <DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" "
+            "Format=\"HDF\">%s:%s</DataItem>\n", dims, type, precision, h5, path);
+}
+
+static int write_xdmf(const results_file *r)
+{
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp", r->xdmf_path);
+    FILE *f = fopen(tmp, "w");
+    if (!f)
+        return PPCZ_FAIL(PPCZ_ERR_IO, "cannot write %s", tmp);
+    int n = r->model->node_count, eb = r->bulk_count, ec = r->cohesive_count;
+    char nd[64], n2[64], bd[64], cd4[64], cd6[64], cd[64];
+    snprintf(nd, sizeof nd, "%d", n);
+    snprintf(n2, sizeof n2, "%d 2", n);
+    snprintf(bd, sizeof bd, "%d 4", eb);
+    snprintf(cd4, sizeof cd4, "%d 4", ec);
+    snprintf(cd6, sizeof cd6, "%d 6", ec);
+    snprintf(cd, sizeof cd, "%d", ec);
+    fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+               "<Grid Name=\"ppcz\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+    for (int k = 0; k < r->frame_count; k++) {
+        char group[64], path[128];
+        snprintf(group, sizeof group, "/frames/%06d", k);
+        fprintf(f, "  <Grid Name=\"frame_%06d\" GridType=\"Collection\" "
+                "CollectionType=\"Spatial\">\n    <Time Value=\"%.17g\"/>\n", k, r->frame_times[k]);
+        if (eb > 0) {
+            fprintf(f, "    <Grid Name=\"bulk\" GridType=\"Uniform\">\n"
+                    "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%d\">\n", eb);
+            xdmf_item(f, r->h5_name, "/mesh/bulk", bd, "Int", 4);
+            fprintf(f, "      </Topology>\n      <Geometry GeometryType=\"XY\">\n");
+            xdmf_item(f, r->h5_name, "/mesh/nodes", n2, "Float", 8);
+            fprintf(f, "      </Geometry>\n");
+            snprintf(path, sizeof path, "%s/U", group);
+            fprintf(f, "      <Attribute Name=\"U\" AttributeType=\"Vector\" Center=\"Node\">\n");
+            xdmf_item(f, r->h5_name, path, n2, "Float", 8);
+            fprintf(f, "      </Attribute>\n");
+            snprintf(path, sizeof path, "%s/POR", group);
+            fprintf(f, "      <Attribute Name=\"POR\" AttributeType=\"Scalar\" Center=\"Node\">\n");
+            xdmf_item(f, r->h5_name, path, nd, "Float", 8);
+            fprintf(f, "      </Attribute>\n    </Grid>\n");
+        }
+        if (ec > 0) {
+            fprintf(f, "    <Grid Name=\"cohesive\" GridType=\"Uniform\">\n"
+                    "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%d\">\n"
+                    "       <DataItem ItemType=\"HyperSlab\" Dimensions=\"%s\">\n"
+                    "        <DataItem Dimensions=\"3 2\" Format=\"XML\">0 0 1 1 %d 4</DataItem>\n",
+                    ec, cd4, ec);
+            xdmf_item(f, r->h5_name, "/mesh/cohesive", cd6, "Int", 4);
+            fprintf(f, "       </DataItem>\n      </Topology>\n      <Geometry GeometryType=\"XY\">\n");
+            xdmf_item(f, r->h5_name, "/mesh/nodes", n2, "Float", 8);
+            fprintf(f, "      </Geometry>\n");
+            static const char *const cell[2] = {"SDEG", "OPENING"};
+            for (int c = 0; c < 2; c++) {
+                snprintf(path, sizeof path, "%s/%s", group, cell[c]);
+                fprintf(f, "      <Attribute Name=\"%s\" AttributeType=\"Scalar\" "
+                        "Center=\"Cell\">\n", cell[c]);
+                xdmf_item(f, r->h5_name, path, cd, "Float", 8);
+                fprintf(f, "      </Attribute>\n");
+            }
+            snprintf(path, sizeof path, "%s/PF", group);
+            fprintf(f, "      <Attribute Name=\"PF\" AttributeType=\"Scalar\" Center=\"Node\">\n");
+            xdmf_item(f, r->h5_name, path, nd, "Float", 8);
+            fprintf(f, "      </Attribute>\n    </Grid>\n");
+        }
+        fprintf(f, "  </Grid>\n");
+    }
+    fprintf(f, "</Grid>\n</Domain>\n</Xdmf>\n");
+    int bad = ferror(f);
+    if (fclose(f) != 0 || bad || rename(tmp, r->xdmf_path) != 0) {
+        remove(tmp);
+        return PPCZ_FAIL(PPCZ_ERR_IO, "cannot write %s", r->xdmf_path);
+    }
+    return 0;
+}
+
+int ppcz_results_write_frame(results_file *r, const ppcz_results_frame *frame)
+{
+    const ppcz_model *m = r->model;
+    int n = m->node_count, ec = r->cohesive_count;
+    double *u = malloc(sizeof(double) * (2 * (size_t)n + 1));
+    double *por = malloc(sizeof(double) * ((size_t)n + 1));
+    double *pf = malloc(sizeof(double) * ((size_t)n + 1));
+    double *sdeg = malloc(sizeof(double) * ((size_t)ec + 1));
+    double *opening = malloc(sizeof(double) * ((size_t)ec + 1));
+    double *times = realloc(r->frame_times, sizeof(double) * ((size_t)r->frame_count + 1));
+    if (times)
+        r->frame_times = times;
+    int status = 0;
+    hid_t group = -1;
+    if (!u || !por || !pf || !sdeg || !opening || !times) {
+        status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory writing a frame");
+        goto done;
+    }
+    for (int i = 0; i < n; i++) {
+        for (int k = 0; k < 2; k++) {
+            int g = frame->node_dof[3 * i + k];
+            u[2 * i + k] = g >= 0 ? frame->x[g] : NAN;
+        }
+        int g = frame->node_dof[3 * i + 2];
+        double p = g >= 0 ? frame->x[g] : NAN;
+        por[i] = frame->fracture_node[i] ? NAN : p;
+        pf[i] = frame->fracture_node[i] ? p : NAN;
+    }
+    for (int c = 0; c < ec; c++) {
+        if (frame->cohesive_state(frame->context, r->cohesive_rows[c], &opening[c],
+                                  &sdeg[c]) < 0) {
+            ppcz_error_clear(); /* an element without PPCZ state variables */
+            opening[c] = sdeg[c] = NAN;
+        }
+    }
+    char name[32];
+    snprintf(name, sizeof name, "%06d", r->frame_count);
+    group = H5Gcreate2(r->frames, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (group < 0) {
+        status = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot create /frames/%s", r->h5_path, name);
+        goto done;
+    }
+    hsize_t n2[2] = {(hsize_t)n, 2}, n1[1] = {(hsize_t)n}, c1[1] = {(hsize_t)ec};
+    if ((status = ppcz_hdf5_write_attribute(group, "time", H5T_NATIVE_DOUBLE, &frame->time)) ||
+        (status = ppcz_hdf5_write_attribute(group, "step", H5T_NATIVE_INT, &frame->step)) ||
+        (status = ppcz_hdf5_write_attribute(group, "increment", H5T_NATIVE_INT,
+                                            &frame->increment)) ||
+        (status = ppcz_hdf5_write_dataset(group, "U", H5T_NATIVE_DOUBLE, 2, n2, u, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(group, "POR", H5T_NATIVE_DOUBLE, 1, n1, por, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(group, "PF", H5T_NATIVE_DOUBLE, 1, n1, pf, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(group, "SDEG", H5T_NATIVE_DOUBLE, 1, c1, sdeg, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(group, "OPENING", H5T_NATIVE_DOUBLE, 1, c1, opening, r->h5_path)))
+        goto done;
+    r->frame_times[r->frame_count++] = frame->time;
+    if (H5Fflush(r->file, H5F_SCOPE_GLOBAL) < 0) {
+        status = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot flush", r->h5_path);
+        goto done;
+    }
+    status = write_xdmf(r);
+done:
+    if (group >= 0)
+        H5Gclose(group);
+    free(u); free(por); free(pf); free(sdeg); free(opening);
+    return status;
+}
+
+char *ppcz_results_path_with_extension(const char *path, const char *extension)
+{
+    const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
+    size_t stem = dot && (!slash || dot > slash) ? (size_t)(dot - path) : strlen(path);
+    char *out = malloc(stem + strlen(extension) + 1);
+    if (out) {
+        memcpy(out, path, stem);
+        strcpy(out + stem, extension);
+    }
+    return out;
+}
+
+/* A results file with its paths and nothing open yet. */
+static int results_attach(const char *path, const ppcz_model *model, results_file **out)
+{
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors come back as statuses */
+    results_file *r = calloc(1, sizeof *r);
+    if (!r)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    *out = r;
+    r->model = model;
+    r->file = r->frames = r->history = -1;
+    r->h5_path = strdup(path);
+    r->xdmf_path = ppcz_results_path_with_extension(path, ".xdmf");
+    const char *slash = strrchr(path, '/');
+    r->h5_name = strdup(slash ? slash + 1 : path);
+    if (!r->h5_path || !r->xdmf_path || !r->h5_name)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    return 0;
+}
+
+static int results_create(results_file *r, const char *path)
+{
+    r->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    RESULTS_CHECK(r->file, "cannot create %s", path);
+    PPCZ_CALL(write_status(r, "running"));
+    PPCZ_CALL(write_mesh(r));
+    r->frames = H5Gcreate2(r->file, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    RESULTS_CHECK(r->frames, "%s: cannot create /frames", path);
+    PPCZ_CALL(create_history(r));
+    RESULTS_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", path);
+    return 0;
+}
+
+/* On failure the half-made file is closed and, unless it is a reopened
+ * one, removed (ppcz_results_close with no status). */
+int ppcz_results_open(const char *path, const ppcz_model *model, results_file **out)
+{
+    *out = NULL;
+    results_file *r = NULL;
+    int status = results_attach(path, model, &r);
+    if (status == 0)
+        status = results_create(r, path);
+    if (status < 0) {
+        ppcz_results_close(r, NULL);
+        return status;
+    }
+    *out = r;
+    return 0;
+}
+
+/* Rows of dataset `name` under `where` (its first dimension), or -1. */
+static long dataset_rows(hid_t where, const char *name)
+{
+    hid_t set = H5Lexists(where, name, H5P_DEFAULT) > 0 ? H5Dopen2(where, name, H5P_DEFAULT)
+                                                        : -1;
+    if (set < 0)
+        return -1;
+    hid_t space = H5Dget_space(set);
+    hsize_t dims[2] = {0, 0};
+    long rows = H5Sget_simple_extent_dims(space, dims, NULL) < 1 ? -1 : (long)dims[0];
+    H5Sclose(space);
+    H5Dclose(set);
+    return rows;
+}
+
+/* Cut every history dataset to `rows`, the increments of the checkpoint. */
+static int trim_history(results_file *r, int rows)
+{
+    for (int i = 0; i < HISTORY_COUNT; i++) {
+        long held = dataset_rows(r->history, history_names[i]);
+        /* a file from before the outlet column: its runs vented nothing */
+        if (i == HISTORY_VENTED && held < 0 &&
+            H5Lexists(r->history, history_names[i], H5P_DEFAULT) == 0) {
+            PPCZ_CALL(create_history_column(r, i, (hsize_t)rows));
+            continue;
+        }
+        if (held < rows)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: /history/%s holds %ld rows, the checkpoint "
+                             "%d: the results are not those of the checkpoint's run",
+                             r->h5_path, history_names[i], held, rows);
+        hid_t set = H5Dopen2(r->history, history_names[i], H5P_DEFAULT);
+        hsize_t size[1] = {(hsize_t)rows};
+        herr_t status = set < 0 ? -1 : H5Dset_extent(set, size);
+        if (set >= 0)
+            H5Dclose(set);
+        RESULTS_CHECK(status, "%s: cannot cut /history/%s", r->h5_path, history_names[i]);
+    }
+    r->history_count = rows;
+    return 0;
+}
+
+/* Read the times of the checkpoint's frames and drop the later ones. */
+static int trim_frames(results_file *r, int frames)
+{
+    r->frame_times = malloc(sizeof(double) * ((size_t)frames + 1));
+    if (!r->frame_times)
+        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    char name[32];
+    for (int k = 0; k < frames; k++) {
+        snprintf(name, sizeof name, "%06d", k);
+        hid_t group = H5Lexists(r->frames, name, H5P_DEFAULT) > 0
+                          ? H5Gopen2(r->frames, name, H5P_DEFAULT) : -1;
+        hid_t attr = group < 0 ? -1 : H5Aopen(group, "time", H5P_DEFAULT);
+        herr_t status = attr < 0 ? -1 : H5Aread(attr, H5T_NATIVE_DOUBLE, &r->frame_times[k]);
+        if (attr >= 0)
+            H5Aclose(attr);
+        if (group >= 0)
+            H5Gclose(group);
+        if (status < 0)
+            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: frame /frames/%s of the checkpoint is "
+                             "missing", r->h5_path, name);
+    }
+    for (int k = frames;; k++) {
+        snprintf(name, sizeof name, "%06d", k);
+        if (H5Lexists(r->frames, name, H5P_DEFAULT) <= 0)
+            break;
+        RESULTS_CHECK(H5Ldelete(r->frames, name, H5P_DEFAULT), "%s: cannot drop /frames/%s",
+                      r->h5_path, name);
+    }
+    return 0;
+}
+
+static int results_continue(results_file *r, const char *path, int history_rows, int frames)
+{
+    const ppcz_model *model = r->model;
+    PPCZ_CALL(count_elements(model, r));
+    hid_t mesh = H5Gopen2(r->file, "mesh", H5P_DEFAULT);
+    RESULTS_CHECK(mesh, "%s: no /mesh: not a ppcz-run result", path);
+    long nodes = dataset_rows(mesh, "nodes"), cohesive = dataset_rows(mesh, "cohesive");
+    H5Gclose(mesh);
+    if (nodes != model->node_count || cohesive != r->cohesive_count)
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: %ld nodes and %ld cohesive elements, the deck "
+                         "%d and %d: the results are of another model", path, nodes, cohesive,
+                         model->node_count, r->cohesive_count);
+    r->frames = H5Gopen2(r->file, "frames", H5P_DEFAULT);
+    r->history = H5Gopen2(r->file, "history", H5P_DEFAULT);
+    RESULTS_CHECK(r->frames < 0 || r->history < 0 ? -1 : 0, "%s: no /frames or /history: not "
+                  "a ppcz-run result", path);
+    PPCZ_CALL(trim_history(r, history_rows));
+    PPCZ_CALL(trim_frames(r, frames));
+    r->frame_count = frames;
+    PPCZ_CALL(write_status(r, "running"));
+    RESULTS_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", path);
+    return write_xdmf(r);
+}
+
+int ppcz_results_reopen(const char *path, const ppcz_model *model, int history_rows,
+                        int frames, results_file **out)
+{
+    *out = NULL;
+    results_file *r = NULL;
+    int status = results_attach(path, model, &r);
+    if (r)
+        r->reopened = 1;
+    if (status == 0) {
+        r->file = H5Fis_hdf5(path) > 0 ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT) : -1;
+        if (r->file < 0)
+            status = PPCZ_FAIL(PPCZ_ERR_IO, "cannot open %s to go on from the checkpoint", path);
+    }
+    if (status == 0)
+        status = results_continue(r, path, history_rows, frames);
+    if (status < 0) {
+        ppcz_results_close(r, NULL);
+        return status;
+    }
+    *out = r;
+    return 0;
+}
+
+int ppcz_results_close(results_file *r, const char *status)
+{
+    if (!r)
+        return 0;
+    int result = 0;
+    if (!status && r->reopened)
+        status = "failed"; /* the frames before the restart are still good */
+    if (status && r->file >= 0)
+        result = write_status(r, status);
+    if (r->history >= 0)
+        H5Gclose(r->history);
+    if (r->frames >= 0)
+        H5Gclose(r->frames);
+    if (r->file >= 0 && H5Fclose(r->file) < 0 && result == 0)
+        result = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot close", r->h5_path);
+    if (!status) { /* bad input: present nothing as a result */
+        if (r->h5_path)
+            remove(r->h5_path);
+        if (r->xdmf_path)
+            remove(r->xdmf_path);
+    }
+    free(r->h5_path); free(r->xdmf_path); free(r->h5_name);
+    free(r->cohesive_rows); free(r->frame_times);
+    free(r);
+    return result;
+}

@@ -52,6 +52,10 @@ def cases():
     yield "elset-out-of-range", lambda f: (mesh(f), f.create_dataset("mesh/cohesive_elset", data=np.array([5, -7])),
                                            f.create_dataset("mesh/elset_names", data=np.array([b"A"])), frame(f)), 0, '"L": 2,'
     yield "wellbore-three-numbers", lambda f: (mesh(f), f["mesh"].attrs.create("wellbore", [1.0, 2.0, 3.0]), frame(f)), 1, "attribute wellbore of /mesh is not 2 numbers"
+    yield "wellbore-nan", lambda f: (mesh(f), f["mesh"].attrs.create("wellbore", [np.nan, 0.0]), frame(f)), 1, "attribute wellbore of /mesh is (nan, 0), not a position"
+    yield "wellbore-radius-text", lambda f: (mesh(f), f["mesh"].attrs.create("wellbore", [1.0, 0.0]),
+                                             f["mesh"].attrs.create("wellbore_radius", "0.004"), frame(f)), 1, "attribute wellbore_radius of /mesh is not 1 number"
+    yield "wellbore-on-the-root", lambda f: (mesh(f), f.attrs.create("wellbore", [1.0, 2.0, 3.0]), frame(f)), 0, '"L": 2,'
     yield "status-not-text", lambda f: (mesh(f), f.attrs.create("status", 3), frame(f)), 0, '"L": 2,'
     yield "nan-damage", lambda f: (mesh(f), frame(f, sdeg=np.array([np.nan, 1.0]))), 0, '"n_fractured": 1}'
 

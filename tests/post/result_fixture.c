@@ -1,5 +1,6 @@
 /* result_fixture.c: result files in the driver's layout, for the post tests. */
 #include "result_fixture.h"
+#include "ppcz_deck_names.h"
 
 #include <hdf5.h>
 
@@ -7,6 +8,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* Rows of /mesh/elset_names (write_elset_names). */
+enum { ELSET_GRAVEL, ELSET_MATRIX, ELSET_COH_MATRIX, ELSET_COH_GRAVEL, ELSET_COH_WELLBORE,
+       ELSET_COUNT };
 
 static long grid_point(const fixture_grid *g, int i, int j) { return (long)j * (g->nx + 1) + i; }
 
@@ -21,7 +26,7 @@ static long add_cohesive(fixture_grid *g, long p, long q, int gravel)
     }
     long rows[6] = {p, q, q, p, m, m + 1}; /* 3 faces 2, 4 faces 1: zero thickness */
     memcpy(&g->cohesive[6 * e], rows, sizeof rows);
-    g->cohesive_elset[e] = gravel ? 3 : 2; /* COH_GRAVEL : COH_MATRIX */
+    g->cohesive_elset[e] = gravel ? ELSET_COH_GRAVEL : ELSET_COH_MATRIX;
     return e;
 }
 
@@ -55,7 +60,8 @@ int fixture_grid_create(fixture_grid *g, int nx, int ny, double x0, double y0, d
             long q = (long)j * nx + i, *b = &g->bulk[4 * q];
             b[0] = grid_point(g, i, j), b[1] = grid_point(g, i + 1, j);
             b[2] = grid_point(g, i + 1, j + 1), b[3] = grid_point(g, i, j + 1);
-            g->bulk_elset[q] = in_gravel(x0 + (i + 0.5) * spacing, y0 + (j + 0.5) * spacing) ? 0 : 1;
+            int gravel = in_gravel(x0 + (i + 0.5) * spacing, y0 + (j + 0.5) * spacing);
+            g->bulk_elset[q] = gravel ? ELSET_GRAVEL : ELSET_MATRIX;
         }
     for (int j = 0; j <= ny; j++)
         for (int i = 0; i < nx; i++) {
@@ -101,21 +107,39 @@ void fixture_frame_free(fixture_frame *f)
     memset(f, 0, sizeof *f);
 }
 
+/* The cohesive row of the s-th edge from (i0,j0) towards (i1,j1) along a
+ * grid line (abs(i1 - i0) + abs(j1 - j0) edges), -1 if there is none. */
+static long edge_along(const fixture_grid *g, int i0, int j0, int i1, int j1, int s)
+{
+    if (i0 != i1 && j0 != j1) return -1;
+    int di = (i1 > i0) - (i1 < i0), dj = (j1 > j0) - (j1 < j0);
+    int i = i0 + s * di, j = j0 + s * dj;
+    return di ? g->horizontal_edge[(long)j * g->nx + (di > 0 ? i : i - 1)]
+              : g->vertical_edge[(long)(dj > 0 ? j : j - 1) * (g->nx + 1) + i];
+}
+
 int fixture_frame_fracture(fixture_frame *f, const fixture_grid *g, int i0, int j0, int i1, int j1,
                            double opening, double pressure)
 {
     if (i0 != i1 && j0 != j1) return -1;
-    int steps = abs(i1 - i0) + abs(j1 - j0);
-    int di = (i1 > i0) - (i1 < i0), dj = (j1 > j0) - (j1 < j0);
-    for (int s = 0; s < steps; s++) {
-        int i = i0 + s * di, j = j0 + s * dj;
-        long e = di ? g->horizontal_edge[(long)j * g->nx + (di > 0 ? i : i - 1)]
-                    : g->vertical_edge[(long)(dj > 0 ? j : j - 1) * (g->nx + 1) + i];
+    for (int s = 0; s < abs(i1 - i0) + abs(j1 - j0); s++) {
+        long e = edge_along(g, i0, j0, i1, j1, s);
         if (e < 0) return -1;
         f->damage[e] = 1.0;
         f->opening[e] = opening;
         f->fluid_pressure[g->cohesive[6 * e + 4]] = pressure;
         f->fluid_pressure[g->cohesive[6 * e + 5]] = pressure;
+    }
+    return 0;
+}
+
+int fixture_grid_mark_wellbore(fixture_grid *g, int i0, int j0, int i1, int j1)
+{
+    if (i0 != i1 && j0 != j1) return -1;
+    for (int s = 0; s < abs(i1 - i0) + abs(j1 - j0); s++) {
+        long e = edge_along(g, i0, j0, i1, j1, s);
+        if (e < 0) return -1;
+        g->cohesive_elset[e] = ELSET_COH_WELLBORE;
     }
     return 0;
 }
@@ -164,10 +188,11 @@ static int write_attribute(hid_t location, const char *name, int count, const do
 
 static int write_elset_names(hid_t mesh)
 {
-    const char *names[4] = {"GRAVEL", "MATRIX", "COH_MATRIX", "COH_GRAVEL"};
+    const char *names[ELSET_COUNT] = {PPCZ_ELSET_GRAVEL, PPCZ_ELSET_MATRIX, PPCZ_ELSET_COH_MATRIX,
+                                      PPCZ_ELSET_COH_GRAVEL, PPCZ_ELSET_COH_WELLBORE};
     hid_t type = H5Tcopy(H5T_C_S1);
     H5Tset_size(type, H5T_VARIABLE);
-    hsize_t dims[1] = {4};
+    hsize_t dims[1] = {ELSET_COUNT};
     hid_t space = H5Screate_simple(1, dims, NULL);
     hid_t dataset = H5Dcreate2(mesh, "elset_names", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     herr_t status = dataset >= 0 ? H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, names) : -1;
@@ -175,6 +200,20 @@ static int write_elset_names(hid_t mesh)
     H5Sclose(space);
     H5Tclose(type);
     return status < 0 ? -1 : 0;
+}
+
+/* The wellbore's centre and radius, as ppcz-run writes them from the deck's *PARAMETER. */
+static int write_wellbore(hid_t mesh, const fixture_options *o)
+{
+    int status = 0;
+    if (o->write_wellbore)
+        status = write_attribute(mesh, PPCZ_RESULTS_WELLBORE,
+                                 o->wellbore_values ? o->wellbore_values : 2, o->wellbore);
+    if (status == 0 && o->write_wellbore_radius)
+        status = write_attribute(mesh, PPCZ_RESULTS_WELLBORE_RADIUS,
+                                 o->wellbore_radius_values ? o->wellbore_radius_values : 1,
+                                 o->wellbore_radius);
+    return status;
 }
 
 static int write_mesh(hid_t file, const fixture_grid *g, const fixture_options *o)
@@ -198,7 +237,7 @@ static int write_mesh(hid_t file, const fixture_grid *g, const fixture_options *
     if (status == 0) status = write_dataset(mesh, "cohesive_ids", H5T_NATIVE_LONG, 1, g->cohesive_count, 1, ids + quads);
     if (status == 0) status = write_dataset(mesh, "cohesive_elset", H5T_NATIVE_LONG, 1, g->cohesive_count, 1, g->cohesive_elset);
     if (status == 0) status = write_elset_names(mesh);
-    if (status == 0 && o->write_wellbore) status = write_attribute(mesh, "wellbore", 2, o->wellbore);
+    if (status == 0) status = write_wellbore(mesh, o);
     free(cohesive);
     free(ids);
     H5Gclose(mesh);

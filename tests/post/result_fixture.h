@@ -25,8 +25,15 @@ typedef struct {
 } fixture_frame;
 
 typedef struct {
-    int write_wellbore;         /* write the "wellbore" attribute of /mesh */
-    double wellbore[2];
+    /* The wellbore's attributes of /mesh, named by ppcz_deck_names.h.  The
+     * layout has 2 numbers for the centre and 1 for the radius; another count
+     * (*_values, 0 = the layout's) makes a malformed file. */
+    int write_wellbore;         /* write PPCZ_RESULTS_WELLBORE */
+    double wellbore[3];
+    int wellbore_values;
+    int write_wellbore_radius;  /* write PPCZ_RESULTS_WELLBORE_RADIUS */
+    double wellbore_radius[2];
+    int wellbore_radius_values;
     int write_frames;           /* 0: a result with no /frames group at all */
     int frame_count;
     const fixture_frame *frames;
@@ -42,6 +49,9 @@ void fixture_frame_free(fixture_frame *frame);
  * at their middle nodes. */
 int fixture_frame_fracture(fixture_frame *frame, const fixture_grid *grid, int i0, int j0, int i1,
                            int j1, double opening, double pressure);
+/* Puts the edges along the grid line from (i0,j0) to (i1,j1) into the elset
+ * COH_WELLBORE, the well's own fluid elements, which are never a fracture. */
+int fixture_grid_mark_wellbore(fixture_grid *grid, int i0, int j0, int i1, int j1);
 /* As ppcz-prep joins a wellbore wall: the middle nodes of every cohesive end on
  * the ring of grid points around the rectangle (i0,j0)-(i1,j1) become one new
  * injection node at its centre.  Call before creating frames. */

@@ -1,20 +1,27 @@
 /* uel_bench: element evaluations per second of uel_ (residual + tangent) in
  * the softening regime, both dof forms and both integration schemes.  A
- * benchmark: it prints figures and asserts nothing. */
+ * benchmark: it prints figures and asserts nothing.  Each rate is given per
+ * second of elapsed time and per second of this process's CPU time; on a
+ * shared machine the second is the steadier one. */
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
 
 #include "ppcz_uel.h"
 
-static double seconds(void)
+static double seconds(clockid_t clock)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(clock, &t);
     return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
-static double evaluations_per_second(int ndofel, int scheme, double *checksum)
+struct rates {
+    double elapsed; /* evaluations per second of elapsed time */
+    double cpu;     /* evaluations per second of process CPU time */
+};
+
+static struct rates evaluations_per_second(int ndofel, int scheme, double *checksum)
 {
     double props[16] = {1e13, 1e13, 8.1e6, 81e6, 40, 1800, 2.284, 0.12, 1.0, 1e-14, 1e-14,
                         1e-6, 0.0, 1.0, 0.0, 1.0};
@@ -28,7 +35,7 @@ static double evaluations_per_second(int ndofel, int scheme, double *checksum)
     const int top_y[2] = {ndofel == 14 ? 7 : 5, ndofel == 14 ? 10 : 7};
     const int fluid = ndofel == 14 ? 12 : 8;
     const int calls = 2000000;
-    double start = seconds();
+    double start = seconds(CLOCK_MONOTONIC), cpu_start = seconds(CLOCK_PROCESS_CPUTIME_ID);
     for (int k = 0; k < calls; k++) {
         memset(svars, 0, sizeof svars);
         memset(energy, 0, sizeof energy);
@@ -44,7 +51,9 @@ static double evaluations_per_second(int ndofel, int scheme, double *checksum)
              &njprop, &period);
         *checksum += rhs[0] + svars[0];
     }
-    return calls / (seconds() - start);
+    double cpu = seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu_start;
+    double elapsed = seconds(CLOCK_MONOTONIC) - start;
+    return (struct rates){calls / elapsed, calls / cpu};
 }
 
 int main(void)
@@ -53,9 +62,11 @@ int main(void)
     printf("uel_ evaluations per second (residual + tangent, softening, transient):\n");
     const int forms[] = {14, 10};
     for (int f = 0; f < 2; f++)
-        for (int s = 1; s <= 2; s++)
-            printf("  NDOFEL %2d, %-5s integration: %.3g /s\n", forms[f], s == 1 ? "Gauss" : "nodal",
-                   evaluations_per_second(forms[f], s, &checksum));
+        for (int s = 1; s <= 2; s++) {
+            struct rates r = evaluations_per_second(forms[f], s, &checksum);
+            printf("  NDOFEL %2d, %-5s integration: %.3g /s elapsed, %.3g /s CPU\n", forms[f],
+                   s == 1 ? "Gauss" : "nodal", r.elapsed, r.cpu);
+        }
     printf("  (checksum %g)\n", checksum);
     return 0;
 }

@@ -16,7 +16,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "analysis/analysis_private.h" /* the time report */
 #include "ppcz_driver.h"
 #include "ppcz_error.h"
 

@@ -93,6 +93,9 @@ void ppcz_analysis_volumes(const ppcz_analysis *analysis, ppcz_volumes *volumes)
 double ppcz_volumes_balance_error(const ppcz_volumes *volumes);
 int ppcz_analysis_newton_iterations(const ppcz_analysis *analysis); /* total */
 int ppcz_analysis_cutbacks(const ppcz_analysis *analysis);          /* total */
+/* One line on where the wall time went since the
+ * analysis was created: assembly, factorization, solve and the rest. */
+void ppcz_analysis_time_report(const ppcz_analysis *a, char *line, int size);
 /* One line on the linear solver: dofs, ordering, factorizations, fill, seconds. */
 void ppcz_analysis_solver_report(const ppcz_analysis *analysis, char *line, int size);
 /* Opening (m) and damage of a cohesive element row at its end nodes. */

@@ -167,8 +167,5 @@ typedef enum { PPCZ_NEWTON_GOES_ON, PPCZ_NEWTON_STEPS_BACK, PPCZ_NEWTON_DIVERGES
 void ppcz_newton_progress_start(ppcz_newton_progress *p);
 ppcz_newton_verdict ppcz_newton_progress_judge(ppcz_newton_progress *p, int it, const double residual_max[2],
                                      const double flux[2]);
-/* analysis_queries.c: one line on where the wall time went since the
- * analysis was created: assembly, factorization, solve and the rest. */
-void ppcz_analysis_time_report(const ppcz_analysis *a, char *line, int size);
 
 #endif

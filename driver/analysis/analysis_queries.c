@@ -29,9 +29,9 @@ double ppcz_analysis_node_value(const ppcz_analysis *a, int node, int dof)
 int ppcz_analysis_bulk_stress(const ppcz_analysis *a, int row, int point, double stress[4])
 {
     const ppcz_model *m = a->model;
-    if (row < 0 || row >= m->element_count || point < 0 || point > 3 ||
-        m->elements[row].kind == PPCZ_USER)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "no bulk element row %d point %d", row, point);
+    PPCZ_CHECK(row >= 0 && row < m->element_count && point >= 0 && point <= 3 &&
+                   m->elements[row].kind != PPCZ_USER,
+               PPCZ_ERR_INPUT, "no bulk element row %d point %d", row, point);
     const ppcz_element *e = &m->elements[row];
     double xy[8], u[12];
     int stride = e->kind == PPCZ_CPE4P ? 3 : 2;
@@ -43,8 +43,7 @@ int ppcz_analysis_bulk_stress(const ppcz_analysis *a, int row, int point, double
     for (int k = 0; k < 4 * stride; k++)
         u[k] = a->x_start[a->element_dofs[start + k]];
     ppcz_quad4_point points[4];
-    if (ppcz_quad4_points(xy, points) < 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "element %d: degenerate", e->id);
+    PPCZ_CHECK(ppcz_quad4_points(xy, points) >= 0, PPCZ_ERR_INPUT, "element %d: degenerate", e->id);
     ppcz_bulk_effective_stress(&a->materials[e->material], e->initial_stress, &points[point], u,
                           stride, stress);
     return 0;
@@ -54,13 +53,12 @@ int ppcz_analysis_cohesive_state(const ppcz_analysis *a, int row, double *openin
                                  double *damage)
 {
     const ppcz_model *m = a->model;
-    if (row < 0 || row >= m->element_count || m->elements[row].kind != PPCZ_USER)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "no user element row %d", row);
+    PPCZ_CHECK(row >= 0 && row < m->element_count && m->elements[row].kind == PPCZ_USER,
+               PPCZ_ERR_INPUT, "no user element row %d", row);
     const double *sv = &a->svars_start[a->svars_start_index[row]];
     int count = a->svars_start_index[row + 1] - a->svars_start_index[row];
-    if (count < PPCZ_SVARS_COUNT)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "user element %d has %d state variables (8 needed)",
-                         m->elements[row].id, count);
+    PPCZ_CHECK(count >= PPCZ_SVARS_COUNT, PPCZ_ERR_INPUT,
+               "user element %d has %d state variables (8 needed)", m->elements[row].id, count);
     const int k = PPCZ_SVARS_PER_POINT;
     *damage = 0.5 * (sv[PPCZ_SVAR_DAMAGE] + sv[k + PPCZ_SVAR_DAMAGE]);
     *opening = 0.5 * (sv[PPCZ_SVAR_OPENING] + sv[k + PPCZ_SVAR_OPENING]);

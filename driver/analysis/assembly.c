@@ -63,8 +63,7 @@ static int bulk_element(ppcz_analysis *a, int e, const ppcz_assembly_context *c)
         status = ppcz_cpe4p_evaluate(xy, el->thickness, mat, el->initial_stress, porosity, u,
                                 u_start, c->dt, flow, force, matrix);
     }
-    if (status < 0)
-        return PPCZ_FAIL(PPCZ_ERR_INTERNAL, "element %d: kernel failed (%d)", el->id, status);
+    PPCZ_CHECK(status >= 0, PPCZ_ERR_INTERNAL, "element %d: kernel failed (%d)", el->id, status);
     scatter(a, e, force, matrix, c->want_matrix);
     return 0;
 }
@@ -181,13 +180,12 @@ int ppcz_assembly_evaluate(ppcz_analysis *a, const ppcz_assembly_context *c, dou
 #pragma omp single nowait
         for (int k = a->colour_start[a->shared_colours]; k < m->element_count; k++)
             evaluate(a, a->colour_elements[k], c, &smallest, &mine);
-#pragma omp critical(assembly_failure)
+#pragma omp critical(ppcz_assembly_failure)
         if (mine.element < first.element)
             first = mine;
     }
     *pnewdt = smallest;
     a->assembly_seconds += ppcz_clock_seconds() - started;
-    if (first.element < m->element_count)
-        return PPCZ_FAIL(first.status, "%s", first.message);
+    PPCZ_CHECK(first.element >= m->element_count, first.status, "%s", first.message);
     return 0;
 }

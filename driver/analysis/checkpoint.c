@@ -211,8 +211,7 @@ int ppcz_checkpoint_write(ppcz_analysis *a, double next_dt, int easy)
     uint64_t fingerprint = model_fingerprint(a, a->step);
     size_t length = strlen(path) + 5;
     char *tmp = malloc(length);
-    if (!tmp)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    PPCZ_CHECK(tmp, PPCZ_ERR_NOMEM, "out of memory");
     snprintf(tmp, length, "%s.tmp", path);
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     hid_t file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -242,9 +241,8 @@ static int read_array(hid_t file, const array_item *item, const char *path)
 {
     hid_t set = H5Lexists(file, item->name, H5P_DEFAULT) > 0
                     ? H5Dopen2(file, item->name, H5P_DEFAULT) : -1;
-    if (set < 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: no dataset %s: not a ppcz checkpoint", path,
-                         item->name);
+    PPCZ_CHECK(set >= 0, PPCZ_ERR_INPUT, "%s: no dataset %s: not a ppcz checkpoint", path,
+               item->name);
     hid_t space = H5Dget_space(set);
     hsize_t dims[1] = {0};
     int rank = H5Sget_simple_extent_ndims(space);
@@ -260,8 +258,7 @@ static int read_array(hid_t file, const array_item *item, const char *path)
     herr_t status = item->count == 0 ? 0 : H5Dread(set, item->type, H5S_ALL, H5S_ALL,
                                                      H5P_DEFAULT, item->data);
     H5Dclose(set);
-    if (status < 0)
-        return PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot read %s", path, item->name);
+    PPCZ_CHECK(status >= 0, PPCZ_ERR_IO, "%s: cannot read %s", path, item->name);
     return 0;
 }
 
@@ -272,16 +269,16 @@ static int read_items(ppcz_analysis *a, hid_t file, const char *path, checkpoint
     char format[33] = {0};
     int bad = read_attribute(file, "format", text, format);
     H5Tclose(text);
-    if (bad || strcmp(format, CHECKPOINT_FORMAT) != 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: not a ppcz checkpoint (format \"%s\", expected "
-                         "\"%s\")", path, format, CHECKPOINT_FORMAT);
+    PPCZ_CHECK(!bad && strcmp(format, CHECKPOINT_FORMAT) == 0, PPCZ_ERR_INPUT,
+               "%s: not a ppcz checkpoint (format \"%s\", expected \"%s\")", path, format,
+               CHECKPOINT_FORMAT);
     checkpoint_layout l;
     describe(a, x, &l);
     for (int i = 0; i < l.array_count; i++)
         PPCZ_CALL(read_array(file, &l.arrays[i], path));
     for (int i = 0; i < l.int_count; i++)
-        if (read_attribute(file, l.ints[i].name, H5T_NATIVE_INT, l.ints[i].value) < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: no attribute %s", path, l.ints[i].name);
+        PPCZ_CHECK(read_attribute(file, l.ints[i].name, H5T_NATIVE_INT, l.ints[i].value) >= 0,
+                   PPCZ_ERR_INPUT, "%s: no attribute %s", path, l.ints[i].name);
     for (int i = 0; i < l.real_count; i++) {
         if (read_attribute(file, l.reals[i].name, H5T_NATIVE_DOUBLE, l.reals[i].value) == 0)
             continue;
@@ -292,40 +289,36 @@ static int read_items(ppcz_analysis *a, hid_t file, const char *path, checkpoint
         return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: no attribute %s", path, l.reals[i].name);
     }
     uint64_t fingerprint = 0;
-    if (read_attribute(file, "fingerprint", H5T_NATIVE_UINT64, &fingerprint) < 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: no attribute fingerprint", path);
-    if (a->step < 1 || a->step > a->model->step_count)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: stopped in step %d, the deck has %d", path,
-                         a->step, a->model->step_count);
-    if (fingerprint != model_fingerprint(a, a->step))
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: written for another model (its mesh, elements, "
-                         "properties, materials or steps 1-%d differ from this deck's)", path,
-                         a->step);
+    PPCZ_CHECK(read_attribute(file, "fingerprint", H5T_NATIVE_UINT64, &fingerprint) >= 0,
+               PPCZ_ERR_INPUT, "%s: no attribute fingerprint", path);
+    PPCZ_CHECK(a->step >= 1 && a->step <= a->model->step_count, PPCZ_ERR_INPUT,
+               "%s: stopped in step %d, the deck has %d", path, a->step, a->model->step_count);
+    PPCZ_CHECK(fingerprint == model_fingerprint(a, a->step), PPCZ_ERR_INPUT,
+               "%s: written for another model (its mesh, elements, "
+               "properties, materials or steps 1-%d differ from this deck's)",
+               path, a->step);
     return 0;
 }
 
 int ppcz_checkpoint_read(ppcz_analysis *a)
 {
     const char *path = a->options.checkpoint_path;
-    if (!path)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "a restart needs a checkpoint path");
+    PPCZ_CHECK(path, PPCZ_ERR_INPUT, "a restart needs a checkpoint path");
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     FILE *probe = fopen(path, "rb");
-    if (!probe)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "cannot open the checkpoint %s (is there a stopped "
-                         "run to go on from?)", path);
+    PPCZ_CHECK(probe, PPCZ_ERR_INPUT,
+               "cannot open the checkpoint %s (is there a stopped run to go on from?)", path);
     fclose(probe);
     hid_t file = H5Fis_hdf5(path) > 0 ? H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
-    if (file < 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: not a ppcz checkpoint (not an HDF5 file)", path);
+    PPCZ_CHECK(file >= 0, PPCZ_ERR_INPUT, "%s: not a ppcz checkpoint (not an HDF5 file)", path);
     checkpoint_extra x;
     int status = read_items(a, file, path, &x);
     H5Fclose(file);
     if (status < 0)
         return status;
-    if (!(x.next_dt > 0) || a->frame_count < 1 || a->total_increments < 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: inconsistent (next dt %g, %d increments, %d "
-                         "frames)", path, x.next_dt, a->total_increments, a->frame_count);
+    PPCZ_CHECK(x.next_dt > 0 && a->frame_count >= 1 && a->total_increments >= 0, PPCZ_ERR_INPUT,
+               "%s: inconsistent (next dt %g, %d increments, %d frames)", path, x.next_dt,
+               a->total_increments, a->frame_count);
     memcpy(a->x, a->x_start, sizeof(double) * (size_t)a->dof_count);
     int nsv = a->svars_start_index[a->model->element_count];
     memcpy(a->svars, a->svars_start, sizeof(double) * (size_t)nsv);

@@ -60,8 +60,8 @@ int ppcz_dof_map_build(ppcz_analysis *a)
     a->node_dof = malloc(sizeof(int) * 3 * (size_t)nodes);
     a->fracture_node = calloc((size_t)nodes + 1, 1);
     a->element_dof_start = malloc(sizeof(int) * ((size_t)m->element_count + 1));
-    if (!a->node_dof || !a->fracture_node || !a->element_dof_start)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory numbering dofs");
+    PPCZ_CHECK(a->node_dof && a->fracture_node && a->element_dof_start, PPCZ_ERR_NOMEM,
+               "out of memory numbering dofs");
     for (int i = 0; i < 3 * nodes; i++)
         a->node_dof[i] = -1;
     /* which dofs are used; -2 marks "used, not yet numbered" */
@@ -81,13 +81,13 @@ int ppcz_dof_map_build(ppcz_analysis *a)
     a->element_dof_start[m->element_count] = total;
     for (int i = 0; i < m->tie_count; i++) {
         int slot = dof_slot(m->tie_dof[i]);
-        if (m->tie_dof[i] != 1 && m->tie_dof[i] != 2 && m->tie_dof[i] != 8)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "*EQUATION on dof %d (1, 2 or 8)", m->tie_dof[i]);
-        if (a->node_dof[3 * m->tie_slave[i] + slot] == -1 ||
-            a->node_dof[3 * m->tie_master[i] + slot] == -1)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "*EQUATION ties dof %d of nodes %d and %d, which "
-                             "no element uses", m->tie_dof[i], m->node_ids[m->tie_slave[i]],
-                             m->node_ids[m->tie_master[i]]);
+        PPCZ_CHECK(m->tie_dof[i] == 1 || m->tie_dof[i] == 2 || m->tie_dof[i] == 8, PPCZ_ERR_INPUT,
+                   "*EQUATION on dof %d (1, 2 or 8)", m->tie_dof[i]);
+        PPCZ_CHECK(a->node_dof[3 * m->tie_slave[i] + slot] != -1 &&
+                       a->node_dof[3 * m->tie_master[i] + slot] != -1,
+                   PPCZ_ERR_INPUT,
+                   "*EQUATION ties dof %d of nodes %d and %d, which no element uses", m->tie_dof[i],
+                   m->node_ids[m->tie_slave[i]], m->node_ids[m->tie_master[i]]);
     }
     int count = 0;
     for (int node = 0; node < nodes; node++)
@@ -98,17 +98,16 @@ int ppcz_dof_map_build(ppcz_analysis *a)
         for (int s = 0; s < 3; s++)
             if (a->node_dof[3 * node + s] == -2) {
                 int master = master_of(m, node, s);
-                if (master < 0)
-                    return PPCZ_FAIL(PPCZ_ERR_INPUT, "*EQUATION ties of node %d form a cycle",
-                                     m->node_ids[node]);
+                PPCZ_CHECK(master >= 0, PPCZ_ERR_INPUT, "*EQUATION ties of node %d form a cycle",
+                           m->node_ids[node]);
                 a->node_dof[3 * node + s] = a->node_dof[3 * master + s];
             }
     a->dof_count = count;
     a->dof_field = malloc((size_t)count + 1);
     a->dof_node = malloc(sizeof(int) * ((size_t)count + 1));
     a->element_dofs = malloc(sizeof(int) * ((size_t)total + 1));
-    if (!a->dof_field || !a->dof_node || !a->element_dofs)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory numbering dofs");
+    PPCZ_CHECK(a->dof_field && a->dof_node && a->element_dofs, PPCZ_ERR_NOMEM,
+               "out of memory numbering dofs");
     for (int node = nodes - 1; node >= 0; node--)
         for (int s = 0; s < 3; s++) {
             int g = a->node_dof[3 * node + s];

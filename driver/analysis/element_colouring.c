@@ -45,8 +45,7 @@ static int greedy_colours(const ppcz_analysis *a, const int *dof_start,
 {
     const int count = a->model->element_count;
     int *taken_by = malloc(sizeof *taken_by * ((size_t)count + 1)); /* stamp: element */
-    if (!taken_by)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory colouring %d elements", count);
+    PPCZ_CHECK(taken_by, PPCZ_ERR_NOMEM, "out of memory colouring %d elements", count);
     *colour_count = 0;
     for (int e = 0; e < count; e++) {
         colour[e] = -1;
@@ -75,8 +74,7 @@ int ppcz_element_colouring_build(ppcz_analysis *a)
     const int count = a->model->element_count;
     int *dof_start = NULL, *dof_elements = NULL;
     int *colour = malloc(sizeof *colour * ((size_t)count + 1));
-    if (!colour)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory colouring %d elements", count);
+    PPCZ_CHECK(colour, PPCZ_ERR_NOMEM, "out of memory colouring %d elements", count);
     int status = dof_elements_build(a, &dof_start, &dof_elements);
     if (status == 0)
         status = greedy_colours(a, dof_start, dof_elements, colour, &a->colour_count);

@@ -59,10 +59,10 @@ int ppcz_loads_allocate(ppcz_analysis *a)
     l->pressure_start = calloc(f, sizeof(double));
     l->pressure_end = calloc(f, sizeof(double));
     l->pressure_amplitude = malloc(f * sizeof(int));
-    if (!l->prescribed || !l->bc_start || !l->bc_end || !l->bc_amplitude || !l->load_start ||
-        !l->load_end || !l->load_amplitude || !l->pressure_start || !l->pressure_end ||
-        !l->pressure_amplitude)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for the loads");
+    PPCZ_CHECK(l->prescribed && l->bc_start && l->bc_end && l->bc_amplitude && l->load_start &&
+                   l->load_end && l->load_amplitude && l->pressure_start && l->pressure_end &&
+                   l->pressure_amplitude,
+               PPCZ_ERR_NOMEM, "out of memory for the loads");
     for (size_t i = 0; i < n; i++)
         l->bc_amplitude[i] = l->load_amplitude[i] = -1;
     for (size_t i = 0; i < f; i++)

@@ -44,8 +44,7 @@ int ppcz_sparse_pattern_build(ppcz_analysis *a)
     int n = a->dof_count;
     p->n = n;
     long *count = calloc((size_t)n + 1, sizeof *count);
-    if (!count)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory building the matrix pattern");
+    PPCZ_CHECK(count, PPCZ_ERR_NOMEM, "out of memory building the matrix pattern");
     for (int j = 0; j < n; j++)
         count[j] = 1; /* the diagonal */
     long scatter_total = 0;
@@ -104,8 +103,8 @@ int ppcz_sparse_pattern_build(ppcz_analysis *a)
     /* element scatter maps */
     a->element_scatter_start = malloc(sizeof(long) * ((size_t)m->element_count + 1));
     a->element_scatter = malloc(sizeof(int) * (size_t)(scatter_total + 1));
-    if (!a->element_scatter_start || !a->element_scatter)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory building the scatter maps");
+    PPCZ_CHECK(a->element_scatter_start && a->element_scatter, PPCZ_ERR_NOMEM,
+               "out of memory building the scatter maps");
     long position = 0;
     for (int e = 0; e < m->element_count; e++) {
         a->element_scatter_start[e] = position;

@@ -73,8 +73,7 @@ static int build_materials(ppcz_analysis *a)
     const ppcz_model *m = a->model;
     a->materials = calloc((size_t)m->material_count + 1, sizeof *a->materials);
     a->porosity = calloc((size_t)m->node_count + 1, sizeof *a->porosity);
-    if (!a->materials || !a->porosity)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    PPCZ_CHECK(a->materials && a->porosity, PPCZ_ERR_NOMEM, "out of memory");
     for (int i = 0; i < m->material_count; i++) {
         const ppcz_material *mat = &m->materials[i];
         ppcz_bulk_material *b = &a->materials[i];
@@ -112,8 +111,8 @@ static int thread_count(ppcz_analysis *a)
     }
     char *end;
     long threads = strtol(value, &end, 10);
-    if (end == value || (*end && *end != ',') || threads < 1 || threads > 1024)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s=%s: not a thread count (1 to 1024)", name, value);
+    PPCZ_CHECK(!(end == value || (*end && *end != ',') || threads < 1 || threads > 1024),
+               PPCZ_ERR_INPUT, "%s=%s: not a thread count (1 to 1024)", name, value);
     a->threads = (int)threads;
     return 0;
 }
@@ -128,14 +127,13 @@ static int check_procedures(const ppcz_analysis *a)
     }
     for (int s = 0; s < m->step_count; s++) {
         const ppcz_step *step = &m->steps[s];
-        if (has_cpe4p && step->procedure == PPCZ_PROCEDURE_STATIC)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: step %s: *STATIC with CPE4P elements; "
-                             "use *SOILS (steady or CONSOLIDATION) or *GEOSTATIC",
-                             step->where.file, step->where.line, step->name);
+        PPCZ_CHECK(!has_cpe4p || step->procedure != PPCZ_PROCEDURE_STATIC, PPCZ_ERR_INPUT,
+                   "%s:%d: step %s: *STATIC with CPE4P elements; "
+                   "use *SOILS (steady or CONSOLIDATION) or *GEOSTATIC",
+                   step->where.file, step->where.line, step->name);
     }
-    if (has_user && !a->library.uel)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "the deck has user elements but no uel_ is linked; "
-                         "give --uel PLUGIN.so");
+    PPCZ_CHECK(!has_user || a->library.uel, PPCZ_ERR_INPUT,
+               "the deck has user elements but no uel_ is linked; give --uel PLUGIN.so");
     return 0;
 }
 
@@ -158,11 +156,11 @@ static int allocate_state(ppcz_analysis *a)
     a->svars_start_index = malloc(sizeof(int) * ((size_t)m->element_count + 1));
     a->energy = calloc(8 * (size_t)m->element_count + 1, sizeof(double));
     a->energy_start = calloc(8 * (size_t)m->element_count + 1, sizeof(double));
-    if (!a->x || !a->x_start || !a->x_initial || !a->internal || !a->external ||
-        !a->residual || !a->correction || !a->held || !a->values || !a->svars_start_index ||
-        !a->last_change || !a->repeat_change || !a->newton_step ||
-        !a->energy || !a->energy_start)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for %d dofs", a->dof_count);
+    PPCZ_CHECK(a->x && a->x_start && a->x_initial && a->internal && a->external && a->residual &&
+                   a->correction && a->held && a->values && a->svars_start_index &&
+                   a->last_change && a->repeat_change && a->newton_step && a->energy &&
+                   a->energy_start,
+               PPCZ_ERR_NOMEM, "out of memory for %d dofs", a->dof_count);
     int total = 0;
     for (int e = 0; e < m->element_count; e++) {
         a->svars_start_index[e] = total;
@@ -172,8 +170,7 @@ static int allocate_state(ppcz_analysis *a)
     a->svars_start_index[m->element_count] = total;
     a->svars = calloc((size_t)total + 1, sizeof(double));
     a->svars_start = calloc((size_t)total + 1, sizeof(double));
-    if (!a->svars || !a->svars_start)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for the state variables");
+    PPCZ_CHECK(a->svars && a->svars_start, PPCZ_ERR_NOMEM, "out of memory for the state variables");
     for (int node = 0; node < m->node_count; node++) {
         int g = a->node_dof[3 * node + 2];
         if (g >= 0)
@@ -199,8 +196,7 @@ int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
 {
     *out = NULL;
     ppcz_analysis *a = calloc(1, sizeof *a);
-    if (!a)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the analysis");
+    PPCZ_CHECK(a, PPCZ_ERR_NOMEM, "out of memory creating the analysis");
     a->model = model;
     a->options = *options;
     a->wall_start = ppcz_clock_seconds();
@@ -404,10 +400,9 @@ static int run_step(ppcz_analysis *a, int s, int resume)
     a->repeat_dt = 0;
     const double eps = 1e-12 * step->period;
     while (a->step_time < step->period - eps) {
-        if (a->increment >= step->max_increments)
-            return PPCZ_FAIL(PPCZ_ERR_NUMERIC, "step %s: %d increments (INC=) used at step "
-                             "time %g of %g", step->name, step->max_increments, a->step_time,
-                             step->period);
+        PPCZ_CHECK(a->increment < step->max_increments, PPCZ_ERR_NUMERIC,
+                   "step %s: %d increments (INC=) used at step time %g of %g", step->name,
+                   step->max_increments, a->step_time, step->period);
         a->increment++;
         int cutbacks = 0, iterations = 0;
         for (;;) {
@@ -436,10 +431,12 @@ static int run_step(ppcz_analysis *a, int s, int resume)
             cutbacks++;
             a->cutbacks++;
             dt *= factor;
-            if (cutbacks > a->options.max_cutbacks || dt < step->min_increment * (1 - 1e-9))
-                return PPCZ_FAIL(PPCZ_ERR_NUMERIC, "step %s increment %d: not converged after "
-                                 "%d cutbacks (dt %g, minimum %g) at time %g", step->name,
-                                 a->increment, cutbacks, dt, step->min_increment, a->time);
+            PPCZ_CHECK(
+                !(cutbacks > a->options.max_cutbacks || dt < step->min_increment * (1 - 1e-9)),
+                PPCZ_ERR_NUMERIC,
+                "step %s increment %d: not converged after "
+                "%d cutbacks (dt %g, minimum %g) at time %g",
+                step->name, a->increment, cutbacks, dt, step->min_increment, a->time);
             if (!a->options.quiet)
                 fprintf(stderr, "ppcz-run: step %d increment %d: cutback %d, dt %.3e\n",
                         a->step, a->increment, cutbacks, dt);

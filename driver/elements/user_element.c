@@ -18,8 +18,7 @@ int ppcz_user_element_library_open(const char *plugin, ppcz_user_element_library
         return 0;
     }
     library->handle = dlopen(plugin, RTLD_NOW | RTLD_LOCAL);
-    if (!library->handle)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "--uel %s: %s", plugin, dlerror());
+    PPCZ_CHECK(library->handle, PPCZ_ERR_INPUT, "--uel %s: %s", plugin, dlerror());
     /* POSIX: a data pointer from dlsym converts to a function pointer */
     void *symbol = dlsym(library->handle, "uel_");
     if (!symbol) {

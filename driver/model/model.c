@@ -12,8 +12,7 @@
 int ppcz_model_create(ppcz_model **model)
 {
     *model = calloc(1, sizeof **model);
-    if (!*model)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating a model");
+    PPCZ_CHECK(*model, PPCZ_ERR_NOMEM, "out of memory creating a model");
     return 0;
 }
 
@@ -76,8 +75,7 @@ int ppcz_model_grow(void **array, int *capacity, int needed, size_t item_size)
     while (grown < needed)
         grown *= 2;
     void *bigger = realloc(*array, item_size * (size_t)grown);
-    if (!bigger)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory growing the model to %d items", needed);
+    PPCZ_CHECK(bigger, PPCZ_ERR_NOMEM, "out of memory growing the model to %d items", needed);
     memset((char *)bigger + item_size * (size_t)*capacity, 0,
            item_size * (size_t)(grown - *capacity));
     *array = bigger;
@@ -178,8 +176,7 @@ static int target_label(const char *target, int *label)
 static int copy_rows(const int *rows, int n, int **out, int *count)
 {
     *out = malloc(sizeof **out * (size_t)(n > 0 ? n : 1));
-    if (!*out)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    PPCZ_CHECK(*out, PPCZ_ERR_NOMEM, "out of memory");
     memcpy(*out, rows, sizeof **out * (size_t)n);
     *count = n;
     return 0;
@@ -191,15 +188,13 @@ int ppcz_model_target_nodes(const ppcz_model *model, const char *target,
     int label;
     if (target_label(target, &label)) {
         int row = ppcz_model_node_row(model, label);
-        if (row < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: node %d does not exist", where->file,
-                             where->line, label);
+        PPCZ_CHECK(row >= 0, PPCZ_ERR_INPUT, "%s:%d: node %d does not exist", where->file,
+                   where->line, label);
         return copy_rows(&row, 1, rows, count);
     }
     const ppcz_set *set = ppcz_model_nset(model, target);
-    if (!set)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: node set %s does not exist", where->file,
-                         where->line, target);
+    PPCZ_CHECK(set, PPCZ_ERR_INPUT, "%s:%d: node set %s does not exist", where->file, where->line,
+               target);
     return copy_rows(set->rows, set->count, rows, count);
 }
 
@@ -209,15 +204,13 @@ int ppcz_model_target_elements(const ppcz_model *model, const char *target,
     int label;
     if (target_label(target, &label)) {
         int row = ppcz_model_element_row(model, label);
-        if (row < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: element %d does not exist", where->file,
-                             where->line, label);
+        PPCZ_CHECK(row >= 0, PPCZ_ERR_INPUT, "%s:%d: element %d does not exist", where->file,
+                   where->line, label);
         return copy_rows(&row, 1, rows, count);
     }
     const ppcz_set *set = ppcz_model_elset(model, target);
-    if (!set)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: element set %s does not exist",
-                         where->file, where->line, target);
+    PPCZ_CHECK(set, PPCZ_ERR_INPUT, "%s:%d: element set %s does not exist", where->file,
+               where->line, target);
     return copy_rows(set->rows, set->count, rows, count);
 }
 

@@ -31,8 +31,8 @@ static int build_orders(ppcz_model *m)
     free(m->element_order);
     m->node_order = malloc(sizeof(int) * (size_t)(m->node_count + 1));
     m->element_order = malloc(sizeof(int) * (size_t)(m->element_count + 1));
-    if (!m->node_order || !m->element_order)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory indexing the model");
+    PPCZ_CHECK(m->node_order && m->element_order, PPCZ_ERR_NOMEM,
+               "out of memory indexing the model");
     for (int i = 0; i < m->node_count; i++)
         m->node_order[i] = i;
     for (int i = 0; i < m->element_count; i++)
@@ -41,14 +41,12 @@ static int build_orders(ppcz_model *m)
     qsort(m->node_order, (size_t)m->node_count, sizeof(int), compare_node_ids);
     qsort(m->element_order, (size_t)m->element_count, sizeof(int), compare_element_ids);
     for (int i = 1; i < m->node_count; i++)
-        if (m->node_ids[m->node_order[i]] == m->node_ids[m->node_order[i - 1]])
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "node %d is defined twice",
-                             m->node_ids[m->node_order[i]]);
+        PPCZ_CHECK(m->node_ids[m->node_order[i]] != m->node_ids[m->node_order[i - 1]],
+                   PPCZ_ERR_INPUT, "node %d is defined twice", m->node_ids[m->node_order[i]]);
     for (int i = 1; i < m->element_count; i++) {
         const ppcz_element *e = &m->elements[m->element_order[i]];
-        if (e->id == m->elements[m->element_order[i - 1]].id)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: element %d is defined twice",
-                             e->where.file, e->where.line, e->id);
+        PPCZ_CHECK(e->id != m->elements[m->element_order[i - 1]].id, PPCZ_ERR_INPUT,
+                   "%s:%d: element %d is defined twice", e->where.file, e->where.line, e->id);
     }
     return 0;
 }
@@ -71,16 +69,13 @@ static int resolve_set(ppcz_model *m, ppcz_set *set, int is_node)
     set->count = unique;
     free(set->rows);
     set->rows = malloc(sizeof(int) * (size_t)(set->count + 1));
-    if (!set->rows)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    PPCZ_CHECK(set->rows, PPCZ_ERR_NOMEM, "out of memory");
     for (int i = 0; i < set->count; i++) {
         int row = is_node ? ppcz_model_node_row(m, set->ids[i])
                           : ppcz_model_element_row(m, set->ids[i]);
-        if (row < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: %s set %s names %s %d, which does not "
-                             "exist", set->where.file, set->where.line,
-                             is_node ? "node" : "element", set->name,
-                             is_node ? "node" : "element", set->ids[i]);
+        PPCZ_CHECK(row >= 0, PPCZ_ERR_INPUT, "%s:%d: %s set %s names %s %d, which does not exist",
+                   set->where.file, set->where.line, is_node ? "node" : "element", set->name,
+                   is_node ? "node" : "element", set->ids[i]);
         set->rows[i] = row;
     }
     return 0;
@@ -108,16 +103,16 @@ static int resolve_elements(ppcz_model *m)
         ppcz_element *e = &m->elements[i];
         for (int a = 0; a < e->node_count; a++) {
             e->nodes[a] = ppcz_model_node_row(m, e->node_ids[a]);
-            if (e->nodes[a] < 0)
-                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: element %d: node %d does not exist",
-                                 e->where.file, e->where.line, e->id, e->node_ids[a]);
+            PPCZ_CHECK(e->nodes[a] >= 0, PPCZ_ERR_INPUT,
+                       "%s:%d: element %d: node %d does not exist", e->where.file, e->where.line,
+                       e->id, e->node_ids[a]);
         }
         if (e->kind != PPCZ_USER) {
             double j = quad_min_jacobian(m->coords, e->nodes);
-            if (!(j > 0))
-                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: element %d: inverted or degenerate "
-                                 "quad (nodes must run counter-clockwise; corner Jacobian "
-                                 "%g)", e->where.file, e->where.line, e->id, j);
+            PPCZ_CHECK(j > 0, PPCZ_ERR_INPUT,
+                       "%s:%d: element %d: inverted or degenerate "
+                       "quad (nodes must run counter-clockwise; corner Jacobian %g)",
+                       e->where.file, e->where.line, e->id, j);
         }
     }
     return 0;
@@ -126,32 +121,31 @@ static int resolve_elements(ppcz_model *m)
 static int check_material(const ppcz_material *mat, int needs_flow)
 {
     const ppcz_source *w = &mat->where;
-    if (!mat->has_elastic)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: material %s has no *ELASTIC", w->file,
-                         w->line, mat->name);
-    if (!(mat->young > 0) || !isfinite(mat->young))
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: material %s: Young's modulus %g must be "
-                         "positive", w->file, w->line, mat->name, mat->young);
-    if (!(mat->poisson > -1.0 && mat->poisson < 0.5))
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: material %s: Poisson's ratio %g outside "
-                         "(-1, 0.5)", w->file, w->line, mat->name, mat->poisson);
+    PPCZ_CHECK(mat->has_elastic, PPCZ_ERR_INPUT, "%s:%d: material %s has no *ELASTIC", w->file,
+               w->line, mat->name);
+    PPCZ_CHECK(mat->young > 0 && isfinite(mat->young), PPCZ_ERR_INPUT,
+               "%s:%d: material %s: Young's modulus %g must be positive", w->file, w->line,
+               mat->name, mat->young);
+    PPCZ_CHECK(mat->poisson > -1.0 && mat->poisson < 0.5, PPCZ_ERR_INPUT,
+               "%s:%d: material %s: Poisson's ratio %g outside (-1, 0.5)", w->file, w->line,
+               mat->name, mat->poisson);
     if (needs_flow) {
-        if (!mat->has_permeability)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: material %s is used by CPE4P elements "
-                             "but has no *PERMEABILITY", w->file, w->line, mat->name);
-        if (!(mat->permeability >= 0) || !(mat->specific_weight > 0))
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: material %s: permeability %g must not "
-                             "be negative and SPECIFIC=%g must be positive", w->file, w->line,
-                             mat->name, mat->permeability, mat->specific_weight);
+        PPCZ_CHECK(mat->has_permeability, PPCZ_ERR_INPUT,
+                   "%s:%d: material %s is used by CPE4P elements but has no *PERMEABILITY", w->file,
+                   w->line, mat->name);
+        PPCZ_CHECK(mat->permeability >= 0 && mat->specific_weight > 0, PPCZ_ERR_INPUT,
+                   "%s:%d: material %s: permeability %g must not "
+                   "be negative and SPECIFIC=%g must be positive",
+                   w->file, w->line, mat->name, mat->permeability, mat->specific_weight);
     }
-    if (mat->grain_bulk < 0 || mat->fluid_bulk < 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: material %s: *POROUS BULK MODULI must not be "
-                         "negative", w->file, w->line, mat->name);
+    PPCZ_CHECK(!(mat->grain_bulk < 0 || mat->fluid_bulk < 0), PPCZ_ERR_INPUT,
+               "%s:%d: material %s: *POROUS BULK MODULI must not be negative", w->file, w->line,
+               mat->name);
     double bulk = mat->young / (3.0 * (1.0 - 2.0 * mat->poisson));
-    if (mat->grain_bulk > 0 && mat->grain_bulk < bulk)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: material %s: grain bulk modulus %g below the "
-                         "drained bulk modulus %g (Biot coefficient would be negative)",
-                         w->file, w->line, mat->name, mat->grain_bulk, bulk);
+    PPCZ_CHECK(!(mat->grain_bulk > 0 && mat->grain_bulk < bulk), PPCZ_ERR_INPUT,
+               "%s:%d: material %s: grain bulk modulus %g below the "
+               "drained bulk modulus %g (Biot coefficient would be negative)",
+               w->file, w->line, mat->name, mat->grain_bulk, bulk);
     return 0;
 }
 
@@ -160,21 +154,20 @@ static int resolve_sections(ppcz_model *m)
     for (int s = 0; s < m->section_count; s++) {
         ppcz_section *sec = &m->sections[s];
         const ppcz_set *set = ppcz_model_elset(m, sec->elset);
-        if (!set)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *SOLID SECTION: element set %s does not "
-                             "exist", sec->where.file, sec->where.line, sec->elset);
+        PPCZ_CHECK(set, PPCZ_ERR_INPUT, "%s:%d: *SOLID SECTION: element set %s does not exist",
+                   sec->where.file, sec->where.line, sec->elset);
         sec->material_row = -1;
         for (int k = 0; k < m->material_count; k++)
             if (strcmp(m->materials[k].name, sec->material) == 0)
                 sec->material_row = k;
-        if (sec->material_row < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *SOLID SECTION: material %s does not "
-                             "exist", sec->where.file, sec->where.line, sec->material);
+        PPCZ_CHECK(sec->material_row >= 0, PPCZ_ERR_INPUT,
+                   "%s:%d: *SOLID SECTION: material %s does not exist", sec->where.file,
+                   sec->where.line, sec->material);
         for (int i = 0; i < set->count; i++) {
             ppcz_element *e = &m->elements[set->rows[i]];
-            if (e->kind == PPCZ_USER)
-                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *SOLID SECTION on user element %d",
-                                 sec->where.file, sec->where.line, e->id);
+            PPCZ_CHECK(e->kind != PPCZ_USER, PPCZ_ERR_INPUT,
+                       "%s:%d: *SOLID SECTION on user element %d", sec->where.file, sec->where.line,
+                       e->id);
             e->material = sec->material_row;
             e->thickness = sec->thickness;
         }
@@ -183,9 +176,8 @@ static int resolve_sections(ppcz_model *m)
         const ppcz_element *e = &m->elements[i];
         if (e->kind == PPCZ_USER)
             continue;
-        if (e->material < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: element %d has no *SOLID SECTION",
-                             e->where.file, e->where.line, e->id);
+        PPCZ_CHECK(e->material >= 0, PPCZ_ERR_INPUT, "%s:%d: element %d has no *SOLID SECTION",
+                   e->where.file, e->where.line, e->id);
         PPCZ_CALL(check_material(&m->materials[e->material], e->kind == PPCZ_CPE4P));
     }
     return 0;
@@ -195,19 +187,18 @@ static int resolve_sections(ppcz_model *m)
 static int split_properties(ppcz_user_property *prop, const ppcz_user_type *t)
 {
     int want = t->properties + t->integer_properties;
-    if (prop->nprops != want)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *UEL PROPERTY for element set %s needs %d "
-                         "values (PROPERTIES=%d, I PROPERTIES=%d of type %s), got %d",
-                         prop->where.file, prop->where.line, prop->elset, want, t->properties,
-                         t->integer_properties, t->type, prop->nprops);
+    PPCZ_CHECK(prop->nprops == want, PPCZ_ERR_INPUT,
+               "%s:%d: *UEL PROPERTY for element set %s needs %d "
+               "values (PROPERTIES=%d, I PROPERTIES=%d of type %s), got %d",
+               prop->where.file, prop->where.line, prop->elset, want, t->properties,
+               t->integer_properties, t->type, prop->nprops);
     prop->jprops = malloc(sizeof(int) * (size_t)(t->integer_properties + 1));
-    if (!prop->jprops)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    PPCZ_CHECK(prop->jprops, PPCZ_ERR_NOMEM, "out of memory");
     for (int k = 0; k < t->integer_properties; k++) {
         double v = prop->props[t->properties + k];
-        if (v != floor(v) || fabs(v) > 1e9)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *UEL PROPERTY: integer property %d is %g",
-                             prop->where.file, prop->where.line, k + 1, v);
+        PPCZ_CHECK(!(v != floor(v) || fabs(v) > 1e9), PPCZ_ERR_INPUT,
+                   "%s:%d: *UEL PROPERTY: integer property %d is %g", prop->where.file,
+                   prop->where.line, k + 1, v);
         prop->jprops[k] = (int)v;
     }
     prop->njprops = t->integer_properties;
@@ -220,15 +211,13 @@ static int resolve_user_properties(ppcz_model *m)
     for (int p = 0; p < m->user_property_count; p++) {
         ppcz_user_property *prop = &m->user_properties[p];
         const ppcz_set *set = ppcz_model_elset(m, prop->elset);
-        if (!set)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *UEL PROPERTY: element set %s does not "
-                             "exist", prop->where.file, prop->where.line, prop->elset);
+        PPCZ_CHECK(set, PPCZ_ERR_INPUT, "%s:%d: *UEL PROPERTY: element set %s does not exist",
+                   prop->where.file, prop->where.line, prop->elset);
         for (int i = 0; i < set->count; i++) {
             ppcz_element *e = &m->elements[set->rows[i]];
-            if (e->kind != PPCZ_USER)
-                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *UEL PROPERTY on element %d, which "
-                                 "is not a user element", prop->where.file, prop->where.line,
-                                 e->id);
+            PPCZ_CHECK(e->kind == PPCZ_USER, PPCZ_ERR_INPUT,
+                       "%s:%d: *UEL PROPERTY on element %d, which is not a user element",
+                       prop->where.file, prop->where.line, e->id);
             const ppcz_user_type *t = &m->user_types[e->user_type];
             if (i == 0)
                 PPCZ_CALL(split_properties(prop, t));
@@ -241,9 +230,9 @@ static int resolve_user_properties(ppcz_model *m)
     }
     for (int i = 0; i < m->element_count; i++) {
         const ppcz_element *e = &m->elements[i];
-        if (e->kind == PPCZ_USER && e->property < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: user element %d has no *UEL PROPERTY",
-                             e->where.file, e->where.line, e->id);
+        PPCZ_CHECK(e->kind != PPCZ_USER || e->property >= 0, PPCZ_ERR_INPUT,
+                   "%s:%d: user element %d has no *UEL PROPERTY", e->where.file, e->where.line,
+                   e->id);
     }
     return 0;
 }
@@ -263,8 +252,7 @@ static int resolve_initials(ppcz_model *m)
     free(m->void_ratio);
     m->initial_pore_pressure = calloc((size_t)m->node_count + 1, sizeof(double));
     m->void_ratio = calloc((size_t)m->node_count + 1, sizeof(double));
-    if (!m->initial_pore_pressure || !m->void_ratio)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    PPCZ_CHECK(m->initial_pore_pressure && m->void_ratio, PPCZ_ERR_NOMEM, "out of memory");
     for (int i = 0; i < m->initial_count; i++) {
         const ppcz_initial *ic = &m->initials[i];
         int *rows = NULL, count = 0;
@@ -334,9 +322,8 @@ static int check_load_targets(ppcz_model *m, const ppcz_step *step)
             int found = 0;
             for (int a = 0; a < m->amplitude_count; a++)
                 found |= strcmp(m->amplitudes[a].name, load->amplitude) == 0;
-            if (!found)
-                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: amplitude %s does not exist",
-                                 load->where.file, load->where.line, load->amplitude);
+            PPCZ_CHECK(found, PPCZ_ERR_INPUT, "%s:%d: amplitude %s does not exist",
+                       load->where.file, load->where.line, load->amplitude);
         }
     }
     return 0;
@@ -347,13 +334,11 @@ static int resolve_ties(ppcz_model *m)
     for (int i = 0; i < m->tie_count; i++) {
         int slave = ppcz_model_node_row(m, m->tie_slave[i]);
         int master = ppcz_model_node_row(m, m->tie_master[i]);
-        if (slave < 0 || master < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "*EQUATION ties node %d to node %d: node %d does "
-                             "not exist", m->tie_slave[i], m->tie_master[i],
-                             slave < 0 ? m->tie_slave[i] : m->tie_master[i]);
-        if (slave == master)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "*EQUATION ties node %d to itself",
-                             m->tie_slave[i]);
+        PPCZ_CHECK(slave >= 0 && master >= 0, PPCZ_ERR_INPUT,
+                   "*EQUATION ties node %d to node %d: node %d does not exist", m->tie_slave[i],
+                   m->tie_master[i], slave < 0 ? m->tie_slave[i] : m->tie_master[i]);
+        PPCZ_CHECK(slave != master, PPCZ_ERR_INPUT, "*EQUATION ties node %d to itself",
+                   m->tie_slave[i]);
         m->tie_slave[i] = slave;
         m->tie_master[i] = master;
     }
@@ -362,11 +347,10 @@ static int resolve_ties(ppcz_model *m)
 
 int ppcz_model_resolve(ppcz_model *m)
 {
-    if (m->node_count == 0 || m->element_count == 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "the deck defines %d nodes and %d elements: nothing "
-                         "to solve", m->node_count, m->element_count);
-    if (m->step_count == 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "the deck has no *STEP");
+    PPCZ_CHECK(m->node_count > 0 && m->element_count > 0, PPCZ_ERR_INPUT,
+               "the deck defines %d nodes and %d elements: nothing to solve", m->node_count,
+               m->element_count);
+    PPCZ_CHECK(m->step_count != 0, PPCZ_ERR_INPUT, "the deck has no *STEP");
     PPCZ_CALL(build_orders(m));
     for (int i = 0; i < m->nset_count; i++)
         PPCZ_CALL(resolve_set(m, &m->nsets[i], 1));

@@ -71,8 +71,7 @@ static int count_elements(const ppcz_model *m, results_file *r)
     r->bulk_count = eb;
     r->cohesive_count = ec;
     r->cohesive_rows = malloc(sizeof(int) * ((size_t)ec + 1));
-    if (!r->cohesive_rows)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory writing the mesh");
+    PPCZ_CHECK(r->cohesive_rows, PPCZ_ERR_NOMEM, "out of memory writing the mesh");
     ec = 0;
     for (int i = 0; i < m->element_count; i++)
         if (m->elements[i].kind == PPCZ_USER && m->elements[i].node_count == 6)
@@ -262,8 +261,7 @@ static int write_xdmf(const results_file *r)
     char tmp[4200];
     snprintf(tmp, sizeof tmp, "%s.tmp", r->xdmf_path);
     FILE *f = fopen(tmp, "w");
-    if (!f)
-        return PPCZ_FAIL(PPCZ_ERR_IO, "cannot write %s", tmp);
+    PPCZ_CHECK(f, PPCZ_ERR_IO, "cannot write %s", tmp);
     int n = r->model->node_count, eb = r->bulk_count, ec = r->cohesive_count;
     char nd[64], n2[64], bd[64], cd4[64], cd6[64], cd[64];
     snprintf(nd, sizeof nd, "%d", n);
@@ -412,8 +410,7 @@ static int results_attach(const char *path, const ppcz_model *model, results_fil
 {
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors come back as statuses */
     results_file *r = calloc(1, sizeof *r);
-    if (!r)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    PPCZ_CHECK(r, PPCZ_ERR_NOMEM, "out of memory");
     *out = r;
     r->model = model;
     r->file = r->frames = r->history = -1;
@@ -421,8 +418,7 @@ static int results_attach(const char *path, const ppcz_model *model, results_fil
     r->xdmf_path = ppcz_results_path_with_extension(path, ".xdmf");
     const char *slash = strrchr(path, '/');
     r->h5_name = strdup(slash ? slash + 1 : path);
-    if (!r->h5_path || !r->xdmf_path || !r->h5_name)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    PPCZ_CHECK(r->h5_path && r->xdmf_path && r->h5_name, PPCZ_ERR_NOMEM, "out of memory");
     return 0;
 }
 
@@ -482,10 +478,10 @@ static int trim_history(results_file *r, int rows)
             PPCZ_CALL(create_history_column(r, i, (hsize_t)rows));
             continue;
         }
-        if (held < rows)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: /history/%s holds %ld rows, the checkpoint "
-                             "%d: the results are not those of the checkpoint's run",
-                             r->h5_path, history_names[i], held, rows);
+        PPCZ_CHECK(held >= rows, PPCZ_ERR_INPUT,
+                   "%s: /history/%s holds %ld rows, the checkpoint "
+                   "%d: the results are not those of the checkpoint's run",
+                   r->h5_path, history_names[i], held, rows);
         hid_t set = H5Dopen2(r->history, history_names[i], H5P_DEFAULT);
         hsize_t size[1] = {(hsize_t)rows};
         herr_t status = set < 0 ? -1 : H5Dset_extent(set, size);
@@ -501,8 +497,7 @@ static int trim_history(results_file *r, int rows)
 static int trim_frames(results_file *r, int frames)
 {
     r->frame_times = malloc(sizeof(double) * ((size_t)frames + 1));
-    if (!r->frame_times)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+    PPCZ_CHECK(r->frame_times, PPCZ_ERR_NOMEM, "out of memory");
     char name[32];
     for (int k = 0; k < frames; k++) {
         snprintf(name, sizeof name, "%06d", k);
@@ -514,9 +509,8 @@ static int trim_frames(results_file *r, int frames)
             H5Aclose(attr);
         if (group >= 0)
             H5Gclose(group);
-        if (status < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: frame /frames/%s of the checkpoint is "
-                             "missing", r->h5_path, name);
+        PPCZ_CHECK(status >= 0, PPCZ_ERR_INPUT, "%s: frame /frames/%s of the checkpoint is missing",
+                   r->h5_path, name);
     }
     for (int k = frames;; k++) {
         snprintf(name, sizeof name, "%06d", k);
@@ -536,10 +530,10 @@ static int results_continue(results_file *r, const char *path, int history_rows,
     RESULTS_CHECK(mesh, "%s: no /mesh: not a ppcz-run result", path);
     long nodes = dataset_rows(mesh, "nodes"), cohesive = dataset_rows(mesh, "cohesive");
     H5Gclose(mesh);
-    if (nodes != model->node_count || cohesive != r->cohesive_count)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: %ld nodes and %ld cohesive elements, the deck "
-                         "%d and %d: the results are of another model", path, nodes, cohesive,
-                         model->node_count, r->cohesive_count);
+    PPCZ_CHECK(nodes == model->node_count && cohesive == r->cohesive_count, PPCZ_ERR_INPUT,
+               "%s: %ld nodes and %ld cohesive elements, the deck "
+               "%d and %d: the results are of another model",
+               path, nodes, cohesive, model->node_count, r->cohesive_count);
     r->frames = H5Gopen2(r->file, "frames", H5P_DEFAULT);
     r->history = H5Gopen2(r->file, "history", H5P_DEFAULT);
     RESULTS_CHECK(r->frames < 0 || r->history < 0 ? -1 : 0, "%s: no /frames or /history: not "

@@ -25,8 +25,7 @@ struct ppcz_krylov_workspace {
 int ppcz_krylov_workspace_create(int n, int capacity, ppcz_krylov_workspace **out)
 {
     ppcz_krylov_workspace *w = calloc(1, sizeof *w);
-    if (!w)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for the Krylov workspace");
+    PPCZ_CHECK(w, PPCZ_ERR_NOMEM, "out of memory for the Krylov workspace");
     w->n = n;
     w->capacity = capacity;
     size_t vn = (size_t)n;

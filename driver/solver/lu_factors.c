@@ -325,8 +325,8 @@ int ppcz_lu_factors_copy(void *numeric, int n, int threads, ppcz_lu_factors **ou
 {
     int l_count, u_count, rows, columns, diagonal_count;
     int status = umfpack_di_get_lunz(&l_count, &u_count, &rows, &columns, &diagonal_count, numeric);
-    if (status != UMFPACK_OK || rows != n || columns != n)
-        return PPCZ_FAIL(PPCZ_ERR_LIBRARY, "UMFPACK get_lunz: status %d", status);
+    PPCZ_CHECK(status == UMFPACK_OK && rows == n && columns == n, PPCZ_ERR_LIBRARY,
+               "UMFPACK get_lunz: status %d", status);
     ppcz_lu_factors *f = calloc(1, sizeof *f);
     double *l_double = malloc(sizeof(double) * ((size_t)l_count + 1));
     double *u_double = malloc(sizeof(double) * ((size_t)u_count + 1));

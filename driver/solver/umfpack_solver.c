@@ -133,8 +133,7 @@ static int umfpack_create(const ppcz_sparse_pattern *pattern, const ppcz_solver_
     int single_precision_copy = options->reuse_solve == PPCZ_REUSE_SOLVE_SINGLE;
     int ordering = options->ordering;
     umfpack_state *s = calloc(1, sizeof *s);
-    if (!s)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the solver");
+    PPCZ_CHECK(s, PPCZ_ERR_NOMEM, "out of memory creating the solver");
     s->stats.backend = "umfpack";
     s->single_precision_copy = single_precision_copy;
     s->stats.preconditioner = single_precision_copy ? "single-precision copy" : "UMFPACK solve";
@@ -310,8 +309,8 @@ static int umfpack_reuse(void *state, const double *values, const double *b, dou
         PPCZ_CALL(ppcz_krylov_workspace_create(p->n, REUSE_MAX_ITERATIONS, &s->krylov));
         s->krylov_scratch = malloc(sizeof(double) * ((size_t)p->n + 1));
         s->product_half = malloc(sizeof(double) * ((size_t)p->n + 1));
-        if (!s->krylov_scratch || !s->product_half)
-            return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for the Krylov workspace");
+        PPCZ_CHECK(s->krylov_scratch && s->product_half, PPCZ_ERR_NOMEM,
+                   "out of memory for the Krylov workspace");
         while (s->half_column < p->n && 2 * p->column_start[s->half_column] < p->nnz)
             s->half_column++;
     }

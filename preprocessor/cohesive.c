@@ -16,6 +16,7 @@
  * nearest the sigma_H direction: the wellbore fluid is one pressure, and it
  * reaches every fracture that starts on the connected part of the wall. */
 #include "prep_internal.h"
+#include "ppcz_alloc.h"
 #include "ppcz_clock.h"
 #include "ppcz_error.h"
 
@@ -240,35 +241,37 @@ static int make_middle_nodes(struct work *w, struct ppcz_prep_model *model, int 
     return 0;
 }
 
-static int build(struct work *w, struct ppcz_prep_model *model)
+/* The specimen's bounding box, whose sides are LEFT, RIGHT, BOTTOM, TOP. */
+static void measure_box(struct work *w)
 {
-    const struct ppcz_prep_scene *s = w->scene;
     const struct ppcz_prep_mesh *m = w->mesh;
-    const int nc = 4 * m->quad_count, nv = m->node_count;
-    double tol = 1e-3 * m->min_edge;
-
     w->box[0] = w->box[1] = 1e300;
     w->box[2] = w->box[3] = -1e300;
-    for (int v = 0; v < nv; v++) {
+    for (int v = 0; v < m->node_count; v++) {
         w->box[0] = fmin(w->box[0], m->xy[2 * v]);
         w->box[1] = fmin(w->box[1], m->xy[2 * v + 1]);
         w->box[2] = fmax(w->box[2], m->xy[2 * v]);
         w->box[3] = fmax(w->box[3], m->xy[2 * v + 1]);
     }
-    PPCZ_CALL(find_edges(w, tol));
-    model->interior_edge_count = w->interior_count;
+}
 
-    for (int c = 0; c < nc; c++)
+/* Mark the inserted edges; the corners across the others stay one node.
+ * Sets the model's mesh size (mean interior edge) and *inserted. */
+static int select_edges(struct work *w, struct ppcz_prep_model *model, double tol, int *inserted)
+{
+    const struct ppcz_prep_scene *s = w->scene;
+    const struct ppcz_prep_mesh *m = w->mesh;
+    for (int c = 0; c < 4 * m->quad_count; c++)
         w->parent[c] = c;
-    int inserted = 0;
     double length_sum = 0;
+    *inserted = 0;
     for (int e = 0; e < w->interior_count; e++) {
         struct interior_edge *ie = &w->interior[e];
         int a = vertex_of(m, ie->a_corner), b = vertex_of(m, next_corner(ie->a_corner));
         length_sum += hypot(m->xy[2 * a] - m->xy[2 * b], m->xy[2 * a + 1] - m->xy[2 * b + 1]);
         ie->inserted = edge_selected(w, ie, tol);
         if (ie->inserted) {
-            inserted++;
+            ++*inserted;
             w->vertex_inserted[a] = w->vertex_inserted[b] = 1;
         } else { /* corners at a and at b stay one node across this edge */
             unite(w->parent, ie->a_corner, next_corner(ie->b_corner));
@@ -276,57 +279,76 @@ static int build(struct work *w, struct ppcz_prep_model *model)
         }
     }
     model->mesh_size = w->interior_count ? length_sum / w->interior_count : m->min_edge;
-    PPCZ_CHECK(s->insertion == PPCZ_INSERT_NONE || inserted > 0, PPCZ_ERR_INPUT,
+    PPCZ_CHECK(s->insertion == PPCZ_INSERT_NONE || *inserted > 0, PPCZ_ERR_INPUT,
                "%s: no mesh edge selected for cohesive insertion",
                ppcz_prep_scene_origin(s, "cohesive", s->insertion == PPCZ_INSERT_LINE ? "line_m" :
                                       s->insertion == PPCZ_INSERT_REGION ? "region_m" : "insertion"));
+    return 0;
+}
 
+/* One bulk node per union-find root of the quad corners; returns the count. */
+static int number_bulk_nodes(struct work *w)
+{
+    const int nc = 4 * w->mesh->quad_count;
     int n = 0;
     for (int c = 0; c < nc; c++)
         if (find_root(w->parent, c) == c)
             w->bulk_of_corner[c] = n++;
     for (int c = 0; c < nc; c++)
         w->bulk_of_corner[c] = w->bulk_of_corner[find_root(w->parent, c)];
-    model->bulk_node_count = n;
+    return n;
+}
 
-    for (int v = 0; v < nv; v++)
-        w->middle_of_vertex[v] = w->own_middle[v] = -1;
-    int chosen = -1;
-    PPCZ_CALL(make_middle_nodes(w, model, &n, &chosen));
-    /* An edge with both ends joined to the injection node gets its own node at one end. */
+/* An edge with both ends joined to the injection node gets its own node at
+ * one end; *next counts nodes. */
+static void number_own_middles(struct work *w, int chosen, int *next)
+{
+    const struct ppcz_prep_mesh *m = w->mesh;
     for (int e = 0; e < w->interior_count; e++) {
         const struct interior_edge *ie = &w->interior[e];
         int a = vertex_of(m, ie->a_corner), b = vertex_of(m, next_corner(ie->a_corner));
         if (ie->inserted && w->middle_of_vertex[a] == w->middle_of_vertex[b]) {
             int v = (a == chosen) ? b : a;
             if (w->own_middle[v] < 0)
-                w->own_middle[v] = n++;
+                w->own_middle[v] = (*next)++;
         }
     }
-    model->node_count = n;
-    model->xy = malloc((size_t)n * 2 * sizeof(double));
-    model->quad = malloc((size_t)nc * sizeof(int));
-    model->phase = malloc((size_t)m->quad_count * sizeof(int));
-    model->cohesive = malloc((size_t)(inserted ? inserted : 1) * 6 * sizeof(int));
-    model->cohesive_class = malloc((size_t)(inserted ? inserted : 1) * sizeof(int));
-    model->boundary_flags = calloc((size_t)n, sizeof(int));
-    model->wall_face = malloc((size_t)(w->wall_edge_count ? w->wall_edge_count : 1) * 2 * sizeof(int));
+}
+
+static int allocate_model(struct ppcz_prep_model *model, int nodes, int quads, int cohesive,
+                          int wall_faces)
+{
+    model->xy = ppcz_malloc((size_t)(nodes ? nodes : 1) * 2 * sizeof(double));
+    model->quad = ppcz_malloc((size_t)(quads ? quads : 1) * 4 * sizeof(int));
+    model->phase = ppcz_malloc((size_t)(quads ? quads : 1) * sizeof(int));
+    model->cohesive = ppcz_malloc((size_t)(cohesive ? cohesive : 1) * 6 * sizeof(int));
+    model->cohesive_class = ppcz_malloc((size_t)(cohesive ? cohesive : 1) * sizeof(int));
+    model->boundary_flags = ppcz_calloc((size_t)(nodes ? nodes : 1), sizeof(int));
+    model->wall_face = ppcz_malloc((size_t)(wall_faces ? wall_faces : 1) * 2 * sizeof(int));
     PPCZ_CHECK(model->xy && model->quad && model->phase && model->cohesive && model->cohesive_class &&
                model->boundary_flags && model->wall_face, PPCZ_ERR_NOMEM,
-               "cohesive insertion: no memory for %d nodes", n);
+               "cohesive insertion: no memory for %d nodes", nodes);
+    return 0;
+}
+
+/* The model's quads and node positions; every node's boundary flags. */
+static void fill_nodes(const struct work *w, struct ppcz_prep_model *model, int chosen, double tol)
+{
+    const struct ppcz_prep_mesh *m = w->mesh;
     model->quad_count = m->quad_count;
     memcpy(model->phase, m->phase, (size_t)m->quad_count * sizeof(int));
-    for (int c = 0; c < nc; c++) {
+    for (int c = 0; c < 4 * m->quad_count; c++) {
         int v = vertex_of(m, c), node = w->bulk_of_corner[c];
         model->quad[c] = node;
         model->xy[2 * node] = m->xy[2 * v];
         model->xy[2 * node + 1] = m->xy[2 * v + 1];
         model->boundary_flags[node] = boundary_flags_at(&m->xy[2 * v], w->box, tol);
     }
-    for (int v = 0; v < nv; v++) {
-        if (w->middle_of_vertex[v] >= 0 && (w->middle_of_vertex[v] != model->injection_node || v == chosen)) {
-            model->xy[2 * w->middle_of_vertex[v]] = m->xy[2 * v];
-            model->xy[2 * w->middle_of_vertex[v] + 1] = m->xy[2 * v + 1];
+    for (int v = 0; v < m->node_count; v++) {
+        int middle = w->middle_of_vertex[v];
+        if (middle >= 0 && (middle != model->injection_node || v == chosen)) {
+            model->xy[2 * middle] = m->xy[2 * v];
+            model->xy[2 * middle + 1] = m->xy[2 * v + 1];
         }
         if (w->own_middle[v] >= 0) {
             model->xy[2 * w->own_middle[v]] = m->xy[2 * v];
@@ -334,8 +356,14 @@ static int build(struct work *w, struct ppcz_prep_model *model)
         }
     }
     /* middle nodes too: a fracture that reaches a face can vent there */
-    for (int node = model->bulk_node_count; node < n; node++)
+    for (int node = model->bulk_node_count; node < model->node_count; node++)
         model->boundary_flags[node] = boundary_flags_at(&model->xy[2 * node], w->box, tol);
+}
+
+/* One PPCZ element per inserted edge, in the node order of uel/ppcz_uel.h. */
+static void fill_cohesive(const struct work *w, struct ppcz_prep_model *model, int chosen)
+{
+    const struct ppcz_prep_mesh *m = w->mesh;
     int k = 0;
     for (int e = 0; e < w->interior_count; e++) {
         const struct interior_edge *ie = &w->interior[e];
@@ -366,6 +394,27 @@ static int build(struct work *w, struct ppcz_prep_model *model)
         model->wall_face[2 * i + 1] = w->wall_edge[i] % 4;
     }
     model->wall_face_count = w->wall_edge_count;
+}
+
+static int build(struct work *w, struct ppcz_prep_model *model)
+{
+    const struct ppcz_prep_mesh *m = w->mesh;
+    double tol = 1e-3 * m->min_edge;
+    int inserted = 0, chosen = -1;
+    measure_box(w);
+    PPCZ_CALL(find_edges(w, tol));
+    model->interior_edge_count = w->interior_count;
+    PPCZ_CALL(select_edges(w, model, tol, &inserted));
+    int n = number_bulk_nodes(w);
+    model->bulk_node_count = n;
+    for (int v = 0; v < m->node_count; v++)
+        w->middle_of_vertex[v] = w->own_middle[v] = -1;
+    PPCZ_CALL(make_middle_nodes(w, model, &n, &chosen));
+    number_own_middles(w, chosen, &n);
+    model->node_count = n;
+    PPCZ_CALL(allocate_model(model, n, m->quad_count, inserted, w->wall_edge_count));
+    fill_nodes(w, model, chosen, tol);
+    fill_cohesive(w, model, chosen);
     return 0;
 }
 
@@ -373,33 +422,32 @@ int ppcz_prep_insert_cohesive(const struct ppcz_prep_scene *scene, const struct 
                               struct ppcz_prep_model **result)
 {
     double t0 = ppcz_clock_seconds();
+    int status = 0;
     *result = NULL;
     const size_t nc = (size_t)4 * (size_t)mesh->quad_count, nv = (size_t)mesh->node_count;
     struct work w = {.scene = scene, .mesh = mesh};
-    struct ppcz_prep_model *model = calloc(1, sizeof *model);
-    w.half = malloc(nc * sizeof *w.half);
-    w.interior = malloc(nc / 2 * sizeof *w.interior + sizeof *w.interior);
-    w.parent = malloc(nc * sizeof(int));
-    w.bulk_of_corner = malloc(nc * sizeof(int));
-    w.middle_of_vertex = malloc(nv * sizeof(int));
-    w.own_middle = malloc(nv * sizeof(int));
-    w.vertex_inserted = calloc(nv, sizeof(int));
-    w.vertex_on_wall = calloc(nv, sizeof(int));
-    w.wall_edge = malloc(nc * sizeof(int));
-    int rc;
-    if (!model || !w.half || !w.interior || !w.parent || !w.bulk_of_corner || !w.middle_of_vertex ||
-        !w.own_middle || !w.vertex_inserted || !w.vertex_on_wall || !w.wall_edge)
-        rc = PPCZ_FAIL(PPCZ_ERR_NOMEM, "cohesive insertion: no memory for %d quads", mesh->quad_count);
-    else
-        rc = build(&w, model);
-    work_free(&w);
-    if (rc < 0) {
-        ppcz_prep_model_destroy(model);
-        return rc;
-    }
+    struct ppcz_prep_model *model = ppcz_calloc(1, sizeof *model);
+    w.half = ppcz_malloc(nc * sizeof *w.half);
+    w.interior = ppcz_malloc(nc / 2 * sizeof *w.interior + sizeof *w.interior);
+    w.parent = ppcz_malloc(nc * sizeof(int));
+    w.bulk_of_corner = ppcz_malloc(nc * sizeof(int));
+    w.middle_of_vertex = ppcz_malloc(nv * sizeof(int));
+    w.own_middle = ppcz_malloc(nv * sizeof(int));
+    w.vertex_inserted = ppcz_calloc(nv, sizeof(int));
+    w.vertex_on_wall = ppcz_calloc(nv, sizeof(int));
+    w.wall_edge = ppcz_malloc(nc * sizeof(int));
+    PPCZ_CHECK_GOTO(model && w.half && w.interior && w.parent && w.bulk_of_corner &&
+                    w.middle_of_vertex && w.own_middle && w.vertex_inserted && w.vertex_on_wall &&
+                    w.wall_edge, PPCZ_ERR_NOMEM, "cohesive insertion: no memory for %d quads",
+                    mesh->quad_count);
+    PPCZ_CALL_GOTO(build(&w, model));
     model->seconds = ppcz_clock_seconds() - t0;
     *result = model;
-    return 0;
+done:
+    work_free(&w);
+    if (status < 0)
+        ppcz_prep_model_destroy(model);
+    return status;
 }
 
 void ppcz_prep_model_destroy(struct ppcz_prep_model *model)

@@ -2,10 +2,15 @@
  * (docs/preprocessor.md lists what each block is for).  Units are SI; the
  * permeability is written as Abaqus wants it, k = kappa gamma_w / mu_pore in
  * m/s with SPECIFIC = gamma_w, and the porosity n as the void ratio n/(1-n).
- * The deck is written to a temporary file in the target's directory and
- * renamed at the end, so a failed run never leaves a deck that looks done. */
+ * PROPS and JPROPS are written through the indices of uel/ppcz_uel.h, set
+ * names through common/ppcz_deck_names.h.  The deck is written to a
+ * temporary file in the target's directory and renamed at the end, so a
+ * failed run never leaves a deck that looks done. */
 #include "ppcz_prep.h"
+#include "ppcz_alloc.h"
+#include "ppcz_deck_names.h"
 #include "ppcz_error.h"
+#include "ppcz_uel.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -14,11 +19,19 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static const char *class_elset[PPCZ_COH_CLASSES] = {"COH_MATRIX", "COH_GRAVEL", "COH_INTERFACE"};
+/* JPROPS written when the scene asks for a scheme (ppcz_uel.h has no count). */
+enum { JPROP_COUNT = PPCZ_JPROP_CONDUCTANCE + 1 };
+
+static const char *class_elset[PPCZ_COH_CLASSES] = {
+    PPCZ_ELSET_COH_MATRIX, PPCZ_ELSET_COH_GRAVEL, PPCZ_ELSET_COH_INTERFACE};
 static const char *class_title[PPCZ_COH_CLASSES] = {"matrix-matrix", "gravel-gravel",
                                                     "matrix-gravel interface"};
+/* by enum ppcz_prep_phase */
+static const char *phase_elset[2] = {PPCZ_ELSET_MATRIX, PPCZ_ELSET_GRAVEL};
+static const char *phase_nset[2] = {PPCZ_NSET_MATRIX_NODES, PPCZ_NSET_GRAVEL_NODES};
 
-void ppcz_prep_cohesive_properties(const struct ppcz_prep_scene *s, int cls, double h, double p[16])
+void ppcz_prep_cohesive_properties(const struct ppcz_prep_scene *s, int cls, double h,
+                                   double p[PPCZ_PROP_MAX_COUNT])
 {
     double tn0, ts0, g1, g2, modulus;
     if (cls == PPCZ_COH_MATRIX) {
@@ -37,11 +50,43 @@ void ppcz_prep_cohesive_properties(const struct ppcz_prep_scene *s, int cls, dou
     }
     double kn = s->penalty_rule == PPCZ_PENALTY_FIXED ? s->penalty_stiffness
                                                        : s->penalty_factor * modulus / h;
-    double values[16] = {kn, s->shear_penalty_ratio * kn, tn0, ts0, g1, g2, s->bk_eta,
-                         s->viscosity, s->power_law_index, s->leakoff, s->leakoff,
-                         s->initial_gap, s->viscous_regularization, s->thickness,
-                         s->pore_pressure, s->max_damage};
-    memcpy(p, values, sizeof values);
+    p[PPCZ_PROP_KN] = kn;
+    p[PPCZ_PROP_KS] = s->shear_penalty_ratio * kn;
+    p[PPCZ_PROP_TN0] = tn0;
+    p[PPCZ_PROP_TS0] = ts0;
+    p[PPCZ_PROP_GIC] = g1;
+    p[PPCZ_PROP_GIIC] = g2;
+    p[PPCZ_PROP_BK_ETA] = s->bk_eta;
+    p[PPCZ_PROP_MU] = s->viscosity;
+    p[PPCZ_PROP_N_POWER] = s->power_law_index;
+    p[PPCZ_PROP_CT] = s->leakoff;
+    p[PPCZ_PROP_CB] = s->leakoff;
+    p[PPCZ_PROP_GAP0] = s->initial_gap;
+    p[PPCZ_PROP_ZETA] = s->viscous_regularization;
+    p[PPCZ_PROP_THICK] = s->thickness;
+    p[PPCZ_PROP_P_FAR] = s->pore_pressure;
+    p[PPCZ_PROP_DMAX] = s->max_damage;
+}
+
+/* What every writer needs; the counts are those of the model. */
+struct deck {
+    FILE *f;
+    const char *path;           /* the deck's final name, for messages */
+    const struct ppcz_prep_scene *s;
+    const struct ppcz_prep_model *m;
+    const struct ppcz_prep_deck_info *info;
+    int *quad_id;               /* deck number of each quad */
+    int phase_count[2];         /* quads of each enum ppcz_prep_phase */
+    int poro;                   /* CPE4P bulk (14-dof form) */
+    int well;                   /* the well fluid elements on the wellbore wall */
+    int outlet;                 /* a FRACTURE_OUTLET set */
+};
+
+/* A writer's status: the stream's error, if any, with the deck named. */
+static int written(const struct deck *d)
+{
+    PPCZ_CHECK(!ferror(d->f), PPCZ_ERR_IO, "%s: write failed (disk full?)", d->path);
+    return 0;
 }
 
 struct writer {
@@ -144,6 +189,225 @@ static void write_header(FILE *f, const struct ppcz_prep_scene *s, const struct 
                 "%g Pa\n", fracture_outlet_count(m), s->pore_pressure);
 }
 
+/* The wellbore's centre and radius, as deck parameters (ppcz_deck_names.h):
+ * ppcz-run copies them into the results, where ppcz-post finds the well. */
+static int write_parameters(const struct deck *d)
+{
+    const struct ppcz_prep_scene *s = d->s;
+    if (s->wellbore_diameter <= 0)
+        return 0;
+    fprintf(d->f, "*PARAMETER\n%s = %.10g\n%s = %.10g\n%s = %.10g\n", PPCZ_PARAM_WELLBORE_X,
+            s->wellbore_x, PPCZ_PARAM_WELLBORE_Y, s->wellbore_y, PPCZ_PARAM_WELLBORE_RADIUS,
+            0.5 * s->wellbore_diameter);
+    return written(d);
+}
+
+/* The model's nodes, then the fixed ghost nodes of the well fluid elements. */
+static int write_nodes(const struct deck *d)
+{
+    const struct ppcz_prep_model *m = d->m;
+    const int n = m->node_count;
+    fputs("*NODE\n", d->f);
+    for (int v = 0; v < n; v++)
+        fprintf(d->f, "%d, %.12g, %.12g\n", v + 1, m->xy[2 * v], m->xy[2 * v + 1]);
+    if (d->well) {
+        fputs("** ghost nodes of the wellbore fluid elements (fixed)\n", d->f);
+        for (int i = 0; i < m->wall_face_count; i++) {
+            const int *v = &m->quad[4 * m->wall_face[2 * i]];
+            int k = m->wall_face[2 * i + 1];
+            const double *a = &m->xy[2 * v[k]], *b = &m->xy[2 * v[(k + 1) % 4]];
+            fprintf(d->f, "%d, %.12g, %.12g\n%d, %.12g, %.12g\n", n + 2 * i + 1, a[0], a[1],
+                    n + 2 * i + 2, b[0], b[1]);
+        }
+    }
+    return written(d);
+}
+
+/* The quads, phase by phase; *next_id is the last element number used. */
+static int write_bulk_elements(const struct deck *d, int *next_id)
+{
+    const struct ppcz_prep_model *m = d->m;
+    for (int ph = 0; ph < 2; ph++) {
+        if (d->phase_count[ph] == 0)
+            continue; /* an empty set would be an error in Abaqus */
+        fprintf(d->f, "*ELEMENT, TYPE=%s, ELSET=%s\n", d->poro ? "CPE4P" : "CPE4", phase_elset[ph]);
+        for (int q = 0; q < m->quad_count; q++)
+            if (m->phase[q] == ph) {
+                const int *v = &m->quad[4 * q];
+                d->quad_id[q] = ++*next_id;
+                fprintf(d->f, "%d, %d, %d, %d, %d\n", *next_id, v[0] + 1, v[1] + 1, v[2] + 1, v[3] + 1);
+            }
+    }
+    return written(d);
+}
+
+/* JPROPS of the PPCZ type (docs/uel.md): written only when the scene asks
+ * for other than the element's defaults, so default decks stay unchanged. */
+static int element_scheme_set(const struct ppcz_prep_scene *s)
+{
+    return s->integration != 0 || s->conductance != 0;
+}
+
+/* The user element's definition: 6 nodes, the PROPS and SVARS of ppcz_uel.h;
+ * active dofs 1, 2 (and 8, pore pressure) at the corners, 8 at the middle. */
+static int write_user_element(const struct deck *d)
+{
+    fprintf(d->f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=%d, COORDINATES=2, VARIABLES=%d, "
+                  "UNSYMM", PPCZ_PROP_MAX_COUNT, PPCZ_SVARS_COUNT);
+    if (element_scheme_set(d->s))
+        fprintf(d->f, ", I PROPERTIES=%d", JPROP_COUNT);
+    fprintf(d->f, "\n%s\n5, 8\n", d->poro ? "1, 2, 8" : "1, 2");
+    return written(d);
+}
+
+/* The PPCZ elements, one elset per class. */
+static int write_cohesive_elements(const struct deck *d, int *next_id)
+{
+    const struct ppcz_prep_model *m = d->m;
+    for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
+        if (m->class_count[cls] == 0)
+            continue;
+        fprintf(d->f, "** %s cohesive elements: %d\n*ELEMENT, TYPE=U1, ELSET=%s\n", class_title[cls],
+                m->class_count[cls], class_elset[cls]);
+        for (int e = 0; e < m->cohesive_count; e++)
+            if (m->cohesive_class[e] == cls) {
+                const int *v = &m->cohesive[6 * e];
+                fprintf(d->f, "%d, %d, %d, %d, %d, %d, %d\n", ++*next_id, v[0] + 1, v[1] + 1,
+                        v[2] + 1, v[3] + 1, v[4] + 1, v[5] + 1);
+            }
+    }
+    return written(d);
+}
+
+/* One *UEL PROPERTY: the PROPS, 8 a line, then the JPROPS if any. */
+static void write_properties(FILE *f, const struct ppcz_prep_scene *s, const char *elset,
+                             const double p[PPCZ_PROP_MAX_COUNT])
+{
+    fprintf(f, "*UEL PROPERTY, ELSET=%s\n", elset);
+    for (int i = 0; i < PPCZ_PROP_MAX_COUNT; i++)
+        fprintf(f, i % 8 == 7 || i == PPCZ_PROP_MAX_COUNT - 1 ? "%.10g\n" : "%.10g, ", p[i]);
+    if (element_scheme_set(s)) {
+        int jprops[JPROP_COUNT];
+        jprops[PPCZ_JPROP_INTEGRATION] = s->integration ? PPCZ_INTEGRATION_GAUSS
+                                                        : PPCZ_INTEGRATION_NODAL;
+        jprops[PPCZ_JPROP_CONDUCTANCE] = s->conductance ? PPCZ_CONDUCTANCE_ELEMENT
+                                                        : PPCZ_CONDUCTANCE_POINT;
+        for (int i = 0; i < JPROP_COUNT; i++)
+            fprintf(f, i == JPROP_COUNT - 1 ? "%d\n" : "%d, ", jprops[i]);
+    }
+}
+
+/* The well: one PPCZ element on each wall face, between the quad's face
+ * (top) and fixed ghost nodes (bottom), its fluid nodes the injection node.
+ * The well fluid so pushes the wall at the injection pressure, and the
+ * wall's motion is the well's storage. */
+static int write_well_fluid(const struct deck *d, int *next_id)
+{
+    const struct ppcz_prep_model *m = d->m;
+    if (!d->well)
+        return 0;
+    fprintf(d->f, "** wellbore fluid elements (the well, not fractures): %d\n"
+                  "*ELEMENT, TYPE=U1, ELSET=%s\n", m->wall_face_count, PPCZ_ELSET_COH_WELLBORE);
+    for (int i = 0; i < m->wall_face_count; i++) {
+        const int *v = &m->quad[4 * m->wall_face[2 * i]];
+        int k = m->wall_face[2 * i + 1];
+        int a = v[k] + 1, b = v[(k + 1) % 4] + 1, ghost = m->node_count + 2 * i + 1;
+        int inj = m->injection_node + 1;
+        fprintf(d->f, "%d, %d, %d, %d, %d, %d, %d\n", ++*next_id, ghost, ghost + 1, b, a, inj, inj);
+    }
+    /* Traction-free at once: negligible stiffness, strength and energy;
+     * no leak-off (the wall's leak-off is the fractures'). */
+    double p[PPCZ_PROP_MAX_COUNT];
+    ppcz_prep_cohesive_properties(d->s, PPCZ_COH_MATRIX, m->mesh_size, p);
+    p[PPCZ_PROP_KN] = p[PPCZ_PROP_KS] = 1.0;
+    p[PPCZ_PROP_TN0] = p[PPCZ_PROP_TS0] = 1e-3;
+    p[PPCZ_PROP_GIC] = p[PPCZ_PROP_GIIC] = 1e-6;
+    p[PPCZ_PROP_CT] = p[PPCZ_PROP_CB] = 0.0;
+    p[PPCZ_PROP_ZETA] = 0.0;
+    p[PPCZ_PROP_DMAX] = 1.0;
+    write_properties(d->f, d->s, PPCZ_ELSET_COH_WELLBORE, p);
+    return written(d);
+}
+
+static int write_cohesive_properties(const struct deck *d)
+{
+    for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
+        double p[PPCZ_PROP_MAX_COUNT];
+        if (d->m->class_count[cls] == 0)
+            continue;
+        ppcz_prep_cohesive_properties(d->s, cls, d->m->mesh_size, p);
+        fputs("** Kn Ks tn0 ts0 GIc GIIc eta mu / n' ct cb g0 zeta thick p_far Dmax\n", d->f);
+        write_properties(d->f, d->s, class_elset[cls], p);
+    }
+    return written(d);
+}
+
+/* Node sets by role: bulk and fracture fluid (ranges), the faces, the
+ * injection node, the ghosts, the fracture outlet. */
+static int write_node_sets(const struct deck *d)
+{
+    const struct ppcz_prep_model *m = d->m;
+    const int nb = m->bulk_node_count, n = m->node_count;
+    FILE *f = d->f;
+    fprintf(f, "*NSET, NSET=%s, GENERATE\n1, %d, 1\n", PPCZ_NSET_BULK, nb);
+    if (n > nb)
+        fprintf(f, "*NSET, NSET=%s, GENERATE\n%d, %d, 1\n", PPCZ_NSET_FRACTURE_FLUID, nb + 1, n);
+    write_nset_flag(f, m, PPCZ_NSET_LEFT, PPCZ_ON_LEFT);
+    write_nset_flag(f, m, PPCZ_NSET_RIGHT, PPCZ_ON_RIGHT);
+    write_nset_flag(f, m, PPCZ_NSET_BOTTOM, PPCZ_ON_BOTTOM);
+    write_nset_flag(f, m, PPCZ_NSET_TOP, PPCZ_ON_TOP);
+    write_nset_flag(f, m, PPCZ_NSET_OUTER, PPCZ_ON_LEFT | PPCZ_ON_RIGHT | PPCZ_ON_BOTTOM | PPCZ_ON_TOP);
+    if (m->injection_node >= 0)
+        fprintf(f, "*NSET, NSET=%s\n%d\n", PPCZ_NSET_INJECTION, m->injection_node + 1);
+    if (d->well)
+        fprintf(f, "*NSET, NSET=%s, GENERATE\n%d, %d, 1\n", PPCZ_NSET_WELL_GHOSTS, n + 1,
+                n + 2 * m->wall_face_count);
+    if (d->outlet) {
+        struct writer w = {f, 0};
+        fprintf(f, "*NSET, NSET=%s\n", PPCZ_NSET_FRACTURE_OUTLET);
+        for (int v = m->bulk_node_count; v < m->node_count; v++)
+            if (is_fracture_outlet(m, v))
+                list_item(&w, v + 1);
+        list_end(&w);
+    }
+    return written(d);
+}
+
+/* The nodes of each phase, for the void ratio (14-dof form): a node is
+ * gravel where every quad at it is gravel. */
+static int write_phase_node_sets(const struct deck *d)
+{
+    const struct ppcz_prep_model *m = d->m;
+    const int nb = m->bulk_node_count;
+    int status = 0;
+    if (!d->poro)
+        return 0;
+    int *gravel_only = ppcz_malloc((size_t)(nb ? nb : 1) * sizeof(int));
+    PPCZ_CHECK_GOTO(gravel_only, PPCZ_ERR_NOMEM, "%s: no memory for the node sets %s and %s (%d nodes)",
+                    d->path, PPCZ_NSET_MATRIX_NODES, PPCZ_NSET_GRAVEL_NODES, nb);
+    for (int v = 0; v < nb; v++)
+        gravel_only[v] = -1;
+    for (int q = 0; q < m->quad_count; q++)
+        for (int k = 0; k < 4; k++) {
+            int v = m->quad[4 * q + k];
+            gravel_only[v] = (gravel_only[v] != 0) && m->phase[q] == PPCZ_PHASE_GRAVEL;
+        }
+    for (int ph = 0; ph < 2; ph++) {
+        struct writer w = {d->f, 0};
+        if (d->phase_count[ph] == 0)
+            continue;
+        fprintf(d->f, "*NSET, NSET=%s\n", phase_nset[ph]);
+        for (int v = 0; v < nb; v++)
+            if (gravel_only[v] == ph)
+                list_item(&w, v + 1);
+        list_end(&w);
+    }
+    PPCZ_CALL_GOTO(written(d));
+done:
+    free(gravel_only);
+    return status;
+}
+
 static double void_ratio(double porosity) { return porosity / (1 - porosity); }
 
 static void write_material(FILE *f, const struct ppcz_prep_scene *s, const char *name,
@@ -160,6 +424,15 @@ static void write_material(FILE *f, const struct ppcz_prep_scene *s, const char 
             fprintf(f, "*POROUS BULK MODULI\n%.10g, %.10g\n", s->grain_bulk_modulus,
                     s->fluid_bulk_modulus);
     }
+}
+
+static int write_materials(const struct deck *d)
+{
+    if (d->phase_count[PPCZ_PHASE_MATRIX])
+        write_material(d->f, d->s, phase_elset[PPCZ_PHASE_MATRIX], &d->s->matrix);
+    if (d->phase_count[PPCZ_PHASE_GRAVEL])
+        write_material(d->f, d->s, phase_elset[PPCZ_PHASE_GRAVEL], &d->s->gravel);
+    return written(d);
 }
 
 /* Initial stress, tension positive: effective for CPE4P, total for CPE4. */
@@ -207,225 +480,104 @@ static double in_situ_wall_pressure(const struct ppcz_prep_scene *s, const struc
     return -(nx * nx * total[0] + 2 * nx * ny * total[2] + ny * ny * total[1]);
 }
 
-/* JPROPS of the PPCZ type (docs/uel.md): written only when the scene asks
- * for other than the element's defaults, so default decks stay unchanged. */
-static int element_scheme_set(const struct ppcz_prep_scene *s)
+/* Pore pressure (bulk and fracture fluid), void ratio and stress at the start. */
+static int write_initial_conditions(const struct deck *d)
 {
-    return s->integration != 0 || s->conductance != 0;
-}
-
-/* The JPROPS line: integration rule, conductance rule. */
-static void write_element_scheme(FILE *f, const struct ppcz_prep_scene *s)
-{
-    if (element_scheme_set(s))
-        fprintf(f, "%d, %d\n", s->integration ? 1 : 2, s->conductance ? 2 : 1);
-}
-
-static void write_body(FILE *f, const struct ppcz_prep_scene *s, const struct ppcz_prep_model *m,
-                       const struct ppcz_prep_deck_info *info, int *quad_id)
-{
-    const int nb = m->bulk_node_count, n = m->node_count;
-    const int poro = s->element_form == 14;
-    int phase_count[2] = {0, 0};
-    for (int q = 0; q < m->quad_count; q++)
-        phase_count[m->phase[q]]++;
-    write_header(f, s, m, info);
-    fputs("*NODE\n", f);
-    for (int v = 0; v < n; v++)
-        fprintf(f, "%d, %.12g, %.12g\n", v + 1, m->xy[2 * v], m->xy[2 * v + 1]);
-    if (has_well_fluid(m)) {
-        fputs("** ghost nodes of the wellbore fluid elements (fixed)\n", f);
-        for (int i = 0; i < m->wall_face_count; i++) {
-            const int *v = &m->quad[4 * m->wall_face[2 * i]];
-            int k = m->wall_face[2 * i + 1];
-            const double *a = &m->xy[2 * v[k]], *b = &m->xy[2 * v[(k + 1) % 4]];
-            fprintf(f, "%d, %.12g, %.12g\n%d, %.12g, %.12g\n", n + 2 * i + 1, a[0], a[1],
-                    n + 2 * i + 2, b[0], b[1]);
-        }
-    }
-    int id = 0;
-    const char *phase_name[2] = {"MATRIX", "GRAVEL"};
-    for (int ph = 0; ph < 2; ph++) {
-        if (phase_count[ph] == 0)
-            continue; /* an empty set would be an error in Abaqus */
-        fprintf(f, "*ELEMENT, TYPE=%s, ELSET=%s\n", poro ? "CPE4P" : "CPE4", phase_name[ph]);
-        for (int q = 0; q < m->quad_count; q++)
-            if (m->phase[q] == ph) {
-                const int *v = &m->quad[4 * q];
-                quad_id[q] = ++id;
-                fprintf(f, "%d, %d, %d, %d, %d\n", id, v[0] + 1, v[1] + 1, v[2] + 1, v[3] + 1);
-            }
-    }
-    fprintf(f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=16, COORDINATES=2, VARIABLES=8, "
-               "UNSYMM%s\n%s\n5, 8\n", element_scheme_set(s) ? ", I PROPERTIES=2" : "",
-            poro ? "1, 2, 8" : "1, 2");
-    for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
-        if (m->class_count[cls] == 0)
-            continue;
-        fprintf(f, "** %s cohesive elements: %d\n*ELEMENT, TYPE=U1, ELSET=%s\n", class_title[cls],
-                m->class_count[cls], class_elset[cls]);
-        for (int e = 0; e < m->cohesive_count; e++)
-            if (m->cohesive_class[e] == cls) {
-                const int *v = &m->cohesive[6 * e];
-                fprintf(f, "%d, %d, %d, %d, %d, %d, %d\n", ++id, v[0] + 1, v[1] + 1, v[2] + 1,
-                        v[3] + 1, v[4] + 1, v[5] + 1);
-            }
-    }
-    if (has_well_fluid(m)) {
-        /* The well: one PPCZ element on each wall face, between the quad's
-         * face (top) and fixed ghost nodes (bottom), its fluid nodes the
-         * injection node.  The well fluid so pushes the wall at the injection
-         * pressure, and the wall's motion is the well's storage. */
-        fprintf(f, "** wellbore fluid elements (the well, not fractures): %d\n"
-                   "*ELEMENT, TYPE=U1, ELSET=COH_WELLBORE\n", m->wall_face_count);
-        for (int i = 0; i < m->wall_face_count; i++) {
-            const int *v = &m->quad[4 * m->wall_face[2 * i]];
-            int k = m->wall_face[2 * i + 1];
-            int a = v[k] + 1, b = v[(k + 1) % 4] + 1, ghost = n + 2 * i + 1;
-            int inj = m->injection_node + 1;
-            fprintf(f, "%d, %d, %d, %d, %d, %d, %d\n", ++id, ghost, ghost + 1, b, a, inj, inj);
-        }
-        /* Traction-free at once: negligible stiffness, strength and energy;
-         * no leak-off (the wall's leak-off is the fractures'). */
-        double p[16];
-        ppcz_prep_cohesive_properties(s, PPCZ_COH_MATRIX, m->mesh_size, p);
-        p[0] = p[1] = 1.0;
-        p[2] = p[3] = 1e-3;
-        p[4] = p[5] = 1e-6;
-        p[9] = p[10] = 0.0;
-        p[12] = 0.0;
-        p[15] = 1.0;
-        fputs("*UEL PROPERTY, ELSET=COH_WELLBORE\n", f);
-        for (int i = 0; i < 16; i++)
-            fprintf(f, i % 8 == 7 ? "%.10g\n" : "%.10g, ", p[i]);
-        write_element_scheme(f, s);
-    }
-    for (int cls = 0; cls < PPCZ_COH_CLASSES; cls++) {
-        double p[16];
-        if (m->class_count[cls] == 0)
-            continue;
-        ppcz_prep_cohesive_properties(s, cls, m->mesh_size, p);
-        fprintf(f, "** Kn Ks tn0 ts0 GIc GIIc eta mu / n' ct cb g0 zeta thick p_far Dmax\n"
-                   "*UEL PROPERTY, ELSET=%s\n", class_elset[cls]);
-        for (int i = 0; i < 16; i++)
-            fprintf(f, i % 8 == 7 ? "%.10g\n" : "%.10g, ", p[i]);
-        write_element_scheme(f, s);
-    }
-    fprintf(f, "*NSET, NSET=BULK_NODES, GENERATE\n1, %d, 1\n", nb);
-    if (n > nb)
-        fprintf(f, "*NSET, NSET=FRACTURE_FLUID, GENERATE\n%d, %d, 1\n", nb + 1, n);
-    write_nset_flag(f, m, "LEFT", PPCZ_ON_LEFT);
-    write_nset_flag(f, m, "RIGHT", PPCZ_ON_RIGHT);
-    write_nset_flag(f, m, "BOTTOM", PPCZ_ON_BOTTOM);
-    write_nset_flag(f, m, "TOP", PPCZ_ON_TOP);
-    write_nset_flag(f, m, "OUTER", PPCZ_ON_LEFT | PPCZ_ON_RIGHT | PPCZ_ON_BOTTOM | PPCZ_ON_TOP);
-    if (m->injection_node >= 0)
-        fprintf(f, "*NSET, NSET=INJECTION\n%d\n", m->injection_node + 1);
-    if (has_well_fluid(m))
-        fprintf(f, "*NSET, NSET=WELL_GHOSTS, GENERATE\n%d, %d, 1\n", n + 1,
-                n + 2 * m->wall_face_count);
-    const int outlet = s->fracture_outlet && fracture_outlet_count(m) > 0;
-    if (outlet) {
-        struct writer w = {f, 0};
-        fputs("*NSET, NSET=FRACTURE_OUTLET\n", f);
-        for (int v = m->bulk_node_count; v < m->node_count; v++)
-            if (is_fracture_outlet(m, v))
-                list_item(&w, v + 1);
-        list_end(&w);
-    }
-    /* Void ratio by node: gravel where every quad at the node is gravel. */
-    int *gravel_only = malloc((size_t)(nb ? nb : 1) * sizeof(int));
-    if (poro && gravel_only) {
-        for (int v = 0; v < nb; v++)
-            gravel_only[v] = -1;
-        for (int q = 0; q < m->quad_count; q++)
-            for (int k = 0; k < 4; k++) {
-                int v = m->quad[4 * q + k];
-                gravel_only[v] = (gravel_only[v] != 0) && m->phase[q] == PPCZ_PHASE_GRAVEL;
-            }
-        for (int ph = 0; ph < 2; ph++) {
-            struct writer w = {f, 0};
-            if (phase_count[ph] == 0)
-                continue;
-            fprintf(f, "*NSET, NSET=%s_NODES\n", phase_name[ph]);
-            for (int v = 0; v < nb; v++)
-                if (gravel_only[v] == ph)
-                    list_item(&w, v + 1);
-            list_end(&w);
-        }
-    }
-    free(gravel_only);
-    if (phase_count[0])
-        write_material(f, s, "MATRIX", &s->matrix);
-    if (phase_count[1])
-        write_material(f, s, "GRAVEL", &s->gravel);
-
-    if (poro)
-        fprintf(f, "*INITIAL CONDITIONS, TYPE=PORE PRESSURE\nBULK_NODES, %.10g\n", s->pore_pressure);
-    if (n > nb)
-        fprintf(f, "*INITIAL CONDITIONS, TYPE=PORE PRESSURE\nFRACTURE_FLUID, %.10g\n", s->pore_pressure);
-    if (poro) {
+    const struct ppcz_prep_scene *s = d->s;
+    const struct ppcz_prep_model *m = d->m;
+    FILE *f = d->f;
+    if (d->poro)
+        fprintf(f, "*INITIAL CONDITIONS, TYPE=PORE PRESSURE\n%s, %.10g\n", PPCZ_NSET_BULK,
+                s->pore_pressure);
+    if (m->node_count > m->bulk_node_count)
+        fprintf(f, "*INITIAL CONDITIONS, TYPE=PORE PRESSURE\n%s, %.10g\n", PPCZ_NSET_FRACTURE_FLUID,
+                s->pore_pressure);
+    if (d->poro) {
         fputs("*INITIAL CONDITIONS, TYPE=RATIO\n", f);
-        if (phase_count[0])
-            fprintf(f, "MATRIX_NODES, %.10g\n", void_ratio(s->matrix.porosity));
-        if (phase_count[1])
-            fprintf(f, "GRAVEL_NODES, %.10g\n", void_ratio(s->gravel.porosity));
+        if (d->phase_count[PPCZ_PHASE_MATRIX])
+            fprintf(f, "%s, %.10g\n", PPCZ_NSET_MATRIX_NODES, void_ratio(s->matrix.porosity));
+        if (d->phase_count[PPCZ_PHASE_GRAVEL])
+            fprintf(f, "%s, %.10g\n", PPCZ_NSET_GRAVEL_NODES, void_ratio(s->gravel.porosity));
     }
     fprintf(f, "** %s stress, tension positive\n*INITIAL CONDITIONS, TYPE=STRESS\n",
-            poro ? "effective" : "total");
+            d->poro ? "effective" : "total");
     for (int ph = 0; ph < 2; ph++) {
         double st[4];
-        if (phase_count[ph] == 0)
+        if (d->phase_count[ph] == 0)
             continue;
         initial_stress(s, ph ? s->gravel.poisson_ratio : s->matrix.poisson_ratio, st);
-        fprintf(f, "%s, %.10g, %.10g, %.10g, %.10g\n", phase_name[ph], st[0], st[1], st[2], st[3]);
+        fprintf(f, "%s, %.10g, %.10g, %.10g, %.10g\n", phase_elset[ph], st[0], st[1], st[2], st[3]);
     }
+    return written(d);
+}
 
-    fputs("*STEP, NAME=GEOSTATIC\n*GEOSTATIC\n*BOUNDARY\nLEFT, 1, 1\nRIGHT, 1, 1\n"
-          "BOTTOM, 2, 2\nTOP, 2, 2\n", f);
-    if (poro && s->drained_boundary)
-        fprintf(f, "OUTER, 8, 8, %.10g\n", s->pore_pressure);
+/* The geostatic step: rollers on the four faces, the drained boundary, the
+ * outlet, the ghosts fixed, the wall held at the in-situ stress. */
+static int write_geostatic_step(const struct deck *d)
+{
+    const struct ppcz_prep_scene *s = d->s;
+    const struct ppcz_prep_model *m = d->m;
+    FILE *f = d->f;
+    fprintf(f, "*STEP, NAME=GEOSTATIC\n*GEOSTATIC\n*BOUNDARY\n%s, 1, 1\n%s, 1, 1\n%s, 2, 2\n%s, 2, 2\n",
+            PPCZ_NSET_LEFT, PPCZ_NSET_RIGHT, PPCZ_NSET_BOTTOM, PPCZ_NSET_TOP);
+    if (d->poro && s->drained_boundary)
+        fprintf(f, "%s, 8, 8, %.10g\n", PPCZ_NSET_OUTER, s->pore_pressure);
     /* held from the start, so a fracture reaching a face vents there */
-    if (outlet)
-        fprintf(f, "FRACTURE_OUTLET, 8, 8, %.10g\n", s->pore_pressure);
-    /* The specimen is drilled in two steps: the geostatic step holds the
-     * wellbore wall at the in-situ stress, so the initial state is in
-     * equilibrium; the drilling step then lowers the wall load to the well
-     * fluid pressure with automatic increments, so the stress concentration
-     * (and any damage it causes around the hole) builds up gradually and a
-     * cutback can mend a hard increment. */
-    const int well = has_well_fluid(m);
-    if (well) {
-        fputs("WELL_GHOSTS, 1, 2\n", f);
-        if (poro)
-            fprintf(f, "WELL_GHOSTS, 8, 8, %.10g\n", s->pore_pressure);
+    if (d->outlet)
+        fprintf(f, "%s, 8, 8, %.10g\n", PPCZ_NSET_FRACTURE_OUTLET, s->pore_pressure);
+    if (d->well) {
+        fprintf(f, "%s, 1, 2\n", PPCZ_NSET_WELL_GHOSTS);
+        if (d->poro)
+            fprintf(f, "%s, 8, 8, %.10g\n", PPCZ_NSET_WELL_GHOSTS, s->pore_pressure);
     }
     if (m->wall_face_count > 0) {
         /* The well fluid elements push with the well pressure (p0 at first);
          * the wall load adds what the in-situ stress needs beyond it. */
         fprintf(f, "** wellbore wall held at the in-situ total stress%s\n*DLOAD\n",
-                well ? " (with the well fluid's p0)" : "");
+                d->well ? " (with the well fluid's p0)" : "");
         for (int i = 0; i < m->wall_face_count; i++)
-            fprintf(f, "%d, P%d, %.10g\n", quad_id[m->wall_face[2 * i]], m->wall_face[2 * i + 1] + 1,
+            fprintf(f, "%d, P%d, %.10g\n", d->quad_id[m->wall_face[2 * i]], m->wall_face[2 * i + 1] + 1,
                     in_situ_wall_pressure(s, m, m->wall_face[2 * i], m->wall_face[2 * i + 1]) -
-                        (well ? s->pore_pressure : 0.0));
+                        (d->well ? s->pore_pressure : 0.0));
     }
     fputs("*END STEP\n", f);
-    if (m->wall_face_count > 0) {
-        fprintf(f, "*STEP, NAME=DRILLING, INC=%d\n*SOILS\n0.1, 1, 1e-05, 0.25\n"
-                   "** wellbore wall: %s\n*DLOAD\n", s->max_increments,
-                well ? "only the well fluid, at the well pressure" : "the well fluid at p0");
-        for (int i = 0; i < m->wall_face_count; i++)
-            fprintf(f, "%d, P%d, %.10g\n", quad_id[m->wall_face[2 * i]], m->wall_face[2 * i + 1] + 1,
-                    well ? 0.0 : s->pore_pressure);
-        fputs("*END STEP\n", f);
-    }
+    return written(d);
+}
+
+/* The specimen is drilled in two steps: the geostatic step holds the
+ * wellbore wall at the in-situ stress, so the initial state is in
+ * equilibrium; the drilling step then lowers the wall load to the well
+ * fluid pressure with automatic increments, so the stress concentration
+ * (and any damage it causes around the hole) builds up gradually and a
+ * cutback can mend a hard increment. */
+static int write_drilling_step(const struct deck *d)
+{
+    const struct ppcz_prep_model *m = d->m;
+    if (m->wall_face_count == 0)
+        return 0;
+    fprintf(d->f, "*STEP, NAME=DRILLING, INC=%d\n*SOILS\n0.1, 1, 1e-05, 0.25\n"
+                  "** wellbore wall: %s\n*DLOAD\n", d->s->max_increments,
+            d->well ? "only the well fluid, at the well pressure" : "the well fluid at p0");
+    for (int i = 0; i < m->wall_face_count; i++)
+        fprintf(d->f, "%d, P%d, %.10g\n", d->quad_id[m->wall_face[2 * i]], m->wall_face[2 * i + 1] + 1,
+                d->well ? 0.0 : d->s->pore_pressure);
+    fputs("*END STEP\n", d->f);
+    return written(d);
+}
+
+/* The last step: the fracture fluid held at the injection pressure, or the
+ * injection rate into the injection node. */
+static int write_injection_step(const struct deck *d)
+{
+    const struct ppcz_prep_scene *s = d->s;
+    const struct ppcz_prep_model *m = d->m;
+    FILE *f = d->f;
     if (s->injection_mode == PPCZ_INJECT_PRESSURE) {
         fprintf(f, "*STEP, NAME=PRESSURE, INC=%d, AMPLITUDE=RAMP\n*STATIC\n%.10g, 1, %.10g, %.10g\n"
-                   "*BOUNDARY\nFRACTURE_FLUID, 8, 8, %.10g\n",
+                   "*BOUNDARY\n%s, 8, 8, %.10g\n",
                 s->max_increments, fmin(1.0, s->dt_initial / s->injection_duration),
                 fmin(1.0, s->dt_min / s->injection_duration), fmin(1.0, s->dt_max / s->injection_duration),
-                s->injection_pressure);
+                PPCZ_NSET_FRACTURE_FLUID, s->injection_pressure);
     } else {
         fprintf(f, "*STEP, NAME=INJECTION, INC=%d, AMPLITUDE=STEP\n*SOILS, CONSOLIDATION, UTOL=%.10g\n"
                    "%.10g, %.10g, %.10g, %.10g\n", s->max_increments, s->utol, s->dt_initial,
@@ -435,46 +587,64 @@ static void write_body(FILE *f, const struct ppcz_prep_scene *s, const struct pp
                     s->injection_rate, s->thickness, m->injection_node + 1, s->injection_rate);
     }
     fprintf(f, "*OUTPUT, FIELD, FREQUENCY=%d\n*NODE OUTPUT\nU, POR\n*END STEP\n", s->output_frequency);
+    return written(d);
+}
+
+static int write_body(struct deck *d)
+{
+    int id = 0; /* element numbers run on through bulk, cohesive and well elements */
+    write_header(d->f, d->s, d->m, d->info);
+    PPCZ_CALL(written(d));
+    /*PARAM*/ (void)write_parameters;
+    PPCZ_CALL(write_nodes(d));
+    PPCZ_CALL(write_bulk_elements(d, &id));
+    PPCZ_CALL(write_user_element(d));
+    PPCZ_CALL(write_cohesive_elements(d, &id));
+    PPCZ_CALL(write_well_fluid(d, &id));
+    PPCZ_CALL(write_cohesive_properties(d));
+    PPCZ_CALL(write_node_sets(d));
+    PPCZ_CALL(write_phase_node_sets(d));
+    PPCZ_CALL(write_materials(d));
+    PPCZ_CALL(write_initial_conditions(d));
+    PPCZ_CALL(write_geostatic_step(d));
+    PPCZ_CALL(write_drilling_step(d));
+    return write_injection_step(d);
 }
 
 int ppcz_prep_write_deck(const struct ppcz_prep_scene *s, const struct ppcz_prep_model *m,
                          const struct ppcz_prep_deck_info *info, const char *path)
 {
+    static char buffer[1 << 20];
+    int status = 0, fd = -1;
     size_t len = strlen(path);
-    char *tmp = malloc(len + 16);
-    int *quad_id = malloc((size_t)(m->quad_count ? m->quad_count : 1) * sizeof(int));
-    if (!tmp || !quad_id) {
-        free(tmp);
-        free(quad_id);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "deck: no memory");
-    }
+    char *tmp = ppcz_malloc(len + 16);
+    int *quad_id = ppcz_malloc((size_t)(m->quad_count ? m->quad_count : 1) * sizeof(int));
+    PPCZ_CHECK_GOTO(tmp && quad_id, PPCZ_ERR_NOMEM, "%s: no memory to write the deck", path);
     snprintf(tmp, len + 16, "%s.tmp.XXXXXX", path);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        int rc = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot create the deck (temporary %s)", path, tmp);
-        free(tmp);
-        free(quad_id);
-        return rc;
-    }
+    fd = mkstemp(tmp);
+    PPCZ_CHECK_GOTO(fd >= 0, PPCZ_ERR_IO, "%s: cannot create the deck (temporary %s)", path, tmp);
     fchmod(fd, 0644);
     FILE *f = fdopen(fd, "w");
-    int rc = 0;
-    if (!f) {
+    if (!f)
         close(fd);
-        rc = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot write the deck", path);
-    } else {
-        static char buffer[1 << 20];
-        setvbuf(f, buffer, _IOFBF, sizeof buffer);
-        write_body(f, s, m, info, quad_id);
-        int bad = ferror(f);
-        if (fclose(f) != 0 || bad)
-            rc = PPCZ_FAIL(PPCZ_ERR_IO, "%s: write failed (disk full?)", path);
-    }
-    if (rc == 0 && rename(tmp, path) != 0)
-        rc = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot rename the finished deck into place", path);
-    if (rc < 0)
+    PPCZ_CHECK_GOTO(f, PPCZ_ERR_IO, "%s: cannot write the deck", path);
+    setvbuf(f, buffer, _IOFBF, sizeof buffer);
+    struct deck d = {.f = f, .path = path, .s = s, .m = m, .info = info, .quad_id = quad_id,
+                     .poro = s->element_form == 14, .well = has_well_fluid(m),
+                     .outlet = s->fracture_outlet && fracture_outlet_count(m) > 0};
+    for (int q = 0; q < m->quad_count; q++)
+        d.phase_count[m->phase[q]]++;
+    status = write_body(&d);
+    int bad = ferror(f);
+    bad |= fclose(f) != 0;
+    PPCZ_CALL_GOTO(status);
+    PPCZ_CHECK_GOTO(!bad, PPCZ_ERR_IO, "%s: write failed (disk full?)", path);
+    PPCZ_CHECK_GOTO(rename(tmp, path) == 0, PPCZ_ERR_IO,
+                    "%s: cannot rename the finished deck into place", path);
+done:
+    if (status < 0 && fd >= 0)
         unlink(tmp);
     free(tmp);
     free(quad_id);
-    return rc;
+    return status;
 }

@@ -2,29 +2,36 @@
  * cohesive insertion: counter-clockwise corners, no inverted, non-convex or
  * degenerate quad, and a quality report (scaled Jacobian, aspect ratio). */
 #include "ppcz_prep.h"
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 #include <math.h>
 #include <stdlib.h>
 
-struct ppcz_prep_mesh *ppcz_prep_mesh_alloc(int node_count, int quad_count)
+int ppcz_prep_mesh_create(int node_count, int quad_count, struct ppcz_prep_mesh **result)
 {
-    struct ppcz_prep_mesh *m = calloc(1, sizeof *m);
-    if (!m)
-        return NULL;
+    int status = 0;
+    size_t nodes = (size_t)(node_count > 0 ? node_count : 1);
+    size_t quads = (size_t)(quad_count > 0 ? quad_count : 1);
+    struct ppcz_prep_mesh *m = ppcz_calloc(1, sizeof *m);
+    *result = NULL;
+    PPCZ_CHECK_GOTO(m, PPCZ_ERR_NOMEM, "mesh: no memory for %d nodes, %d quads", node_count,
+                    quad_count);
     m->node_count = node_count;
     m->quad_count = quad_count;
-    m->xy = malloc((size_t)(node_count > 0 ? node_count : 1) * 2 * sizeof(double));
-    m->quad = malloc((size_t)(quad_count > 0 ? quad_count : 1) * 4 * sizeof(int));
-    m->phase = calloc((size_t)(quad_count > 0 ? quad_count : 1), sizeof(int));
-    m->grain = malloc((size_t)(quad_count > 0 ? quad_count : 1) * sizeof(int));
-    if (!m->xy || !m->quad || !m->phase || !m->grain) {
-        ppcz_prep_mesh_destroy(m);
-        return NULL;
-    }
+    m->xy = ppcz_malloc(nodes * 2 * sizeof(double));
+    m->quad = ppcz_malloc(quads * 4 * sizeof(int));
+    m->phase = ppcz_calloc(quads, sizeof(int));
+    m->grain = ppcz_malloc(quads * sizeof(int));
+    PPCZ_CHECK_GOTO(m->xy && m->quad && m->phase && m->grain, PPCZ_ERR_NOMEM,
+                    "mesh: no memory for %d nodes, %d quads", node_count, quad_count);
     for (int q = 0; q < quad_count; q++)
         m->grain[q] = -1;
-    return m;
+    *result = m;
+done:
+    if (status < 0)
+        ppcz_prep_mesh_destroy(m);
+    return status;
 }
 
 void ppcz_prep_mesh_destroy(struct ppcz_prep_mesh *m)
@@ -99,25 +106,19 @@ int ppcz_prep_mesh_check(struct ppcz_prep_mesh *m, double min_quality)
 
 int ppcz_prep_mesh_compact(struct ppcz_prep_mesh *m)
 {
+    int status = 0;
     size_t n_alloc = (size_t)(m->node_count > 0 ? m->node_count : 1);
-    int *map = malloc(n_alloc * sizeof(int));
-    double *xy = malloc(n_alloc * 2 * sizeof(double));
-    if (!map || !xy) {
-        free(map);
-        free(xy);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "mesh: no memory to compact %d nodes", m->node_count);
-    }
+    int *map = ppcz_malloc(n_alloc * sizeof(int));
+    double *xy = ppcz_malloc(n_alloc * 2 * sizeof(double));
+    PPCZ_CHECK_GOTO(map && xy, PPCZ_ERR_NOMEM, "mesh: no memory to compact %d nodes",
+                    m->node_count);
     for (int i = 0; i < m->node_count; i++)
         map[i] = -1;
     int n = 0;
     for (int i = 0; i < 4 * m->quad_count; i++) {
         int v = m->quad[i];
-        if (v < 0 || v >= m->node_count) {
-            free(map);
-            free(xy);
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "mesh element %d: node index %d out of range",
-                             i / 4 + 1, v + 1);
-        }
+        PPCZ_CHECK_GOTO(v >= 0 && v < m->node_count, PPCZ_ERR_INPUT,
+                        "mesh element %d: node index %d out of range", i / 4 + 1, v + 1);
         if (map[v] < 0) {
             map[v] = n;
             xy[2 * n] = m->xy[2 * v];
@@ -126,9 +127,12 @@ int ppcz_prep_mesh_compact(struct ppcz_prep_mesh *m)
         }
         m->quad[i] = map[v];
     }
-    free(map);
     free(m->xy);
     m->xy = xy;
+    xy = NULL;
     m->node_count = n;
-    return 0;
+done:
+    free(map);
+    free(xy);
+    return status;
 }

@@ -29,6 +29,9 @@ $(BUILD)/tests/prep/%: $(OBJ)/tests/prep/%.o $(TEST_REPORT_OBJ) $(PREP_A) $(COMM
 	@mkdir -p $(@D)
 	$(Q)$(CC) $(LDFLAGS) -o $@ $^ $(PREP_LIBS)
 
+# t10 counts the blocks the preprocessor holds through wrapped allocators.
+$(BUILD)/tests/prep/t10-error-paths: LDFLAGS += -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free
+
 check-prep: $(PREP_TESTS) $(PREP_BIN)
 	$(Q)scripts/run-tests $(PREP_TESTS)
 .PHONY: check-prep

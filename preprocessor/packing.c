@@ -10,6 +10,7 @@
  * smallest class at the end (targeted filling); the grading deviation this
  * causes is measured and reported. */
 #include "prep_internal.h"
+#include "ppcz_alloc.h"
 #include "ppcz_clock.h"
 #include "ppcz_error.h"
 
@@ -26,9 +27,7 @@ struct hash_grid {
 
 static void grid_destroy(struct hash_grid *g)
 {
-    if (!g->items)
-        return;
-    for (int i = 0; i < g->nx * g->ny; i++)
+    for (int i = 0; g->items && i < g->nx * g->ny; i++)
         free(g->items[i]);
     free(g->items);
     free(g->count);
@@ -47,13 +46,11 @@ static int grid_create(struct hash_grid *g, const struct ppcz_prep_scene *s, dou
     g->nx = (int)ceil(s->width / cell) + 1;
     g->ny = (int)ceil(s->height / cell) + 1;
     size_t n = (size_t)g->nx * (size_t)g->ny;
-    g->count = calloc(n, sizeof(int));
-    g->capacity = calloc(n, sizeof(int));
-    g->items = calloc(n, sizeof(int *));
-    if (!g->count || !g->capacity || !g->items) {
-        grid_destroy(g);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "packing: no memory for a %d x %d search grid", g->nx, g->ny);
-    }
+    g->count = ppcz_calloc(n, sizeof(int));
+    g->capacity = ppcz_calloc(n, sizeof(int));
+    g->items = ppcz_calloc(n, sizeof(int *));
+    PPCZ_CHECK(g->count && g->capacity && g->items, PPCZ_ERR_NOMEM,
+               "packing: no memory for a %d x %d search grid", g->nx, g->ny);
     return 0;
 }
 
@@ -78,7 +75,7 @@ static int grid_insert(struct hash_grid *g, const struct ppcz_prep_gravel *d, in
             int c = j * g->nx + i;
             if (g->count[c] == g->capacity[c]) {
                 int cap = g->capacity[c] ? 2 * g->capacity[c] : 4;
-                int *items = realloc(g->items[c], (size_t)cap * sizeof(int));
+                int *items = ppcz_realloc(g->items[c], (size_t)cap * sizeof(int));
                 if (!items)
                     return PPCZ_FAIL(PPCZ_ERR_NOMEM, "packing: no memory for the search grid");
                 g->items[c] = items;
@@ -137,7 +134,7 @@ static int add_gravel(struct packer *p, double x, double y, double r, int size_c
 {
     if (p->count == p->capacity) {
         int cap = p->capacity ? 2 * p->capacity : 1024;
-        struct ppcz_prep_gravel *g = realloc(p->gravels, (size_t)cap * sizeof *g);
+        struct ppcz_prep_gravel *g = ppcz_realloc(p->gravels, (size_t)cap * sizeof *g);
         if (!g)
             return PPCZ_FAIL(PPCZ_ERR_NOMEM, "packing: no memory for %d gravels", cap);
         p->gravels = g;
@@ -197,14 +194,13 @@ static int by_diameter_descending(const void *a, const void *b)
     return x->size_class - y->size_class;
 }
 
-/* Draw the diameters: per class up to its area target, or count in total. */
-static int draw_diameters(const struct ppcz_prep_scene *s, struct ppcz_prep_random *r, double target_area,
-                          struct drawn **out, int *out_count)
+/* Expected disk area of each class, and the number of disks it gets for
+ * its area share (relative). */
+static void class_numbers(const struct ppcz_prep_scene *s, const double *share,
+                          struct ppcz_prep_diameter_sampler *sampler, double *mean_area,
+                          double *number, double *number_total)
 {
-    struct ppcz_prep_diameter_sampler sampler[PPCZ_MAX_CLASSES];
-    double share[PPCZ_MAX_CLASSES], mean_area[PPCZ_MAX_CLASSES], number[PPCZ_MAX_CLASSES];
-    ppcz_prep_grading_class_shares(s, share);
-    double number_total = 0;
+    *number_total = 0;
     for (int c = 0; c < s->class_count; c++) {
         ppcz_prep_sampler_init(&sampler[c], s, c);
         double sum = 0;
@@ -214,12 +210,22 @@ static int draw_diameters(const struct ppcz_prep_scene *s, struct ppcz_prep_rand
         }
         mean_area[c] = sum;
         number[c] = share[c] / sum;
-        number_total += number[c];
+        *number_total += number[c];
     }
-    int capacity = 1024, n = 0;
-    struct drawn *list = malloc((size_t)capacity * sizeof *list);
-    if (!list)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "packing: no memory");
+}
+
+/* Draw the diameters: per class up to its area target, or count in total. */
+static int draw_diameters(const struct ppcz_prep_scene *s, struct ppcz_prep_random *r, double target_area,
+                          struct drawn **out, int *out_count)
+{
+    struct ppcz_prep_diameter_sampler sampler[PPCZ_MAX_CLASSES];
+    double share[PPCZ_MAX_CLASSES], mean_area[PPCZ_MAX_CLASSES], number[PPCZ_MAX_CLASSES];
+    double number_total = 0;
+    ppcz_prep_grading_class_shares(s, share);
+    class_numbers(s, share, sampler, mean_area, number, &number_total);
+    int status = 0, capacity = 1024, n = 0;
+    struct drawn *list = ppcz_malloc((size_t)capacity * sizeof *list);
+    PPCZ_CHECK_GOTO(list, PPCZ_ERR_NOMEM, "packing: no memory for %d gravels", capacity);
     for (int c = 0; c < s->class_count; c++) {
         double class_target = share[c] * target_area, area = 0;
         long class_count = s->count > 0 ? lround(s->count * number[c] / number_total) : -1;
@@ -230,13 +236,11 @@ static int draw_diameters(const struct ppcz_prep_scene *s, struct ppcz_prep_rand
                                  : area + 0.5 * mean_area[c] >= class_target)
                 break;
             if (n == capacity) {
-                capacity *= 2;
-                struct drawn *grown = realloc(list, (size_t)capacity * sizeof *list);
-                if (!grown) {
-                    free(list);
-                    return PPCZ_FAIL(PPCZ_ERR_NOMEM, "packing: no memory for %d gravels", capacity);
-                }
+                struct drawn *grown = ppcz_realloc(list, (size_t)(2 * capacity) * sizeof *list);
+                PPCZ_CHECK_GOTO(grown, PPCZ_ERR_NOMEM, "packing: no memory for %d gravels",
+                                2 * capacity);
                 list = grown;
+                capacity *= 2;
             }
             double d = ppcz_prep_sampler_draw(&sampler[c], r);
             list[n++] = (struct drawn){d, c};
@@ -246,7 +250,10 @@ static int draw_diameters(const struct ppcz_prep_scene *s, struct ppcz_prep_rand
     qsort(list, (size_t)n, sizeof *list, by_diameter_descending);
     *out = list;
     *out_count = n;
-    return 0;
+    list = NULL;
+done:
+    free(list);
+    return status;
 }
 
 static int smallest_class(const struct ppcz_prep_scene *s)
@@ -256,6 +263,27 @@ static int smallest_class(const struct ppcz_prep_scene *s)
         if (s->class_max[c] < s->class_max[best])
             best = c;
     return best;
+}
+
+/* Draw the diameters and place them, largest first; *placed_area adds up. */
+static int place_drawn(struct packer *p, struct ppcz_prep_packing *out, double target_area,
+                       double *placed_area)
+{
+    int status = 0, n = 0;
+    struct drawn *list = NULL;
+    PPCZ_CALL_GOTO(draw_diameters(p->scene, &p->random, target_area, &list, &n));
+    for (int k = 0; k < n; k++) {
+        double x, y, r = 0.5 * list[k].diameter;
+        if (try_place(p, r, &x, &y)) {
+            PPCZ_CALL_GOTO(add_gravel(p, x, y, r, list[k].size_class));
+            *placed_area += PPCZ_PI * r * r;
+        } else {
+            out->rejected++;
+        }
+    }
+done:
+    free(list);
+    return status;
 }
 
 static int pack(struct packer *p, struct ppcz_prep_packing *out)
@@ -270,24 +298,8 @@ static int pack(struct packer *p, struct ppcz_prep_packing *out)
         inclusion_area += 0.25 * PPCZ_PI * s->inclusion[i][2] * s->inclusion[i][2];
     double target_area = fmax(0, s->fraction * out->specimen_area - inclusion_area);
 
-    struct drawn *list = NULL;
-    int n = 0;
-    PPCZ_CALL(draw_diameters(s, &p->random, target_area, &list, &n));
     double placed_area = 0;
-    for (int k = 0; k < n; k++) {
-        double x, y, r = 0.5 * list[k].diameter;
-        if (try_place(p, r, &x, &y)) {
-            int rc = add_gravel(p, x, y, r, list[k].size_class);
-            if (rc < 0) {
-                free(list);
-                return rc;
-            }
-            placed_area += PPCZ_PI * r * r;
-        } else {
-            out->rejected++;
-        }
-    }
-    free(list);
+    PPCZ_CALL(place_drawn(p, out, target_area, &placed_area));
     if (s->count > 0)
         return 0;
     /* Targeted filling: what the larger classes could not place goes to the
@@ -330,14 +342,45 @@ double ppcz_prep_packing_grading_deviation(const struct ppcz_prep_scene *s, cons
     return worst;
 }
 
+/* The packing's totals: fraction, gravels and area per class, deviation. */
+static void summarize(const struct ppcz_prep_scene *s, struct ppcz_prep_packing *out)
+{
+    double area = 0;
+    for (int k = 0; k < out->count; k++) {
+        const struct ppcz_prep_gravel *g = &out->gravels[k];
+        area += PPCZ_PI * g->radius * g->radius;
+        if (g->size_class >= 0) {
+            out->per_class[g->size_class]++;
+            out->class_area[g->size_class] += PPCZ_PI * g->radius * g->radius;
+        }
+    }
+    out->achieved_fraction = area / out->specimen_area;
+    out->max_grading_deviation = ppcz_prep_packing_grading_deviation(s, out);
+}
+
+/* A count that did not fit, or a fraction missed by more than 1 point. */
+static int check_target(const struct ppcz_prep_scene *s, const struct ppcz_prep_packing *out)
+{
+    PPCZ_CHECK(!(s->count > 0 && out->rejected > 0), PPCZ_ERR_INPUT,
+               "%s = %d: only %d gravels fit (min gap %g m); lower the count or the gap",
+               ppcz_prep_scene_origin(s, "packing", "count"), s->count, s->count - out->rejected,
+               s->min_gap);
+    PPCZ_CHECK(!(s->count == 0 && s->fraction > 0 && fabs(out->achieved_fraction - s->fraction) > 0.01),
+               PPCZ_ERR_INPUT, "%s = %.4g cannot be packed: reached %.2f %% with a min gap of %g m "
+               "(lower the fraction or the gap, or add a smaller class)",
+               ppcz_prep_scene_origin(s, "packing", "fraction"), s->fraction,
+               100 * out->achieved_fraction, s->min_gap);
+    return 0;
+}
+
 int ppcz_prep_packing_create(const struct ppcz_prep_scene *s, struct ppcz_prep_packing **result)
 {
     double t0 = ppcz_clock_seconds();
-    *result = NULL;
-    struct ppcz_prep_packing *out = calloc(1, sizeof *out);
+    int status = 0;
     struct packer p = {.scene = s, .wellbore_radius = 0.5 * s->wellbore_diameter};
-    if (!out)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "packing: no memory");
+    struct ppcz_prep_packing *out = ppcz_calloc(1, sizeof *out);
+    *result = NULL;
+    PPCZ_CHECK_GOTO(out, PPCZ_ERR_NOMEM, "packing: no memory");
     out->specimen_area = s->width * s->height - PPCZ_PI * p.wellbore_radius * p.wellbore_radius;
     out->target_fraction = s->count > 0 ? 0 : s->fraction;
     ppcz_prep_random_seed(&p.random, s->seed);
@@ -348,45 +391,21 @@ int ppcz_prep_packing_create(const struct ppcz_prep_scene *s, struct ppcz_prep_p
         smallest = fmin(smallest, s->inclusion[i][2]);
     if (smallest > 1e299)
         smallest = fmin(s->width, s->height) / 4;
-    int rc = grid_create(&p.grid, s, smallest + s->min_gap);
-    if (rc == 0)
-        rc = pack(&p, out);
-    grid_destroy(&p.grid);
-    if (rc < 0) {
-        free(p.gravels);
-        free(out);
-        return rc;
-    }
+    PPCZ_CALL_GOTO(grid_create(&p.grid, s, smallest + s->min_gap));
+    PPCZ_CALL_GOTO(pack(&p, out));
     out->gravels = p.gravels;
     out->count = p.count;
-    double area = 0;
-    for (int k = 0; k < p.count; k++) {
-        const struct ppcz_prep_gravel *g = &p.gravels[k];
-        area += PPCZ_PI * g->radius * g->radius;
-        if (g->size_class >= 0) {
-            out->per_class[g->size_class]++;
-            out->class_area[g->size_class] += PPCZ_PI * g->radius * g->radius;
-        }
-    }
-    out->achieved_fraction = area / out->specimen_area;
-    out->max_grading_deviation = ppcz_prep_packing_grading_deviation(s, out);
+    p.gravels = NULL;
+    summarize(s, out);
     out->seconds = ppcz_clock_seconds() - t0;
-    if (s->count > 0 && out->rejected > 0) {
-        rc = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s = %d: only %d gravels fit (min gap %g m); "
-                       "lower the count or the gap", ppcz_prep_scene_origin(s, "packing", "count"),
-                       s->count, s->count - out->rejected, s->min_gap);
-    } else if (s->count == 0 && s->fraction > 0 && fabs(out->achieved_fraction - s->fraction) > 0.01) {
-        rc = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s = %.4g cannot be packed: reached %.2f %% with a "
-                       "min gap of %g m (lower the fraction or the gap, or add a smaller class)",
-                       ppcz_prep_scene_origin(s, "packing", "fraction"), s->fraction,
-                       100 * out->achieved_fraction, s->min_gap);
-    }
-    if (rc < 0) {
-        ppcz_prep_packing_destroy(out);
-        return rc;
-    }
+    PPCZ_CALL_GOTO(check_target(s, out));
     *result = out;
-    return 0;
+done:
+    grid_destroy(&p.grid);
+    free(p.gravels);
+    if (status < 0)
+        ppcz_prep_packing_destroy(out);
+    return status;
 }
 
 void ppcz_prep_packing_destroy(struct ppcz_prep_packing *packing)

@@ -18,6 +18,8 @@
 #ifndef PPCZ_PREP_H
 #define PPCZ_PREP_H
 
+#include "ppcz_uel.h"
+
 #include <stdint.h>
 
 #define PPCZ_PI 3.14159265358979323846
@@ -197,7 +199,9 @@ struct ppcz_prep_mesh {
     double seconds;
 };
 
-struct ppcz_prep_mesh *ppcz_prep_mesh_alloc(int node_count, int quad_count);
+/* A mesh of node_count nodes and quad_count quads, coordinates and corners
+ * unset, every quad matrix (grain -1). */
+int ppcz_prep_mesh_create(int node_count, int quad_count, struct ppcz_prep_mesh **mesh);
 void ppcz_prep_mesh_destroy(struct ppcz_prep_mesh *mesh);
 /* Orient every quad counter-clockwise, then measure quality; refuse inverted,
  * non-convex or degenerate quads (scaled Jacobian below min_quality). */
@@ -264,8 +268,8 @@ struct ppcz_prep_deck_info {
 /* Write the deck to path through a temporary file renamed at the end. */
 int ppcz_prep_write_deck(const struct ppcz_prep_scene *scene, const struct ppcz_prep_model *model,
                          const struct ppcz_prep_deck_info *info, const char *path);
-/* The 16 PPCZ properties of one cohesive class (uel/ppcz_uel.h order). */
+/* The PROPS of one cohesive class, by the indices of uel/ppcz_uel.h. */
 void ppcz_prep_cohesive_properties(const struct ppcz_prep_scene *scene, int cohesive_class,
-                                   double mesh_size, double props[16]);
+                                   double mesh_size, double props[PPCZ_PROP_MAX_COUNT]);
 
 #endif

@@ -17,8 +17,13 @@ struct ppcz_prep_diameter_sampler {
     double diameter[PPCZ_PREP_SAMPLER_POINTS];
     double cumulative[PPCZ_PREP_SAMPLER_POINTS]; /* number share below diameter[i], 0..1 */
 };
-void ppcz_prep_sampler_init(struct ppcz_prep_diameter_sampler *sampler, const struct ppcz_prep_scene *scene,
-                            int size_class);
-double ppcz_prep_sampler_draw(const struct ppcz_prep_diameter_sampler *sampler, struct ppcz_prep_random *r);
+void ppcz_prep_sampler_init(struct ppcz_prep_diameter_sampler *sampler,
+                            const struct ppcz_prep_scene *scene, int size_class);
+double ppcz_prep_sampler_draw(const struct ppcz_prep_diameter_sampler *sampler,
+                              struct ppcz_prep_random *r);
+
+/* Set one gmsh option (gmsh must be initialized): 0, or PPCZ_ERR_LIBRARY
+ * naming the option when gmsh refuses it. */
+int ppcz_prep_gmsh_set_option(const char *name, double value);
 
 #endif

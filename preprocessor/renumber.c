@@ -7,6 +7,7 @@
  * Elements are then sorted by their smallest node (cohesive: by class first).
  * METIS_OK (= 1) is translated to the ppcz convention here and nowhere else. */
 #include "ppcz_prep.h"
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 #include <metis.h>
@@ -31,10 +32,12 @@ static int by_u64(const void *a, const void *b)
 /* Build the CSR nodal graph (no self loops) from the element cliques. */
 static int nodal_graph(const struct ppcz_prep_model *m, idx_t **xadj_out, idx_t **adjncy_out)
 {
+    int status = 0;
     size_t pairs = (size_t)m->quad_count * 12 + (size_t)m->cohesive_count * 30;
-    uint64_t *edge = malloc((pairs ? pairs : 1) * sizeof *edge);
-    idx_t *xadj = calloc((size_t)m->node_count + 1, sizeof *xadj);
-    PPCZ_CHECK(edge && xadj, PPCZ_ERR_NOMEM, "renumbering: no memory for %zu graph edges", pairs);
+    uint64_t *edge = ppcz_malloc((pairs ? pairs : 1) * sizeof *edge);
+    idx_t *xadj = ppcz_calloc((size_t)m->node_count + 1, sizeof *xadj), *adjncy = NULL;
+    PPCZ_CHECK_GOTO(edge && xadj, PPCZ_ERR_NOMEM, "renumbering: no memory for %zu graph edges",
+                    pairs);
     size_t n = 0;
     for (int e = 0; e < m->quad_count; e++)
         for (int i = 0; i < 4; i++)
@@ -51,22 +54,23 @@ static int nodal_graph(const struct ppcz_prep_model *m, idx_t **xadj_out, idx_t 
     for (size_t i = 0; i < n; i++)
         if (i == 0 || edge[i] != edge[i - 1])
             edge[unique++] = edge[i];
-    idx_t *adjncy = malloc((unique ? unique : 1) * sizeof *adjncy);
-    if (!adjncy) {
-        free(edge);
-        free(xadj);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "renumbering: no memory");
-    }
+    adjncy = ppcz_malloc((unique ? unique : 1) * sizeof *adjncy);
+    PPCZ_CHECK_GOTO(adjncy, PPCZ_ERR_NOMEM, "renumbering: no memory for %zu graph edges", unique);
     for (size_t i = 0; i < unique; i++) {
         xadj[(edge[i] >> 32) + 1]++;
         adjncy[i] = (idx_t)(edge[i] & 0xffffffffu);
     }
     for (int v = 0; v < m->node_count; v++)
         xadj[v + 1] += xadj[v];
-    free(edge);
     *xadj_out = xadj;
     *adjncy_out = adjncy;
-    return 0;
+done:
+    free(edge);
+    if (status < 0) {
+        free(xadj);
+        free(adjncy);
+    }
+    return status;
 }
 
 static const int *sort_nodes;
@@ -87,18 +91,17 @@ static int by_smallest_node(const void *a, const void *b)
     return x - y;
 }
 
-/* Reorder an element array (width ints each) and a parallel int array. */
+/* Reorder an element array (width ints each) and a parallel int array by
+ * the elements' smallest node; with class_first, class by class. */
 static int reorder(int *nodes, int *attribute, int count, int width, const int *class_first)
 {
-    int *order = malloc((size_t)(count ? count : 1) * sizeof(int));
-    int *copy = malloc((size_t)(count ? count : 1) * (size_t)width * sizeof(int));
-    int *attr = malloc((size_t)(count ? count : 1) * sizeof(int));
-    if (!order || !copy || !attr) {
-        free(order);
-        free(copy);
-        free(attr);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "renumbering: no memory");
-    }
+    int status = 0;
+    size_t n = (size_t)(count ? count : 1);
+    int *order = ppcz_malloc(n * sizeof(int));
+    int *copy = ppcz_malloc(n * (size_t)width * sizeof(int));
+    int *attr = ppcz_malloc(n * sizeof(int));
+    PPCZ_CHECK_GOTO(order && copy && attr, PPCZ_ERR_NOMEM, "renumbering: no memory for %d elements",
+                    count);
     for (int i = 0; i < count; i++)
         order[i] = i;
     sort_nodes = nodes;
@@ -114,96 +117,117 @@ static int reorder(int *nodes, int *attribute, int count, int width, const int *
             }
     memcpy(nodes, copy, (size_t)count * (size_t)width * sizeof(int));
     memcpy(attribute, attr, (size_t)count * sizeof(int));
+done:
     free(order);
     free(copy);
     free(attr);
-    return 0;
+    return status;
+}
+
+/* Apply new_of_old to the nodes and everything that refers to them. */
+static int apply_node_order(struct ppcz_prep_model *m, const int *new_of_old)
+{
+    int status = 0;
+    size_t n = (size_t)m->node_count;
+    double *xy = ppcz_malloc(n * 2 * sizeof(double));
+    int *flags = ppcz_malloc(n * sizeof(int));
+    PPCZ_CHECK_GOTO(xy && flags, PPCZ_ERR_NOMEM, "renumbering: no memory for %d nodes",
+                    m->node_count);
+    for (int v = 0; v < m->node_count; v++) {
+        xy[2 * new_of_old[v]] = m->xy[2 * v];
+        xy[2 * new_of_old[v] + 1] = m->xy[2 * v + 1];
+        flags[new_of_old[v]] = m->boundary_flags[v];
+    }
+    memcpy(m->xy, xy, n * 2 * sizeof(double));
+    memcpy(m->boundary_flags, flags, n * sizeof(int));
+    for (int i = 0; i < 4 * m->quad_count; i++)
+        m->quad[i] = new_of_old[m->quad[i]];
+    for (int i = 0; i < 6 * m->cohesive_count; i++)
+        m->cohesive[i] = new_of_old[m->cohesive[i]];
+    if (m->injection_node >= 0)
+        m->injection_node = new_of_old[m->injection_node];
+done:
+    free(xy);
+    free(flags);
+    return status;
+}
+
+/* The METIS nested-dissection order, bulk nodes first, then applied. */
+static int renumber_nodes(struct ppcz_prep_model *m)
+{
+    int status = 0;
+    idx_t *xadj = NULL, *adjncy = NULL, nvtxs = m->node_count, options[METIS_NOPTIONS];
+    idx_t *perm = ppcz_malloc((size_t)nvtxs * sizeof *perm);
+    idx_t *iperm = ppcz_malloc((size_t)nvtxs * sizeof *iperm);
+    int *new_of_old = ppcz_malloc((size_t)nvtxs * sizeof(int));
+    PPCZ_CHECK_GOTO(perm && iperm && new_of_old, PPCZ_ERR_NOMEM,
+                    "renumbering: no memory for %d nodes", m->node_count);
+    PPCZ_CALL_GOTO(nodal_graph(m, &xadj, &adjncy));
+    METIS_SetDefaultOptions(options);
+    options[METIS_OPTION_NUMBERING] = 0;
+    PPCZ_CALL_GOTO(metis_status(METIS_NodeND(&nvtxs, xadj, adjncy, NULL, options, perm, iperm),
+                                "NodeND"));
+    /* perm[i] is the old node at METIS position i: bulk block, then middle block. */
+    int next = 0;
+    for (int pass = 0; pass < 2; pass++)
+        for (idx_t i = 0; i < nvtxs; i++) {
+            int old = (int)perm[i];
+            if ((old < m->bulk_node_count) == (pass == 0))
+                new_of_old[old] = next++;
+        }
+    PPCZ_CALL_GOTO(apply_node_order(m, new_of_old));
+done:
+    free(xadj);
+    free(adjncy);
+    free(perm);
+    free(iperm);
+    free(new_of_old);
+    return status;
+}
+
+/* Quads: reorder, and remap the wall faces that point at them. */
+static int reorder_quads(struct ppcz_prep_model *m)
+{
+    int status = 0;
+    size_t n = (size_t)(m->quad_count ? m->quad_count : 1);
+    int *old_index = ppcz_malloc(n * sizeof(int));
+    int *new_of_old = ppcz_malloc(n * sizeof(int));
+    int *phase = ppcz_malloc(n * sizeof(int));
+    PPCZ_CHECK_GOTO(old_index && new_of_old && phase, PPCZ_ERR_NOMEM,
+                    "renumbering: no memory for %d quads", m->quad_count);
+    for (int q = 0; q < m->quad_count; q++)
+        old_index[q] = q;
+    PPCZ_CALL_GOTO(reorder(m->quad, old_index, m->quad_count, 4, NULL));
+    for (int q = 0; q < m->quad_count; q++) {
+        phase[q] = m->phase[old_index[q]];
+        new_of_old[old_index[q]] = q;
+    }
+    memcpy(m->phase, phase, (size_t)m->quad_count * sizeof(int));
+    for (int i = 0; i < m->wall_face_count; i++)
+        m->wall_face[2 * i] = new_of_old[m->wall_face[2 * i]];
+done:
+    free(old_index);
+    free(new_of_old);
+    free(phase);
+    return status;
+}
+
+static int reorder_cohesive(struct ppcz_prep_model *m)
+{
+    int status = 0;
+    int *cls = ppcz_malloc((size_t)(m->cohesive_count ? m->cohesive_count : 1) * sizeof(int));
+    PPCZ_CHECK_GOTO(cls, PPCZ_ERR_NOMEM, "renumbering: no memory for %d cohesive elements",
+                    m->cohesive_count);
+    memcpy(cls, m->cohesive_class, (size_t)m->cohesive_count * sizeof(int));
+    PPCZ_CALL_GOTO(reorder(m->cohesive, m->cohesive_class, m->cohesive_count, 6, cls));
+done:
+    free(cls);
+    return status;
 }
 
 int ppcz_prep_renumber(struct ppcz_prep_model *m)
 {
-    idx_t *xadj = NULL, *adjncy = NULL;
-    PPCZ_CALL(nodal_graph(m, &xadj, &adjncy));
-    idx_t nvtxs = m->node_count, options[METIS_NOPTIONS];
-    idx_t *perm = malloc((size_t)nvtxs * sizeof *perm), *iperm = malloc((size_t)nvtxs * sizeof *iperm);
-    int *new_of_old = malloc((size_t)nvtxs * sizeof(int));
-    double *xy = malloc((size_t)nvtxs * 2 * sizeof(double));
-    int *flags = malloc((size_t)nvtxs * sizeof(int));
-    int rc = 0;
-    if (!perm || !iperm || !new_of_old || !xy || !flags)
-        rc = PPCZ_FAIL(PPCZ_ERR_NOMEM, "renumbering: no memory for %d nodes", m->node_count);
-    if (rc == 0) {
-        METIS_SetDefaultOptions(options);
-        options[METIS_OPTION_NUMBERING] = 0;
-        rc = metis_status(METIS_NodeND(&nvtxs, xadj, adjncy, NULL, options, perm, iperm), "NodeND");
-    }
-    if (rc == 0) {
-        /* perm[i] is the old node at METIS position i: bulk block, then middle block. */
-        int next = 0;
-        for (int pass = 0; pass < 2; pass++)
-            for (idx_t i = 0; i < nvtxs; i++) {
-                int old = (int)perm[i];
-                if ((old < m->bulk_node_count) == (pass == 0))
-                    new_of_old[old] = next++;
-            }
-        for (int v = 0; v < m->node_count; v++) {
-            xy[2 * new_of_old[v]] = m->xy[2 * v];
-            xy[2 * new_of_old[v] + 1] = m->xy[2 * v + 1];
-            flags[new_of_old[v]] = m->boundary_flags[v];
-        }
-        memcpy(m->xy, xy, (size_t)nvtxs * 2 * sizeof(double));
-        memcpy(m->boundary_flags, flags, (size_t)nvtxs * sizeof(int));
-        for (int i = 0; i < 4 * m->quad_count; i++)
-            m->quad[i] = new_of_old[m->quad[i]];
-        for (int i = 0; i < 6 * m->cohesive_count; i++)
-            m->cohesive[i] = new_of_old[m->cohesive[i]];
-        if (m->injection_node >= 0)
-            m->injection_node = new_of_old[m->injection_node];
-    }
-    /* Quads: reorder, and remap the wall faces that point at them. */
-    int *quad_index = malloc((size_t)(m->quad_count ? m->quad_count : 1) * sizeof(int));
-    int *old_to_new_quad = malloc((size_t)(m->quad_count ? m->quad_count : 1) * sizeof(int));
-    if (rc == 0 && (!quad_index || !old_to_new_quad))
-        rc = PPCZ_FAIL(PPCZ_ERR_NOMEM, "renumbering: no memory");
-    if (rc == 0) {
-        for (int q = 0; q < m->quad_count; q++)
-            quad_index[q] = q;
-        int *phase_and_index = quad_index; /* carries the old index through the sort */
-        rc = reorder(m->quad, phase_and_index, m->quad_count, 4, NULL);
-    }
-    if (rc == 0) {
-        int *phase = malloc((size_t)(m->quad_count ? m->quad_count : 1) * sizeof(int));
-        if (!phase)
-            rc = PPCZ_FAIL(PPCZ_ERR_NOMEM, "renumbering: no memory");
-        else {
-            for (int q = 0; q < m->quad_count; q++) {
-                phase[q] = m->phase[quad_index[q]];
-                old_to_new_quad[quad_index[q]] = q;
-            }
-            memcpy(m->phase, phase, (size_t)m->quad_count * sizeof(int));
-            free(phase);
-            for (int i = 0; i < m->wall_face_count; i++)
-                m->wall_face[2 * i] = old_to_new_quad[m->wall_face[2 * i]];
-        }
-    }
-    if (rc == 0) {
-        int *cls = malloc((size_t)(m->cohesive_count ? m->cohesive_count : 1) * sizeof(int));
-        if (!cls)
-            rc = PPCZ_FAIL(PPCZ_ERR_NOMEM, "renumbering: no memory");
-        else {
-            memcpy(cls, m->cohesive_class, (size_t)m->cohesive_count * sizeof(int));
-            rc = reorder(m->cohesive, m->cohesive_class, m->cohesive_count, 6, cls);
-            free(cls);
-        }
-    }
-    free(quad_index);
-    free(old_to_new_quad);
-    free(perm);
-    free(iperm);
-    free(new_of_old);
-    free(xy);
-    free(flags);
-    free(xadj);
-    free(adjncy);
-    return rc;
+    PPCZ_CALL(renumber_nodes(m));
+    PPCZ_CALL(reorder_quads(m));
+    return reorder_cohesive(m);
 }

@@ -5,6 +5,7 @@
  * in (staircase interfaces); quads whose centroid is in the wellbore are
  * removed (a staircase hole).  Any packing fraction meshes. */
 #include "prep_internal.h"
+#include "ppcz_alloc.h"
 #include "ppcz_clock.h"
 #include "ppcz_error.h"
 
@@ -13,9 +14,10 @@
 
 /* Grid line positions on [-half, half], symmetric about 0: cells of size h
  * while inside the core half-width, then each ratio times the previous; the
- * outer cells are scaled so the last line lands on the boundary.  Returns the
- * cell count (even), or -1 without memory.  *lines gets count + 1 values. */
-static int grid_lines(double half, double h, double core_half, double ratio, double **lines)
+ * outer cells are scaled so the last line lands on the boundary.  *cells gets
+ * the cell count (even), *lines its cells + 1 values. */
+static int grid_lines(double half, double h, double core_half, double ratio, double **lines,
+                      int *cells)
 {
     if (core_half <= 0 || core_half >= half || ratio <= 1) {
         core_half = half;
@@ -33,9 +35,8 @@ static int grid_lines(double half, double h, double core_half, double ratio, dou
     }
     double scale = outer ? (half - core_half) / length : 1;
     int n = uniform + outer;
-    double *x = malloc((size_t)(2 * n + 1) * sizeof(double));
-    if (!x)
-        return -1;
+    double *x = ppcz_malloc((size_t)(2 * n + 1) * sizeof(double));
+    PPCZ_CHECK(x, PPCZ_ERR_NOMEM, "structured mesh: no memory for %d grid lines", 2 * n + 1);
     x[n] = 0;
     size = hu;
     for (int i = 1; i <= n; i++) {
@@ -46,7 +47,8 @@ static int grid_lines(double half, double h, double core_half, double ratio, dou
     for (int i = 0; i < n; i++)
         x[i] = -x[2 * n - i];
     *lines = x;
-    return 2 * n;
+    *cells = 2 * n;
+    return 0;
 }
 
 /* The cell [lines[i], lines[i+1]] holding x, clamped to [0, n-1]. */
@@ -63,28 +65,9 @@ static int cell_below(const double *lines, int n, double x)
     return lo;
 }
 
-int ppcz_prep_structured_mesh(const struct ppcz_prep_scene *s, const struct ppcz_prep_packing *packing,
-                              struct ppcz_prep_mesh **result)
+/* The nodes at the grid line crossings, the quads between them. */
+static void fill_grid(struct ppcz_prep_mesh *m, const double *gx, int nx, const double *gy, int ny)
 {
-    double t0 = ppcz_clock_seconds();
-    *result = NULL;
-    /* Symmetric lines put grid lines through the centre (KGD and Sneddon lines). */
-    double *gx = NULL, *gy = NULL;
-    int nx = grid_lines(0.5 * s->width, s->mesh_size, 0.5 * s->core_width, s->growth_ratio, &gx);
-    int ny = grid_lines(0.5 * s->height, s->mesh_size, 0.5 * s->core_height, s->growth_ratio, &gy);
-    if (nx < 0 || ny < 0 || (double)nx * ny >= 2e8) {
-        free(gx);
-        free(gy);
-        return PPCZ_FAIL(nx < 0 || ny < 0 ? PPCZ_ERR_NOMEM : PPCZ_ERR_INPUT,
-                         "%s: %d x %d quads is too many (or no memory)",
-                         ppcz_prep_scene_origin(s, "mesh", "size_m"), nx, ny);
-    }
-    struct ppcz_prep_mesh *m = ppcz_prep_mesh_alloc((nx + 1) * (ny + 1), nx * ny);
-    if (!m) {
-        free(gx);
-        free(gy);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "structured mesh: no memory for %d x %d quads", nx, ny);
-    }
     for (int j = 0; j <= ny; j++)
         for (int i = 0; i <= nx; i++) {
             m->xy[2 * (j * (nx + 1) + i)] = gx[i];
@@ -98,7 +81,12 @@ int ppcz_prep_structured_mesh(const struct ppcz_prep_scene *s, const struct ppcz
             v[2] = n0 + nx + 2;
             v[3] = n0 + nx + 1;
         }
-    /* Phase by centroid: visit only the cells under each gravel. */
+}
+
+/* Phase by centroid: visit only the cells under each gravel. */
+static void mark_gravel(struct ppcz_prep_mesh *m, const struct ppcz_prep_packing *packing,
+                        const double *gx, int nx, const double *gy, int ny)
+{
     for (int k = 0; packing && k < packing->count; k++) {
         const struct ppcz_prep_gravel *g = &packing->gravels[k];
         int i0 = cell_below(gx, nx, g->x - g->radius), i1 = cell_below(gx, nx, g->x + g->radius);
@@ -112,31 +100,55 @@ int ppcz_prep_structured_mesh(const struct ppcz_prep_scene *s, const struct ppcz
                 }
             }
     }
-    if (s->wellbore_diameter > 0) {
-        int kept = 0;
-        for (int q = 0; q < m->quad_count; q++) {
-            int i = q % nx, j = q / nx;
-            double cx = 0.5 * (gx[i] + gx[i + 1]), cy = 0.5 * (gy[j] + gy[j + 1]);
-            if (hypot(cx - s->wellbore_x, cy - s->wellbore_y) < 0.5 * s->wellbore_diameter)
-                continue;
-            for (int c = 0; c < 4; c++)
-                m->quad[4 * kept + c] = m->quad[4 * q + c];
-            m->phase[kept] = m->phase[q];
-            m->grain[kept] = m->grain[q];
-            kept++;
-        }
-        m->quad_count = kept;
+}
+
+/* Remove the quads whose centroid is in the wellbore (a staircase hole). */
+static void drill_wellbore(struct ppcz_prep_mesh *m, const struct ppcz_prep_scene *s,
+                           const double *gx, int nx, const double *gy)
+{
+    int kept = 0;
+    for (int q = 0; q < m->quad_count; q++) {
+        int i = q % nx, j = q / nx;
+        double cx = 0.5 * (gx[i] + gx[i + 1]), cy = 0.5 * (gy[j] + gy[j + 1]);
+        if (hypot(cx - s->wellbore_x, cy - s->wellbore_y) < 0.5 * s->wellbore_diameter)
+            continue;
+        for (int c = 0; c < 4; c++)
+            m->quad[4 * kept + c] = m->quad[4 * q + c];
+        m->phase[kept] = m->phase[q];
+        m->grain[kept] = m->grain[q];
+        kept++;
     }
-    free(gx);
-    free(gy);
-    int rc = ppcz_prep_mesh_compact(m);
-    if (rc == 0)
-        rc = ppcz_prep_mesh_check(m, s->min_quality);
-    if (rc < 0) {
-        ppcz_prep_mesh_destroy(m);
-        return rc;
-    }
+    m->quad_count = kept;
+}
+
+int ppcz_prep_structured_mesh(const struct ppcz_prep_scene *s, const struct ppcz_prep_packing *packing,
+                              struct ppcz_prep_mesh **result)
+{
+    double t0 = ppcz_clock_seconds();
+    int status = 0, nx = 0, ny = 0;
+    double *gx = NULL, *gy = NULL;
+    struct ppcz_prep_mesh *m = NULL;
+    *result = NULL;
+    /* Symmetric lines put grid lines through the centre (KGD and Sneddon lines). */
+    PPCZ_CALL_GOTO(grid_lines(0.5 * s->width, s->mesh_size, 0.5 * s->core_width, s->growth_ratio,
+                              &gx, &nx));
+    PPCZ_CALL_GOTO(grid_lines(0.5 * s->height, s->mesh_size, 0.5 * s->core_height,
+                              s->growth_ratio, &gy, &ny));
+    PPCZ_CHECK_GOTO((double)nx * ny < 2e8, PPCZ_ERR_INPUT, "%s: %d x %d quads is too many",
+                    ppcz_prep_scene_origin(s, "mesh", "size_m"), nx, ny);
+    PPCZ_CALL_GOTO(ppcz_prep_mesh_create((nx + 1) * (ny + 1), nx * ny, &m));
+    fill_grid(m, gx, nx, gy, ny);
+    mark_gravel(m, packing, gx, nx, gy, ny);
+    if (s->wellbore_diameter > 0)
+        drill_wellbore(m, s, gx, nx, gy);
+    PPCZ_CALL_GOTO(ppcz_prep_mesh_compact(m));
+    PPCZ_CALL_GOTO(ppcz_prep_mesh_check(m, s->min_quality));
     m->seconds = ppcz_clock_seconds() - t0;
     *result = m;
-    return 0;
+done:
+    free(gx);
+    free(gy);
+    if (status < 0)
+        ppcz_prep_mesh_destroy(m);
+    return status;
 }

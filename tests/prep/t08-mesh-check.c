@@ -9,8 +9,8 @@
 /* One quad from four points. */
 static struct ppcz_prep_mesh *one_quad(const double p[8])
 {
-    struct ppcz_prep_mesh *m = ppcz_prep_mesh_alloc(4, 1);
-    if (!m)
+    struct ppcz_prep_mesh *m = NULL;
+    if (ppcz_prep_mesh_create(4, 1, &m) < 0)
         return NULL;
     memcpy(m->xy, p, 8 * sizeof(double));
     for (int k = 0; k < 4; k++)

@@ -595,7 +595,7 @@ static int write_body(struct deck *d)
     int id = 0; /* element numbers run on through bulk, cohesive and well elements */
     write_header(d->f, d->s, d->m, d->info);
     PPCZ_CALL(written(d));
-    /*PARAM*/ (void)write_parameters;
+    PPCZ_CALL(write_parameters(d));
     PPCZ_CALL(write_nodes(d));
     PPCZ_CALL(write_bulk_elements(d, &id));
     PPCZ_CALL(write_user_element(d));

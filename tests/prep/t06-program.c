@@ -64,7 +64,8 @@ static int only_known_keywords(const char *deck)
                                   "SOLID SECTION", "MATERIAL", "ELASTIC", "PERMEABILITY",
                                   "POROUS BULK MODULI", "INITIAL CONDITIONS", "AMPLITUDE", "STEP",
                                   "STATIC", "GEOSTATIC", "SOILS", "BOUNDARY", "CFLOW", "DLOAD",
-                                  "OUTPUT", "NODE OUTPUT", "ELEMENT OUTPUT", "INCLUDE", "END STEP"};
+                                  "OUTPUT", "NODE OUTPUT", "ELEMENT OUTPUT", "INCLUDE", "END STEP",
+                                  "PARAMETER"};
     int ok = 1;
     for (const char *line = deck; *line; line = strchr(line, '\n') + 1) {
         if (line[0] == '*' && line[1] != '*') {

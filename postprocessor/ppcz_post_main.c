@@ -38,7 +38,7 @@ static void usage(FILE *out)
           "  -o DIR               also write metrics.csv (every frame) and the frame's tables to DIR\n"
           "  --damage-threshold X damage from which a cohesive element is fractured (default 0.99)\n"
           "  --deformed           measure the deformed midplane instead of the reference one\n"
-          "  --wellbore X,Y       wellbore position, m (default: from the file, else the highest PF)\n"
+          "  --wellbore X,Y       wellbore centre, m (default: the results file's, else a guess)\n"
           "  --box-range MIN,MAX[,COUNT]  box sizes of the D fit, m (default: docs/postprocessor.md)\n"
           "  --box-grid specimen  the paper's grid over the whole specimen: boxes of side/2..side/64\n"
           "                       from its lower-left corner (default: trace, the trace's own box)\n"

@@ -60,7 +60,8 @@ static int read_connectivity(const ppcz_post_h5 *file, ppcz_post_mesh *mesh)
     return check_rows(file, "/mesh/bulk", mesh->bulk, mesh->bulk_count, 4, mesh->node_count);
 }
 
-/* The deck's element numbers and element sets, where the file has them. */
+/* The deck's element numbers and element sets, where the file has them (what
+ * it allocates belongs to the mesh). */
 static int read_element_names(const ppcz_post_h5 *file, ppcz_post_mesh *mesh)
 {
     if (ppcz_post_h5_exists(file, "/mesh/cohesive_ids")) {

@@ -2,7 +2,7 @@
  * (decks/demo.ini) cut down to run in seconds: a 40 mm specimen, 4 mm mesh,
  * 4-8 mm gravel, 0.2 s of injection.  ppcz-prep writes the deck, ppcz-run
  * solves it, and ppcz-post must give the nine JSON keys with finite values, a
- * fracture, a wellbore found from the deck's joined wall, and a CSV row per
+ * fracture, the wellbore at the scene's (0, 0), and a CSV row per
  * frame; the picture scripts must draw it; scripts/study must run a
  * two-run study of it (tests/post/smoke.study). */
 #include "program_runs.h"
@@ -53,13 +53,15 @@ int main(int argc, char **argv)
     CHECK(fabs(value[5] - value[0] * value[2] - value[1] * value[3]) < 1e-9 * value[5] + 1e-15);
     CHECK(value[6] >= 0.5 && value[6] <= 2.0 && value[7] > 0 && value[7] <= 1);
 
-    /* the wellbore from the joined wall: the scene's (0, 0) */
+    /* the wellbore at the scene's (0, 0): from the results file when the deck
+     * carries the *PARAMETER block, else from the joined wall */
     snprintf(path, sizeof path, "%s/summary.txt", data);
     FILE *summary = fopen(path, "r");
     char text[2048] = "";
     if (summary) { text[fread(text, 1, sizeof text - 1, summary)] = '\0'; fclose(summary); }
     printf("%s", text);
-    CHECK(strstr(text, "from the wall joined to the injection node") != NULL);
+    CHECK(strstr(text, "m, from the wall joined to the injection node") != NULL ||
+          strstr(text, " m, from the results file") != NULL);
     const char *at = strstr(text, "wellbore (");
     double x = NAN, y = NAN;
     CHECK(at && sscanf(at, "wellbore (%lf, %lf)", &x, &y) == 2 && hypot(x, y) < 1e-9);

@@ -4,8 +4,8 @@
  * the wellbore as two wings along sigma_H (the x axis) and reach most of the
  * way to the specimen's edge, with the volume balance closed.  This guards the
  * modelling that makes it so: sigma_h read apart from sigma_H, the drilling
- * step, and the well fluid pushing the wall (without it the rock spalled
- * along the wall and L stayed at the hole's size, 0.20 m). */
+ * step, and the well fluid pushing the wall (without any of them the rock
+ * spalls along the wall and L stays at the hole's size, 0.20 m). */
 #include "program_runs.h"
 #include "test_report.h"
 

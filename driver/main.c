@@ -16,6 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "output/output.h" /* the default results and checkpoint paths */
 #include "ppcz_driver.h"
 #include "ppcz_error.h"
 
@@ -115,15 +116,15 @@ static void print_mass_balance(const ppcz_analysis *analysis)
     char vented[64] = "";
     if (v.vented != 0) /* only decks with a fracture outlet vent */
         snprintf(vented, sizeof vented, " + vented at the outlet %.6e", v.vented);
-    fprintf(stderr, "mass balance (m^3): injected %.6e = fracture %.6e + bulk storage %.6e + "
+    fprintf(stderr,
+            "mass balance (m^3): injected %.6e = fracture %.6e + bulk storage %.6e + "
             "drained %.6e%s + leaked to far field %.6e (leak-off from the fracture %.6e); "
-            "relative error %.3e\n", v.injected, v.fracture, v.bulk_storage, v.drained, vented,
-            v.far_field, v.leakoff, ppcz_volumes_balance_error(&v));
-    fprintf(stderr, "newton iterations %d (%d with the attempts cut back or repeated for UTOL), "
-            "cutbacks %d (%d by the convergence-rate check), UTOL repeats %d\n",
-            ppcz_analysis_newton_iterations(analysis), analysis->attempt_iterations,
-            ppcz_analysis_cutbacks(analysis), analysis->slow_attempts, analysis->utol_repeats);
+            "relative error %.3e\n",
+            v.injected, v.fracture, v.bulk_storage, v.drained, vented, v.far_field, v.leakoff,
+            ppcz_volumes_balance_error(&v));
     char line[512];
+    ppcz_analysis_newton_report(analysis, line, sizeof line);
+    fprintf(stderr, "%s\n", line);
     ppcz_analysis_solver_report(analysis, line, sizeof line);
     fprintf(stderr, "%s\n", line);
     ppcz_analysis_time_report(analysis, line, sizeof line);

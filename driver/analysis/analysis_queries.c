@@ -18,6 +18,15 @@ int ppcz_analysis_increment(const ppcz_analysis *a) { return a->increment; }
 int ppcz_analysis_newton_iterations(const ppcz_analysis *a) { return a->newton_iterations; }
 int ppcz_analysis_cutbacks(const ppcz_analysis *a) { return a->cutbacks; }
 
+void ppcz_analysis_newton_report(const ppcz_analysis *a, char *line, int size)
+{
+    snprintf(line, (size_t)size,
+             "newton iterations %d (%d with the attempts cut back or repeated for UTOL), "
+             "cutbacks %d (%d by the convergence-rate check), UTOL repeats %d",
+             a->newton_iterations, a->attempt_iterations, a->cutbacks, a->slow_attempts,
+             a->utol_repeats);
+}
+
 double ppcz_analysis_node_value(const ppcz_analysis *a, int node, int dof)
 {
     if (node < 0 || node >= a->model->node_count || (dof != 1 && dof != 2 && dof != 8))

@@ -39,7 +39,8 @@ static int measure_dimension(const ppcz_post_mesh *mesh, const ppcz_post_options
         ppcz_post_box_range specimen;
         ppcz_post_box_range_specimen(mesh, &specimen);
         if (!options->has_box_range) range = specimen;
-        range.anchored = 1; /* --box-range with --box-grid specimen: sizes given, corner the specimen's */
+        /* --box-range with --box-grid specimen: the sizes given, the specimen's corner */
+        range.anchored = 1;
         range.anchor[0] = specimen.anchor[0];
         range.anchor[1] = specimen.anchor[1];
     } else if (!options->has_box_range) {
@@ -63,7 +64,8 @@ static int measure_wings(const ppcz_post_options *options, ppcz_post_fracture_se
         ppcz_post_fracture_principal_direction(set, centre, metrics->direction);
     }
     PPCZ_CALL(ppcz_post_wings_split(set, centre, metrics->direction));
-    for (int w = 0; w < 2; w++) ppcz_post_wing_extent_compute(set, w + 1, centre, &metrics->wing[w]);
+    for (int w = 0; w < 2; w++)
+        ppcz_post_wing_extent_compute(set, w + 1, centre, &metrics->wing[w]);
     metrics->L1 = metrics->wing[0].length;
     metrics->H1 = metrics->wing[0].width;
     metrics->L2 = metrics->wing[1].length;

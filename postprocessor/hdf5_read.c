@@ -88,8 +88,8 @@ static int open_shaped(const ppcz_post_h5 *file, const char *path, long rows, in
                    (found_columns == columns || (columns == 0 && found_columns == 1));
     shape_text(expected, sizeof expected, rows, columns);
     PPCZ_CHECK_GOTO(shape_ok || rank != 2, PPCZ_ERR_INPUT,
-                    "%s: %s has shape [%llu,%llu], expected %s", file->name, path, (unsigned long long)dims[0], (unsigned long long)dims[1],
-                    expected);
+                    "%s: %s has shape [%llu,%llu], expected %s", file->name, path,
+                    (unsigned long long)dims[0], (unsigned long long)dims[1], expected);
     PPCZ_CHECK_GOTO(shape_ok || rank != 1, PPCZ_ERR_INPUT, "%s: %s has shape [%llu], expected %s",
                     file->name, path, (unsigned long long)dims[0], expected);
     PPCZ_CHECK_GOTO(shape_ok, PPCZ_ERR_INPUT, "%s: %s has rank %d, expected %s", file->name, path,
@@ -340,7 +340,8 @@ int ppcz_post_h5_list_groups(const ppcz_post_h5 *file, const char *path, long *c
     H5G_info_t info;
     *names = NULL;
     *count = 0;
-    PPCZ_CHECK(ppcz_post_h5_exists(file, path), PPCZ_ERR_INPUT, "%s: no group %s", file->name, path);
+    PPCZ_CHECK(ppcz_post_h5_exists(file, path), PPCZ_ERR_INPUT, "%s: no group %s", file->name,
+               path);
     PPCZ_CHECK(H5Gget_info_by_name((hid_t)file->id, path, &info, H5P_DEFAULT) >= 0,
                PPCZ_ERR_INPUT, "%s: %s is not a group", file->name, path);
     out = calloc(info.nlinks ? info.nlinks : 1, sizeof *out);

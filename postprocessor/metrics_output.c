@@ -163,8 +163,10 @@ int ppcz_post_box_counts_write_csv(const char *path, const ppcz_post_segment *se
     fputs("box_size,box_count,in_fit\n", out);
     for (int k = 0; k < box->count; k++)
         fprintf(out, "%.10g,%ld,1\n", box->box_size[k], box->box_count[k]);
-    if (count > 0 && box->count > 0)
-        PPCZ_CALL_GOTO(write_box_scan(out, segments, count, box, box->box_size[box->count - 1] / 4));
+    if (count > 0 && box->count > 0) {
+        double smallest = box->box_size[box->count - 1] / 4;
+        PPCZ_CALL_GOTO(write_box_scan(out, segments, count, box, smallest));
+    }
 done:
     closed = close_table(path, out);
     return status < 0 ? status : closed;

@@ -109,8 +109,9 @@ static int parse_command_line(int argc, char **argv, command_line *cl)
             k++;
         } else if (!strcmp(a, "--box-range")) {
             int n = parse_numbers(value, v, 3);
-            PPCZ_CHECK(n >= 2 && v[0] > 0 && v[1] > v[0] && (n < 3 || (v[2] >= 2 && v[2] <= PPCZ_POST_MAX_BOX_SIZES)),
-                       PPCZ_ERR_INPUT, "--box-range %s: need MIN,MAX[,COUNT] with 0 < MIN < MAX, "
+            int count_ok = n < 3 || (v[2] >= 2 && v[2] <= PPCZ_POST_MAX_BOX_SIZES);
+            PPCZ_CHECK(n >= 2 && v[0] > 0 && v[1] > v[0] && count_ok, PPCZ_ERR_INPUT,
+                       "--box-range %s: need MIN,MAX[,COUNT] with 0 < MIN < MAX, "
                        "2 <= COUNT <= %d", value, PPCZ_POST_MAX_BOX_SIZES);
             cl->post.has_box_range = 1;
             cl->post.box_range.min_box = v[0];
@@ -145,7 +146,8 @@ static int parse_command_line(int argc, char **argv, command_line *cl)
 
 /* A cohesive law that caps damage below the threshold would leave nothing
  * "fractured": say so rather than report an empty trace silently. */
-static void warn_if_damage_capped(const ppcz_post_mesh *mesh, const ppcz_post_frame_fields *fields,
+static void warn_if_damage_capped(const ppcz_post_mesh *mesh,
+                                  const ppcz_post_frame_fields *fields,
                                   const ppcz_post_options *options)
 {
     double largest = 0;
@@ -172,7 +174,8 @@ static int run(const command_line *cl)
     PPCZ_CALL_GOTO(ppcz_post_fracture_metrics_compute(&result->mesh, &fields, &cl->post, &wellbore,
                                                       &m, &set));
     if (cl->directory)
-        PPCZ_CALL_GOTO(ppcz_post_write_directory(cl->directory, result, index, &cl->post, &m, &set));
+        PPCZ_CALL_GOTO(ppcz_post_write_directory(cl->directory, result, index, &cl->post, &m,
+                                                 &set));
     if (m.n_fractured == 0) warn_if_damage_capped(&result->mesh, &fields, &cl->post);
     if (cl->json) ppcz_post_metrics_write_json(stdout, &m);
     else ppcz_post_metrics_write_summary(stdout, result, &result->frames[index], &cl->post, &m);

@@ -37,7 +37,8 @@ static int read_elset(const ppcz_post_h5 *file, const char *path, long count, in
     PPCZ_CHECK_GOTO(*out, PPCZ_ERR_NOMEM, "%s: no memory for %s", file->name, path);
     for (long k = 0; k < count; k++) (*out)[k] = -1;
     if (!ppcz_post_h5_exists(file, path)) goto done;
-    PPCZ_CALL_GOTO(ppcz_post_h5_read(file, path, PPCZ_POST_H5_LONG, count, 0, (void **)&index, NULL));
+    PPCZ_CALL_GOTO(ppcz_post_h5_read(file, path, PPCZ_POST_H5_LONG, count, 0, (void **)&index,
+                                     NULL));
     for (long k = 0; k < count; k++)
         (*out)[k] = index[k] >= 0 && index[k] < elset_count ? (int)index[k] : -1;
 done:
@@ -152,7 +153,8 @@ static int read_frame_list(const ppcz_post_h5 *file, ppcz_post_result *result)
         PPCZ_CALL_GOTO(read_frame_attributes(file, frame));
         result->frame_count++;
     }
-    PPCZ_CHECK_GOTO(result->frame_count > 0, PPCZ_ERR_INPUT, "%s: no frames in /frames", file->name);
+    PPCZ_CHECK_GOTO(result->frame_count > 0, PPCZ_ERR_INPUT, "%s: no frames in /frames",
+                    file->name);
     qsort(result->frames, (size_t)result->frame_count, sizeof *result->frames, compare_frames);
 done:
     for (long k = 0; k < count; k++) free(names[k]);

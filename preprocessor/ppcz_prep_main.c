@@ -2,6 +2,7 @@
  * gravel (or reads the user's geometry), meshes, inserts the cohesive
  * elements, renumbers and writes the deck, reporting each stage. */
 #include "prep_internal.h"
+#include "ppcz_alloc.h"
 #include "ppcz_clock.h"
 #include "ppcz_error.h"
 
@@ -26,81 +27,93 @@ struct options {
     int quiet;
 };
 
+static void report_packing(FILE *out, const struct ppcz_prep_scene *s,
+                           const struct ppcz_prep_packing *packing)
+{
+    char target[48] = "a count asked"; /* target_fraction is 0 then */
+    if (packing->target_fraction > 0)
+        snprintf(target, sizeof target, "target %.4f", packing->target_fraction);
+    fprintf(out, "packing: %d gravels, area fraction %.4f (%s), %d drawn found no place, "
+            "max deviation from the grading %.2f points, %.2f s\n", packing->count,
+            packing->achieved_fraction, target, packing->rejected,
+            100 * packing->max_grading_deviation, packing->seconds);
+    for (int c = 0; c < s->class_count; c++)
+        fprintf(out, "  class %d (%g-%g mm): %d gravels, %.4f of the specimen\n", c + 1,
+                1e3 * s->class_min[c], 1e3 * s->class_max[c], packing->per_class[c],
+                packing->class_area[c] / packing->specimen_area);
+}
+
+static void report_mesh(FILE *out, const struct ppcz_prep_mesh *mesh)
+{
+    int gravel = 0;
+    for (int q = 0; q < mesh->quad_count; q++)
+        gravel += mesh->phase[q] == PPCZ_PHASE_GRAVEL;
+    fprintf(out, "mesh: %d quads (matrix %d, gravel %d), %d nodes, 0 triangles; scaled Jacobian "
+            "min %.3f mean %.3f, aspect max %.2f, edges %.4g-%.4g m, %.2f s\n",
+            mesh->quad_count, mesh->quad_count - gravel, gravel, mesh->node_count,
+            mesh->min_quality, mesh->mean_quality, mesh->max_aspect, mesh->min_edge,
+            mesh->max_edge, mesh->seconds);
+}
+
+static void report_model(FILE *out, const struct ppcz_prep_model *model)
+{
+    fprintf(out, "cohesive: %d elements (matrix %d, gravel %d, interface %d) on %d interior edges; "
+            "%d nodes (%d fracture-fluid); %d wall vertices joined to injection node %d; %.2f s\n",
+            model->cohesive_count, model->class_count[0], model->class_count[1],
+            model->class_count[2], model->interior_edge_count, model->node_count,
+            model->node_count - model->bulk_node_count, model->wall_middle_count,
+            model->injection_node + 1, model->seconds);
+}
+
 static int run(const struct options *o, struct ppcz_prep_scene *s)
 {
     double t0 = ppcz_clock_seconds();
     struct ppcz_prep_packing *packing = NULL;
     struct ppcz_prep_mesh *mesh = NULL;
     struct ppcz_prep_model *model = NULL;
-    int rc = 0;
+    int status = 0;
     FILE *out = o->quiet ? NULL : stdout;
     if (!o->geometry) {
-        rc = ppcz_prep_packing_create(s, &packing);
-        if (rc == 0 && out) {
-            char target[48] = "a count asked"; /* target_fraction is 0 then */
-            if (packing->target_fraction > 0)
-                snprintf(target, sizeof target, "target %.4f", packing->target_fraction);
-            fprintf(out, "packing: %d gravels, area fraction %.4f (%s), %d drawn found no place, "
-                    "max deviation from the grading %.2f points, %.2f s\n", packing->count,
-                    packing->achieved_fraction, target, packing->rejected,
-                    100 * packing->max_grading_deviation, packing->seconds);
-            for (int c = 0; c < s->class_count; c++)
-                fprintf(out, "  class %d (%g-%g mm): %d gravels, %.4f of the specimen\n", c + 1,
-                        1e3 * s->class_min[c], 1e3 * s->class_max[c], packing->per_class[c],
-                        packing->class_area[c] / packing->specimen_area);
-        }
-        if (rc == 0 && o->geo_out) {
-            rc = ppcz_prep_write_geo(s, packing, o->geo_out);
-            if (rc == 0 && out)
+        PPCZ_CALL_GOTO(ppcz_prep_packing_create(s, &packing));
+        if (out)
+            report_packing(out, s, packing);
+        if (o->geo_out) {
+            PPCZ_CALL_GOTO(ppcz_prep_write_geo(s, packing, o->geo_out));
+            if (out)
                 fprintf(out, "geometry script: %s\n", o->geo_out);
         }
     }
-    if (rc == 0 && o->deck) {
-        if (o->geometry)
-            rc = ppcz_prep_user_mesh(s, o->geometry, &mesh);
-        else if (s->mesh_method == PPCZ_MESH_CONFORMING)
-            rc = ppcz_prep_conforming_mesh(s, packing, &mesh);
-        else
-            rc = ppcz_prep_structured_mesh(s, packing, &mesh);
-    }
-    if (rc == 0 && mesh && out) {
-        int gravel = 0;
-        for (int q = 0; q < mesh->quad_count; q++)
-            gravel += mesh->phase[q] == PPCZ_PHASE_GRAVEL;
-        fprintf(out, "mesh: %d quads (matrix %d, gravel %d), %d nodes, 0 triangles; scaled Jacobian "
-                "min %.3f mean %.3f, aspect max %.2f, edges %.4g-%.4g m, %.2f s\n",
-                mesh->quad_count, mesh->quad_count - gravel, gravel, mesh->node_count,
-                mesh->min_quality, mesh->mean_quality, mesh->max_aspect, mesh->min_edge,
-                mesh->max_edge, mesh->seconds);
-    }
-    if (rc == 0 && mesh)
-        rc = ppcz_prep_insert_cohesive(s, mesh, &model);
-    if (rc == 0 && model && s->renumber)
-        rc = ppcz_prep_renumber(model);
-    if (rc == 0 && model && out)
-        fprintf(out, "cohesive: %d elements (matrix %d, gravel %d, interface %d) on %d interior edges; "
-                "%d nodes (%d fracture-fluid); %d wall vertices joined to injection node %d; %.2f s\n",
-                model->cohesive_count, model->class_count[0], model->class_count[1],
-                model->class_count[2], model->interior_edge_count, model->node_count,
-                model->node_count - model->bulk_node_count, model->wall_middle_count,
-                model->injection_node + 1, model->seconds);
-    if (rc == 0 && model) {
-        struct ppcz_prep_deck_info info = {o->scene, o->geometry, packing, mesh};
-        rc = ppcz_prep_write_deck(s, model, &info, o->deck);
-    }
-    if (rc == 0 && out && o->deck)
+    if (!o->deck)
+        goto done;
+    if (o->geometry)
+        PPCZ_CALL_GOTO(ppcz_prep_user_mesh(s, o->geometry, &mesh));
+    else if (s->mesh_method == PPCZ_MESH_CONFORMING)
+        PPCZ_CALL_GOTO(ppcz_prep_conforming_mesh(s, packing, &mesh));
+    else
+        PPCZ_CALL_GOTO(ppcz_prep_structured_mesh(s, packing, &mesh));
+    if (out)
+        report_mesh(out, mesh);
+    PPCZ_CALL_GOTO(ppcz_prep_insert_cohesive(s, mesh, &model));
+    if (s->renumber)
+        PPCZ_CALL_GOTO(ppcz_prep_renumber(model));
+    if (out)
+        report_model(out, model);
+    struct ppcz_prep_deck_info info = {o->scene, o->geometry, packing, mesh};
+    PPCZ_CALL_GOTO(ppcz_prep_write_deck(s, model, &info, o->deck));
+    if (out)
         fprintf(out, "deck: %s, %.2f s in all\n", o->deck, ppcz_clock_seconds() - t0);
+done:
     ppcz_prep_model_destroy(model);
     ppcz_prep_mesh_destroy(mesh);
     ppcz_prep_packing_destroy(packing);
-    return rc;
+    return status;
 }
 
 int main(int argc, char **argv)
 {
     struct options o = {0};
     static struct ppcz_prep_scene scene;
-    const char **sets = calloc((size_t)argc, sizeof *sets);
+    const char **sets = ppcz_calloc((size_t)argc, sizeof *sets);
     int set_count = 0;
     if (!sets)
         return 1;

@@ -9,6 +9,7 @@
 
 #include <ini.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -216,113 +217,150 @@ static int parse_list(const char *text, double *values, int max, const char *sep
     return n;
 }
 
-/* Apply value to key k; on failure write a message into why. */
+/* A value refused: the reason goes into why (the caller adds where). */
+static int refuse(char *why, size_t why_size, const char *format, ...)
+    __attribute__((format(printf, 3, 4)));
+static int refuse(char *why, size_t why_size, const char *format, ...)
+{
+    va_list args;
+    va_start(args, format);
+    vsnprintf(why, why_size, format, args);
+    va_end(args);
+    return PPCZ_ERR_INPUT;
+}
+
+static int apply_double(const struct scene_key *key, char *base, const char *value, char *why,
+                        size_t why_size)
+{
+    double v;
+    if (!parse_double(value, &v))
+        return refuse(why, why_size, "'%s.%s' needs a number, got '%s'", key->section, key->name,
+                      value);
+    if (v < key->min || v > key->max)
+        return refuse(why, why_size, "'%s.%s' = %g is outside [%g, %g]", key->section, key->name,
+                      v, key->min, key->max);
+    *(double *)base = v * key->scale;
+    return 0;
+}
+
+static int apply_int(const struct scene_key *key, char *base, const char *value, char *why,
+                     size_t why_size)
+{
+    double v;
+    int element_form = strcmp(key->name, "element_form") == 0;
+    if (!parse_double(value, &v) || v != floor(v) || v < key->min || v > key->max ||
+        (element_form && v != 10 && v != 14))
+        return refuse(why, why_size, "'%s.%s' needs an integer in [%g, %g]%s, got '%s'",
+                      key->section, key->name, key->min, key->max,
+                      element_form ? " (10 or 14)" : "", value);
+    *(int *)base = (int)v;
+    return 0;
+}
+
+static int apply_seed(const struct scene_key *key, char *base, const char *value, char *why,
+                      size_t why_size)
+{
+    char *end;
+    unsigned long long seed = strtoull(value, &end, 10);
+    if (end == value || *end || value[0] == '-')
+        return refuse(why, why_size, "'%s.%s' needs a non-negative integer, got '%s'", key->section,
+                      key->name, value);
+    *(uint64_t *)base = seed;
+    return 0;
+}
+
+/* One of the key's '|'-separated names, any case; stores its position. */
+static int apply_enum(const struct scene_key *key, char *base, const char *value, char *why,
+                      size_t why_size)
+{
+    const char *c = key->choices;
+    for (int index = 0; *c; index++) {
+        size_t len = strcspn(c, "|");
+        if (strlen(value) == len && strncasecmp(value, c, len) == 0) {
+            *(int *)base = index;
+            return 0;
+        }
+        c += len + (c[len] == '|');
+    }
+    return refuse(why, why_size, "'%s.%s' must be one of %s, got '%s'", key->section, key->name,
+                  key->choices, value);
+}
+
+static int apply_box(const struct scene_key *key, char *base, const char *value, char *why,
+                     size_t why_size)
+{
+    double list[4];
+    if (parse_list(value, list, 4, ", \t") != 4)
+        return refuse(why, why_size, "'%s.%s' needs 4 numbers x0, y0, x1, y1, got '%s'",
+                      key->section, key->name, value);
+    memcpy(base, list, sizeof list);
+    return 0;
+}
+
+static int apply_classes(const struct scene_key *key, struct ppcz_prep_scene *s, const char *value,
+                         char *why, size_t why_size)
+{
+    double list[2 * PPCZ_MAX_CLASSES];
+    int n = parse_list(value, list, 2 * PPCZ_MAX_CLASSES, ",- \t");
+    if (n <= 0 || n % 2)
+        return refuse(why, why_size, "'%s.%s' needs diameter ranges 'min-max, min-max, ...' (at most "
+                      "%d), got '%s'", key->section, key->name, PPCZ_MAX_CLASSES, value);
+    for (int c = 0; c < n / 2; c++)
+        if (!(list[2 * c] > 0 && list[2 * c + 1] >= list[2 * c]))
+            return refuse(why, why_size, "'%s.%s': class %d needs 0 < min <= max, got %g-%g",
+                          key->section, key->name, c + 1, list[2 * c], list[2 * c + 1]);
+    s->class_count = n / 2;
+    for (int c = 0; c < n / 2; c++) {
+        s->class_min[c] = list[2 * c] * key->scale;
+        s->class_max[c] = list[2 * c + 1] * key->scale;
+    }
+    return 0;
+}
+
+static int apply_inclusions(const struct scene_key *key, struct ppcz_prep_scene *s,
+                            const char *value, char *why, size_t why_size)
+{
+    double list[3 * PPCZ_MAX_INCLUSIONS + 1];
+    int n = strlen(value) == 0 ? 0 : parse_list(value, list, 3 * PPCZ_MAX_INCLUSIONS, ",; \t");
+    if (n < 0 || n % 3)
+        return refuse(why, why_size, "'%s.%s' needs 'x y diameter; ...' triples (at most %d), got '%s'",
+                      key->section, key->name, PPCZ_MAX_INCLUSIONS, value);
+    s->inclusion_count = n / 3;
+    for (int i = 0; i < n / 3; i++) {
+        for (int j = 0; j < 3; j++)
+            s->inclusion[i][j] = list[3 * i + j] * key->scale;
+        if (!(s->inclusion[i][2] > 0))
+            return refuse(why, why_size, "'%s.%s': inclusion %d needs a positive diameter",
+                          key->section, key->name, i + 1);
+    }
+    return 0;
+}
+
+/* Apply value to key k: 0, or PPCZ_ERR_INPUT with the reason in why. */
 static int apply_key(struct ppcz_prep_scene *s, int k, const char *value, char *why, size_t why_size)
 {
     const struct scene_key *key = &keys[k];
     char *base = (char *)s + key->offset;
-    double v, list[3 * PPCZ_MAX_INCLUSIONS + 1];
-    int n;
     switch (key->kind) {
     case K_DOUBLE:
-        if (!parse_double(value, &v)) {
-            snprintf(why, why_size, "'%s.%s' needs a number, got '%s'", key->section, key->name, value);
-            return 0;
-        }
-        if (v < key->min || v > key->max) {
-            snprintf(why, why_size, "'%s.%s' = %g is outside [%g, %g]", key->section, key->name,
-                     v, key->min, key->max);
-            return 0;
-        }
-        *(double *)base = v * key->scale;
-        return 1;
+        return apply_double(key, base, value, why, why_size);
     case K_INT:
-        if (!parse_double(value, &v) || v != floor(v) || v < key->min || v > key->max ||
-            (k == find_key("cohesive", "element_form") && v != 10 && v != 14)) {
-            snprintf(why, why_size, "'%s.%s' needs an integer in [%g, %g]%s, got '%s'", key->section,
-                     key->name, key->min, key->max,
-                     strcmp(key->name, "element_form") == 0 ? " (10 or 14)" : "", value);
-            return 0;
-        }
-        *(int *)base = (int)v;
-        return 1;
-    case K_SEED: {
-        char *end;
-        unsigned long long seed = strtoull(value, &end, 10);
-        if (end == value || *end || value[0] == '-') {
-            snprintf(why, why_size, "'%s.%s' needs a non-negative integer, got '%s'", key->section,
-                     key->name, value);
-            return 0;
-        }
-        *(uint64_t *)base = seed;
-        return 1;
-    }
+        return apply_int(key, base, value, why, why_size);
+    case K_SEED:
+        return apply_seed(key, base, value, why, why_size);
     case K_STRING:
         snprintf(s->name, sizeof s->name, "%s", value);
-        return 1;
-    case K_ENUM: {
-        const char *c = key->choices;
-        for (int index = 0; *c; index++) {
-            size_t len = strcspn(c, "|");
-            if (strlen(value) == len && strncasecmp(value, c, len) == 0) {
-                *(int *)base = index;
-                return 1;
-            }
-            c += len + (c[len] == '|');
-        }
-        snprintf(why, why_size, "'%s.%s' must be one of %s, got '%s'", key->section, key->name,
-                 key->choices, value);
         return 0;
-    }
+    case K_ENUM:
+        return apply_enum(key, base, value, why, why_size);
     case K_BOX:
-        n = parse_list(value, list, 4, ", \t");
-        if (n != 4) {
-            snprintf(why, why_size, "'%s.%s' needs 4 numbers x0, y0, x1, y1, got '%s'", key->section,
-                     key->name, value);
-            return 0;
-        }
-        memcpy(base, list, 4 * sizeof(double));
-        return 1;
-    case K_CLASSES: {
-        n = parse_list(value, list, 2 * PPCZ_MAX_CLASSES, ",- \t");
-        if (n <= 0 || n % 2) {
-            snprintf(why, why_size, "'%s.%s' needs diameter ranges 'min-max, min-max, ...' (at most %d), got '%s'",
-                     key->section, key->name, PPCZ_MAX_CLASSES, value);
-            return 0;
-        }
-        for (int c = 0; c < n / 2; c++)
-            if (!(list[2 * c] > 0 && list[2 * c + 1] >= list[2 * c])) {
-                snprintf(why, why_size, "'%s.%s': class %d needs 0 < min <= max, got %g-%g",
-                         key->section, key->name, c + 1, list[2 * c], list[2 * c + 1]);
-                return 0;
-            }
-        s->class_count = n / 2;
-        for (int c = 0; c < n / 2; c++) {
-            s->class_min[c] = list[2 * c] * key->scale;
-            s->class_max[c] = list[2 * c + 1] * key->scale;
-        }
-        return 1;
-    }
+        return apply_box(key, base, value, why, why_size);
+    case K_CLASSES:
+        return apply_classes(key, s, value, why, why_size);
     case K_INCLUSIONS:
-        n = strlen(value) == 0 ? 0 : parse_list(value, list, 3 * PPCZ_MAX_INCLUSIONS, ",; \t");
-        if (n < 0 || n % 3) {
-            snprintf(why, why_size, "'%s.%s' needs 'x y diameter; ...' triples (at most %d), got '%s'",
-                     key->section, key->name, PPCZ_MAX_INCLUSIONS, value);
-            return 0;
-        }
-        s->inclusion_count = n / 3;
-        for (int i = 0; i < n / 3; i++) {
-            for (int j = 0; j < 3; j++)
-                s->inclusion[i][j] = list[3 * i + j] * key->scale;
-            if (!(s->inclusion[i][2] > 0)) {
-                snprintf(why, why_size, "'%s.%s': inclusion %d needs a positive diameter",
-                         key->section, key->name, i + 1);
-                return 0;
-            }
-        }
-        return 1;
+        return apply_inclusions(key, s, value, why, why_size);
     }
-    return 0;
+    return refuse(why, why_size, "'%s.%s': unknown kind of key", key->section, key->name);
 }
 
 /* libinih gives no line number to the handler; a reader that counts lines does. */
@@ -358,7 +396,7 @@ static int scene_handler(void *user, const char *section, const char *name, cons
         state->error_line = state->line;
         return 0;
     }
-    if (!apply_key(state->scene, k, value, why, sizeof why)) {
+    if (apply_key(state->scene, k, value, why, sizeof why) < 0) {
         snprintf(state->message, sizeof state->message, "%s", why);
         state->error_line = state->line;
         return 0;
@@ -402,7 +440,7 @@ int ppcz_prep_scene_set(struct ppcz_prep_scene *scene, const char *assignment)
         return PPCZ_FAIL(PPCZ_ERR_INPUT, "--set '%s': unknown %s '%s%s%s'", assignment,
                          known_section(section) ? "key" : "section", section,
                          known_section(section) ? "." : "", known_section(section) ? name : "");
-    if (!apply_key(scene, k, eq + 1, why, sizeof why))
+    if (apply_key(scene, k, eq + 1, why, sizeof why) < 0)
         return PPCZ_FAIL(PPCZ_ERR_INPUT, "--set: %s", why);
     key_line[k] = -1;
     return 0;

@@ -131,25 +131,24 @@ static void print_mass_balance(const ppcz_analysis *analysis)
     fprintf(stderr, "%s\n", line);
 }
 
-int main(int argc, char **argv)
+/* The command line into options, deck and -o: 0 to run, else the exit
+ * code (0 after --help is -1, an error 1). */
+static int parse_arguments(int argc, char **argv, ppcz_run_options *options, const char **deck,
+                           const char **output)
 {
-    exec_again_prepared(argv);
-    ppcz_run_options options;
-    ppcz_run_options_default(&options);
-    const char *deck = NULL, *output = NULL;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "-o") == 0 && i + 1 < argc) {
-            output = argv[++i];
+            *output = argv[++i];
         } else if (strcmp(argv[i], "--quiet") == 0) {
-            options.quiet = 1;
+            options->quiet = 1;
         } else if (strcmp(argv[i], "--uel") == 0 && i + 1 < argc) {
-            options.uel_plugin = argv[++i];
+            options->uel_plugin = argv[++i];
         } else if (strcmp(argv[i], "--ordering") == 0 && i + 1 < argc) {
             const char *o = argv[++i];
             if (strcmp(o, "metis") == 0)
-                options.ordering = PPCZ_ORDERING_METIS;
+                options->ordering = PPCZ_ORDERING_METIS;
             else if (strcmp(o, "amd") == 0)
-                options.ordering = PPCZ_ORDERING_AMD;
+                options->ordering = PPCZ_ORDERING_AMD;
             else {
                 usage(stderr);
                 return 1;
@@ -160,32 +159,72 @@ int main(int argc, char **argv)
                 usage(stderr);
                 return 1;
             }
-            options.reuse_factorization = strcmp(o, "on") == 0;
+            options->reuse_factorization = strcmp(o, "on") == 0;
         } else if (strcmp(argv[i], "--checkpoint") == 0 && i + 1 < argc) {
             char *end;
-            options.checkpoint_seconds = strtod(argv[++i], &end);
-            if (end == argv[i] || *end || !(options.checkpoint_seconds > 0)) {
+            options->checkpoint_seconds = strtod(argv[++i], &end);
+            if (end == argv[i] || *end || !(options->checkpoint_seconds > 0)) {
                 fprintf(stderr, "ppcz-run: --checkpoint %s: not a number of seconds > 0\n",
                         argv[i]);
                 return 1;
             }
         } else if (strcmp(argv[i], "--restart") == 0) {
-            options.restart = 1;
+            options->restart = 1;
         } else if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             usage(stdout);
-            return 0;
-        } else if (argv[i][0] != '-' && !deck) {
-            deck = argv[i];
+            return -1;
+        } else if (argv[i][0] != '-' && !*deck) {
+            *deck = argv[i];
         } else {
             fprintf(stderr, "ppcz-run: unknown argument %s\n", argv[i]);
             usage(stderr);
             return 1;
         }
     }
-    if (!deck) {
+    if (!*deck) {
         usage(stderr);
         return 1;
     }
+    return 0;
+}
+
+/* What the run's end tells the user: the balance, why it stopped and how to
+ * go on.  The exit code: 0 done, 1 bad input, 2 not converged, 3 stopped. */
+static int report_end(const ppcz_analysis *analysis, const ppcz_run_options *options,
+                      const char *deck, int status)
+{
+    int exit_code = 0;
+    if (status < 0) {
+        fprintf(stderr, "ppcz-run: %s\n", ppcz_error_message());
+        exit_code = status == PPCZ_ERR_NUMERIC ? 2 : 1;
+    } else if (status == PPCZ_RUN_STOPPED) {
+        exit_code = 3;
+    }
+    int ran = status == 0 || status == PPCZ_ERR_NUMERIC || status == PPCZ_RUN_STOPPED;
+    if (analysis && ran && !options->quiet)
+        print_mass_balance(analysis);
+    if (exit_code == 2 && !options->quiet)
+        fprintf(stderr,
+                "ppcz-run: not converged; %s holds the frames up to the last good "
+                "increment\n",
+                options->output_path);
+    if (exit_code == 3)
+        fprintf(stderr,
+                "ppcz-run: stopped at time %.6g; %s holds the frames so far; go on "
+                "with: ppcz-run %s -o %s --restart\n",
+                ppcz_analysis_time(analysis), options->output_path, deck, options->output_path);
+    return exit_code;
+}
+
+int main(int argc, char **argv)
+{
+    exec_again_prepared(argv);
+    ppcz_run_options options;
+    ppcz_run_options_default(&options);
+    const char *deck = NULL, *output = NULL;
+    int parsed = parse_arguments(argc, argv, &options, &deck, &output);
+    if (parsed != 0)
+        return parsed < 0 ? 0 : parsed;
     char *output_owned = output ? NULL : ppcz_results_path_with_extension(deck, ".h5");
     options.output_path = output ? output : output_owned;
     char *checkpoint = options.output_path
@@ -207,23 +246,7 @@ int main(int argc, char **argv)
                 ppcz_analysis_increment(analysis));
     if (status == 0)
         status = ppcz_analysis_run(analysis);
-    int exit_code = 0;
-    if (status < 0) {
-        fprintf(stderr, "ppcz-run: %s\n", ppcz_error_message());
-        exit_code = status == PPCZ_ERR_NUMERIC ? 2 : 1;
-    } else if (status == PPCZ_RUN_STOPPED) {
-        exit_code = 3;
-    }
-    int ran = status == 0 || status == PPCZ_ERR_NUMERIC || status == PPCZ_RUN_STOPPED;
-    if (analysis && ran && !options.quiet)
-        print_mass_balance(analysis);
-    if (exit_code == 2 && !options.quiet)
-        fprintf(stderr, "ppcz-run: not converged; %s holds the frames up to the last good "
-                "increment\n", options.output_path);
-    if (exit_code == 3)
-        fprintf(stderr, "ppcz-run: stopped at time %.6g; %s holds the frames so far; go on "
-                "with: ppcz-run %s -o %s --restart\n", ppcz_analysis_time(analysis),
-                options.output_path, deck, options.output_path);
+    int exit_code = report_end(analysis, &options, deck, status);
     ppcz_analysis_destroy(analysis);
     ppcz_model_destroy(model);
     free(output_owned);

@@ -299,10 +299,69 @@ ppcz_newton_verdict ppcz_newton_progress_judge(ppcz_newton_progress *p, int it, 
     return PPCZ_NEWTON_GOES_ON;
 }
 
+/* The residual at the trial state and its measures, each field's flux
+ * averaged with those of the accepted increments; the corrections of the
+ * last iteration are kept. */
+static void measure_iteration(ppcz_analysis *a, field_measure f[2], double *force_flux,
+                              double *flow_flux)
+{
+    for (int g = 0; g < a->dof_count; g++)
+        a->residual[g] = is_fixed(a, g) ? 0.0 : a->external[g] - a->internal[g];
+    double corrections[2] = {f[0].correction_max, f[1].correction_max};
+    gross_flux(a, a->correction); /* scratch until the solve overwrites it */
+    measure(a, f);
+    f[0].correction_max = corrections[0];
+    f[1].correction_max = corrections[1];
+    *force_flux = (a->force_scale_sum + f[0].flux_mean) / (a->scale_count + 1);
+    *flow_flux = (a->flow_scale_sum + f[1].flux_mean) / (a->scale_count + 1);
+}
+
+/* Line search, only when needed: a correction that made the residual worse
+ * (a cohesive element switching between loading and softening) is halved
+ * before the iteration goes on from there. */
+static void step_back(ppcz_analysis *a, field_measure f[2])
+{
+    for (int g = 0; g < a->dof_count; g++) {
+        a->newton_step[g] *= 0.5;
+        a->x[g] -= a->newton_step[g];
+    }
+    f[0].correction_max *= 0.5;
+    f[1].correction_max *= 0.5;
+}
+
+/* Solve for the correction to relative accuracy eta and apply it: 0 done,
+ * 1 cut back (a singular matrix), negative on a fatal error. */
+static int solve_and_correct(ppcz_analysis *a, field_measure f[2], int it, double eta)
+{
+    hold_unstiffened(a);
+    fix_rows(a);
+    dump_matrix(a);
+    int status = ppcz_solver_solve_system(a->solver, a->values, a->residual, eta, a->correction);
+    /* A trial state far from the start can make a matrix whose pivots
+     * UMFPACK cannot fit in memory; the matrix of the first iteration is
+     * near the last one factored, so running out there is real. */
+    if (status == PPCZ_ERR_NUMERIC || (status == PPCZ_ERR_NOMEM && it > 1)) {
+        if (!a->options.quiet)
+            fprintf(stderr, "ppcz-run: %s; cutting back\n", ppcz_error_message());
+        ppcz_error_clear();
+        return 1;
+    }
+    PPCZ_CALL(status);
+    f[0].correction_max = f[1].correction_max = 0;
+    for (int g = 0; g < a->dof_count; g++) {
+        a->newton_step[g] = is_fixed(a, g) ? 0.0 : a->correction[g];
+        if (is_fixed(a, g))
+            continue;
+        a->x[g] += a->correction[g];
+        int k = a->dof_field[g];
+        f[k].correction_max = fmax(f[k].correction_max, fabs(a->correction[g]));
+    }
+    return 0;
+}
+
 int ppcz_newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, int *iterations,
                      double *factor)
 {
-    int n = a->dof_count;
     ppcz_newton_first_guess(a, step, dt);
     PPCZ_CALL(ppcz_loads_apply(a, a->step_time + dt, step->period, step->amplitude_step));
     ppcz_assembly_context context = {.procedure = step->procedure,
@@ -322,15 +381,8 @@ int ppcz_newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, in
             *factor = fmax(fmin(pnewdt, 0.9), 0.05);
             return 1;
         }
-        for (int g = 0; g < n; g++)
-            a->residual[g] = is_fixed(a, g) ? 0.0 : a->external[g] - a->internal[g];
-        double corrections[2] = {f[0].correction_max, f[1].correction_max};
-        gross_flux(a, a->correction); /* scratch until the solve overwrites it */
-        measure(a, f);
-        f[0].correction_max = corrections[0];
-        f[1].correction_max = corrections[1];
-        double force_flux = (a->force_scale_sum + f[0].flux_mean) / (a->scale_count + 1);
-        double flow_flux = (a->flow_scale_sum + f[1].flux_mean) / (a->scale_count + 1);
+        double force_flux, flow_flux;
+        measure_iteration(a, f, &force_flux, &flow_flux);
         if (a->options.trace_newton)
             trace_iteration(a, it, f, force_flux, flow_flux, pnewdt);
         for (int k = 0; k < 2; k++)
@@ -358,16 +410,8 @@ int ppcz_newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, in
         last_excess = excess;
         if (verdict == PPCZ_NEWTON_DIVERGES)
             return 1;
-        /* Line search, only when needed: a correction that made the residual
-         * worse (a cohesive element switching between loading and softening)
-         * is halved before the iteration goes on from there. */
         if (verdict == PPCZ_NEWTON_STEPS_BACK) {
-            for (int g = 0; g < n; g++) {
-                a->newton_step[g] *= 0.5;
-                a->x[g] -= a->newton_step[g];
-            }
-            f[0].correction_max *= 0.5;
-            f[1].correction_max *= 0.5;
+            step_back(a, f);
             continue;
         }
         /* The accuracy asked of an iterative solve is measured as the
@@ -376,30 +420,9 @@ int ppcz_newton_increment(ppcz_analysis *a, const ppcz_step *step, double dt, in
                                f[1].residual_max / fmax(flow_flux, 1e-300));
         double eta = forcing_term(step, accuracy, last_accuracy);
         last_accuracy = accuracy;
-        hold_unstiffened(a);
-        fix_rows(a);
-        dump_matrix(a);
-        int status = ppcz_solver_solve_system(a->solver, a->values, a->residual,
-                                         eta, a->correction);
-        /* A trial state far from the start can make a matrix whose pivots
-         * UMFPACK cannot fit in memory; the matrix of the first iteration is
-         * near the last one factored, so running out there is real. */
-        if (status == PPCZ_ERR_NUMERIC || (status == PPCZ_ERR_NOMEM && it > 1)) {
-            if (!a->options.quiet)
-                fprintf(stderr, "ppcz-run: %s; cutting back\n", ppcz_error_message());
-            ppcz_error_clear();
-            return 1;
-        }
-        PPCZ_CALL(status);
-        f[0].correction_max = f[1].correction_max = 0;
-        for (int g = 0; g < n; g++) {
-            a->newton_step[g] = is_fixed(a, g) ? 0.0 : a->correction[g];
-            if (is_fixed(a, g))
-                continue;
-            a->x[g] += a->correction[g];
-            int k = a->dof_field[g];
-            f[k].correction_max = fmax(f[k].correction_max, fabs(a->correction[g]));
-        }
+        int solved = solve_and_correct(a, f, it, eta);
+        if (solved != 0)
+            return solved;
     }
     *iterations = a->options.max_iterations;
     return 1;

@@ -377,6 +377,36 @@ static int checkpoint_if_due(ppcz_analysis *a, double next_dt, int easy)
     return stop_requested ? PPCZ_RUN_STOPPED : 0;
 }
 
+/* The state a step starts from: its clock, no extrapolation across the step
+ * boundary, the time-averaged fluxes anew, and its loads. */
+static int begin_step(ppcz_analysis *a, int s)
+{
+    a->step = s + 1;
+    a->step_time = 0;
+    a->step_wall_start = ppcz_clock_seconds();
+    a->last_dt = 0;
+    a->increment = 0;
+    a->force_scale_sum = a->flow_scale_sum = 0;
+    a->scale_count = 0;
+    memset(a->held, 0, (size_t)a->dof_count);
+    return ppcz_loads_begin_step(a, s);
+}
+
+/* The next increment after one of length `used` that changed the pore
+ * pressure by `change`, the easy-th easy one in a row: automatic steps grow
+ * by 1.5 after two easy ones (or aim at 0.85 UTOL), fixed ones come back to
+ * the initial increment. */
+static double next_increment(const ppcz_step *step, double used, double change, int easy)
+{
+    if (!step->automatic)
+        return fmin(used * (easy >= 2 ? 1.5 : 1.0), step->initial_increment);
+    double grow = easy >= 2 ? 1.5 : 1.0;
+    if (step->utol > 0 && change > 0) /* aim at 0.85 UTOL per increment */
+        grow = fmin(1.5, 0.85 * step->utol / change);
+    double dt = fmin(used * fmax(grow, 0.25), step->max_increment);
+    return fmax(dt, step->min_increment);
+}
+
 /* Step s from its start, or (resume) from where a checkpoint left it. */
 static int run_step(ppcz_analysis *a, int s, int resume)
 {
@@ -387,15 +417,7 @@ static int run_step(ppcz_analysis *a, int s, int resume)
         dt = a->resume_dt;
         easy = a->resume_easy;
     } else {
-        a->step = s + 1;
-        a->step_time = 0;
-        a->step_wall_start = ppcz_clock_seconds();
-        a->last_dt = 0; /* no extrapolation across a step boundary */
-        a->increment = 0;
-        a->force_scale_sum = a->flow_scale_sum = 0;
-        a->scale_count = 0;
-        memset(a->held, 0, (size_t)a->dof_count);
-        PPCZ_CALL(ppcz_loads_begin_step(a, s));
+        PPCZ_CALL(begin_step(a, s));
     }
     a->repeat_dt = 0;
     const double eps = 1e-12 * step->period;
@@ -445,17 +467,8 @@ static int run_step(ppcz_analysis *a, int s, int resume)
         double change = step->utol > 0 ? largest_pressure_change(a) : 0;
         int last = a->step_time + used >= step->period - eps;
         PPCZ_CALL(accept_increment(a, step, used, iterations, cutbacks, last));
-        /* next increment */
         easy = cutbacks == 0 && iterations <= 4 ? easy + 1 : 0;
-        if (step->automatic) {
-            double grow = easy >= 2 ? 1.5 : 1.0;
-            if (step->utol > 0 && change > 0) /* aim at 0.85 UTOL per increment */
-                grow = fmin(1.5, 0.85 * step->utol / change);
-            dt = fmin(used * fmax(grow, 0.25), step->max_increment);
-            dt = fmax(dt, step->min_increment);
-        } else {
-            dt = fmin(used * (easy >= 2 ? 1.5 : 1.0), step->initial_increment);
-        }
+        dt = next_increment(step, used, change, easy);
         int stopped = checkpoint_if_due(a, dt, easy);
         if (stopped != 0)
             return stopped;

@@ -5,7 +5,7 @@
  *   scene.c           read the scene file and --set overrides (libinih)
  *   grading.c         Fuller curve made planar by Walraven (paper eqs 17-18)
  *   packing.c         random non-overlapping gravel disks reaching a fraction
- *   structured_mesh.c quad grid, phase by element centroid (never fails)
+ *   structured_mesh.c quad grid, phase by element centroid (any packing)
  *   gmsh_mesh.c       conforming all-quad mesh through the gmsh C API, and
  *                     a user's .geo/.msh with named physical groups
  *   geo_writer.c      the specimen as an editable gmsh .geo script
@@ -13,7 +13,10 @@
  *   cohesive.c        node duplication and cohesive insertion
  *   renumber.c        METIS nested-dissection renumbering of the nodes
  *   deck.c            the .inp deck
- * All functions that can fail return 0 or a negative PPCZ_ERR_* (ppcz_error.h).
+ *   random.c          the seedable generator (prep_internal.h)
+ * Every global name of the library starts with ppcz_prep_.  All functions
+ * that can fail return 0 or a negative PPCZ_ERR_* (ppcz_error.h) and hand
+ * back nothing then; destroy functions accept NULL.
  * Lengths are metres, stresses pascals, everywhere inside the program. */
 #ifndef PPCZ_PREP_H
 #define PPCZ_PREP_H

@@ -1,9 +1,9 @@
-/* structured_mesh.c: the fallback mesh that never fails.  A quad grid over the
- * domain, uniform, or uniform in a core band around the centre lines and
- * growing geometrically outside it (verification scenes: fine along the crack,
- * coarse far away); each quad takes the phase of the gravel its centroid lies
- * in (staircase interfaces); quads whose centroid is in the wellbore are
- * removed (a staircase hole).  Any packing fraction meshes. */
+/* structured_mesh.c: the fallback mesh, which meshes any packing.  A quad
+ * grid over the domain, uniform, or uniform in a core band around the centre
+ * lines and growing geometrically outside it (verification scenes: fine along
+ * the crack, coarse far away); each quad takes the phase of the gravel its
+ * centroid lies in (staircase interfaces); quads whose centroid is in the
+ * wellbore are removed (a staircase hole). */
 #include "prep_internal.h"
 #include "ppcz_alloc.h"
 #include "ppcz_clock.h"

@@ -3,14 +3,7 @@
  * Paper: field 49,985 quads / 99,548 PPCZ; validation 48,269 / 98,188. */
 #include "prep_test_util.h"
 
-#include <time.h>
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
+#include "ppcz_clock.h"
 
 static long header_number(const char *deck, const char *label)
 {
@@ -24,9 +17,9 @@ static void paper_deck(const char *name, long paper_quads, long paper_cohesive)
     snprintf(deck_path, sizeof deck_path, PPCZ_TEST_DIR "%s.inp", name);
     snprintf(command, sizeof command, PPCZ_PREP_BIN " decks/%s.ini -o %s > " PPCZ_TEST_DIR "%s.out",
              name, deck_path, name);
-    double t0 = now();
+    double t0 = ppcz_clock_seconds();
     int rc = system(command);
-    double seconds = now() - t0;
+    double seconds = ppcz_clock_seconds() - t0;
     CHECK_MSG(rc == 0, name);
     char *deck = read_text(deck_path, NULL);
     long quads = header_number(deck, "** quads: "), cohesive = header_number(deck, "** cohesive elements: ");

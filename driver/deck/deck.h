@@ -2,10 +2,13 @@
  * *INCLUDEs) read into a model, every reference resolved.  Errors name the
  * file and line ("deck.inp:812: *ELASTIC needs 2 values, got 1").
  *
- *   deck_lines.c      logical lines: comments, continuation, *INCLUDE, parameters
- *   deck_reader.c     the keyword table and the mesh keywords
- *   deck_materials.c  materials, sections, initial conditions, amplitudes, equations
- *   deck_steps.c      history keywords (*STEP ... *END STEP) */
+ *   deck_reader.c      ppcz_deck_read and the keyword table that drives it
+ *   deck_lines.c       cards: comments, continuation, *INCLUDE, fields and
+ *                      keyword parameters
+ *   deck_mesh.c        nodes, elements, their generation, sets, user elements
+ *   deck_parameters.c  *PARAMETER
+ *   deck_materials.c   materials, sections, initial conditions, amplitudes, equations
+ *   deck_steps.c       history data (*STEP ... *END STEP) */
 #ifndef PPCZ_DECK_H
 #define PPCZ_DECK_H
 

@@ -32,39 +32,37 @@ static char *trim(char *text)
 static int remember_file(ppcz_model *model, const char *path, const char **kept)
 {
     char **grown = realloc(model->files, sizeof *grown * (size_t)(model->file_count + 1));
-    if (!grown)
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory reading %s", path);
+    PPCZ_CHECK(grown, PPCZ_ERR_NOMEM, "out of memory reading %s", path);
     model->files = grown;
     model->files[model->file_count] = strdup(path);
-    if (!model->files[model->file_count])
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory reading %s", path);
+    PPCZ_CHECK(model->files[model->file_count], PPCZ_ERR_NOMEM, "out of memory reading %s", path);
     *kept = model->files[model->file_count++];
     return 0;
 }
 
+/* from: the *INCLUDE card, NULL for the deck itself. */
 static int push_file(ppcz_deck_lines *lines, const char *path, const ppcz_source *from)
 {
-    if (lines->depth == DECK_INCLUDE_DEPTH) {
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *INCLUDE nested deeper than %d files",
-                         from->file, from->line, DECK_INCLUDE_DEPTH);
-    }
-    FILE *stream = fopen(path, "r");
-    if (!stream) {
-        if (from)
-            return PPCZ_FAIL(PPCZ_ERR_IO, "%s:%d: cannot open *INCLUDE file %s: %s",
-                             from->file, from->line, path, strerror(errno));
-        return PPCZ_FAIL(PPCZ_ERR_IO, "cannot open deck %s: %s", path, strerror(errno));
-    }
+    int status = 0;
+    FILE *stream = NULL;
+    /* the deck itself is depth 0, so a full stack always has an including card */
+    PPCZ_CHECK_GOTO(lines->depth < DECK_INCLUDE_DEPTH, PPCZ_ERR_INPUT,
+                    "%s:%d: *INCLUDE nested deeper than %d files", from->file, from->line,
+                    DECK_INCLUDE_DEPTH);
+    stream = fopen(path, "r");
+    PPCZ_CHECK_GOTO(stream || !from, PPCZ_ERR_IO, "%s:%d: cannot open *INCLUDE file %s: %s",
+                    from->file, from->line, path, strerror(errno));
+    PPCZ_CHECK_GOTO(stream, PPCZ_ERR_IO, "cannot open deck %s: %s", path, strerror(errno));
     ppcz_deck_file *file = &lines->stack[lines->depth];
-    int status = remember_file(lines->model, path, &file->name);
-    if (status < 0) {
-        fclose(stream);
-        return status;
-    }
+    PPCZ_CALL_GOTO(remember_file(lines->model, path, &file->name));
     file->stream = stream;
     file->line = 0;
     lines->depth++;
-    return 0;
+    stream = NULL; /* the stack owns it now */
+done:
+    if (stream)
+        fclose(stream);
+    return status;
 }
 
 int ppcz_deck_lines_open(ppcz_deck_lines *lines, ppcz_model *model, const char *path)
@@ -76,6 +74,8 @@ int ppcz_deck_lines_open(ppcz_deck_lines *lines, ppcz_model *model, const char *
 
 void ppcz_deck_lines_close(ppcz_deck_lines *lines)
 {
+    if (!lines)
+        return;
     while (lines->depth > 0)
         fclose(lines->stack[--lines->depth].stream);
 }
@@ -107,9 +107,8 @@ static int physical_line(ppcz_deck_lines *lines, char *buffer, size_t size, ppcz
         }
         file->line++;
         size_t n = strlen(buffer);
-        if (n == size - 1 && buffer[n - 1] != '\n' && !feof(file->stream))
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: line longer than %zu characters",
-                             file->name, file->line, size - 2);
+        PPCZ_CHECK(n != size - 1 || buffer[n - 1] == '\n' || feof(file->stream), PPCZ_ERR_INPUT,
+                   "%s:%d: line longer than %zu characters", file->name, file->line, size - 2);
         char *text = trim(buffer);
         if (text[0] == '\0' || (text[0] == '*' && text[1] == '*'))
             continue;
@@ -130,9 +129,8 @@ static int split_fields(char *text, char **fields, int max, const ppcz_source *w
         char *comma = strchr(start, ',');
         if (comma)
             *comma = '\0';
-        if (count == max)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: more than %d fields on one card",
-                             where->file, where->line, max);
+        PPCZ_CHECK(count < max, PPCZ_ERR_INPUT, "%s:%d: more than %d fields on one card",
+                   where->file, where->line, max);
         fields[count++] = trim(start);
         if (!comma)
             break;
@@ -161,8 +159,7 @@ static int parse_keyword(ppcz_deck_card *card, const ppcz_source *where)
         }
     }
     card->keyword[k] = '\0';
-    if (k == 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: empty keyword", where->file, where->line);
+    PPCZ_CHECK(k > 0, PPCZ_ERR_INPUT, "%s:%d: empty keyword", where->file, where->line);
     card->param_count = 0;
     for (int i = 1; i < n; i++) {
         if (fields[i][0] == '\0')
@@ -177,7 +174,7 @@ static int parse_keyword(ppcz_deck_card *card, const ppcz_source *where)
         int p = card->param_count++;
         snprintf(card->param_name[p], sizeof card->param_name[p], "%s", name);
         ppcz_deck_upper(card->param_name[p]);
-        /* collapse blanks in parameter names too: "TYPE = PORE PRESSURE" */
+        /* the value keeps its case and inner blanks: "TYPE = PORE PRESSURE" */
         snprintf(card->param_value[p], sizeof card->param_value[p], "%s", value);
     }
     return 0;
@@ -199,17 +196,15 @@ int ppcz_deck_lines_next(ppcz_deck_lines *lines, ppcz_deck_card *card)
         while (n > 0 && card->text[n - 1] == ',') {
             ppcz_source next_where;
             got = physical_line(lines, buffer, sizeof buffer, &next_where);
-            if (got < 0)
-                return got;
+            PPCZ_CALL(got);
             if (got == 0)
                 break;
             if (buffer[0] == '*') { /* a keyword cannot continue a card */
                 push_pending(lines, buffer, &next_where);
                 break;
             }
-            if (n + strlen(buffer) + 1 >= sizeof card->text)
-                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: continued card too long",
-                                 where.file, where.line);
+            PPCZ_CHECK(n + strlen(buffer) + 1 < sizeof card->text, PPCZ_ERR_INPUT,
+                       "%s:%d: continued card too long", where.file, where.line);
             strcat(card->text, buffer);
             n = strlen(card->text);
         }
@@ -218,9 +213,8 @@ int ppcz_deck_lines_next(ppcz_deck_lines *lines, ppcz_deck_card *card)
             PPCZ_CALL(parse_keyword(card, &where));
             if (strcmp(card->keyword, "INCLUDE") == 0) {
                 const char *input = ppcz_deck_param(card, "INPUT");
-                if (!input || !input[0])
-                    return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *INCLUDE needs INPUT=file",
-                                     where.file, where.line);
+                PPCZ_CHECK(input && input[0], PPCZ_ERR_INPUT, "%s:%d: *INCLUDE needs INPUT=file",
+                           where.file, where.line);
                 /* Relative names are relative to the including file's folder. */
                 char path[4096];
                 const char *slash = strrchr(where.file, '/');
@@ -285,15 +279,20 @@ static int parse_double(const char *text, double *value)
     return 0;
 }
 
+/* A double that is a whole number in int's range. */
+static int is_int(double v)
+{
+    return v == (double)(long)v && v <= INT_MAX && v >= INT_MIN;
+}
+
 int ppcz_deck_field_double(const ppcz_deck_card *card, const char *keyword, int index, double *value)
 {
-    if (ppcz_deck_field_is_blank(card, index))
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s needs a number in field %d",
-                         card->where.file, card->where.line, keyword, index + 1);
-    if (parse_double(card->fields[index], value) < 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s field %d: '%s' is not a number",
-                         card->where.file, card->where.line, keyword, index + 1,
-                         card->fields[index]);
+    PPCZ_CHECK(!ppcz_deck_field_is_blank(card, index), PPCZ_ERR_INPUT,
+               "%s:%d: *%s needs a number in field %d", card->where.file, card->where.line,
+               keyword, index + 1);
+    PPCZ_CHECK(parse_double(card->fields[index], value) == 0, PPCZ_ERR_INPUT,
+               "%s:%d: *%s field %d: '%s' is not a number", card->where.file,
+               card->where.line, keyword, index + 1, card->fields[index]);
     return 0;
 }
 
@@ -301,10 +300,8 @@ int ppcz_deck_field_int(const ppcz_deck_card *card, const char *keyword, int ind
 {
     double v;
     PPCZ_CALL(ppcz_deck_field_double(card, keyword, index, &v));
-    if (v != (double)(long)v || v > INT_MAX || v < INT_MIN)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s field %d: '%s' is not an integer",
-                         card->where.file, card->where.line, keyword, index + 1,
-                         card->fields[index]);
+    PPCZ_CHECK(is_int(v), PPCZ_ERR_INPUT, "%s:%d: *%s field %d: '%s' is not an integer",
+               card->where.file, card->where.line, keyword, index + 1, card->fields[index]);
     *value = (int)v;
     return 0;
 }
@@ -312,9 +309,9 @@ int ppcz_deck_field_int(const ppcz_deck_card *card, const char *keyword, int ind
 int ppcz_deck_param_double(const ppcz_deck_card *card, const char *name, double *value)
 {
     const char *text = ppcz_deck_param(card, name);
-    if (!text || parse_double(text, value) < 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: %s= needs a number",
-                         card->where.file, card->where.line, card->keyword, name);
+    PPCZ_CHECK(text && parse_double(text, value) == 0, PPCZ_ERR_INPUT,
+               "%s:%d: *%s: %s= needs a number", card->where.file, card->where.line,
+               card->keyword, name);
     return 0;
 }
 
@@ -322,9 +319,8 @@ int ppcz_deck_param_int(const ppcz_deck_card *card, const char *name, int *value
 {
     double v;
     PPCZ_CALL(ppcz_deck_param_double(card, name, &v));
-    if (v != (double)(long)v || v > INT_MAX || v < INT_MIN)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: %s= needs an integer",
-                         card->where.file, card->where.line, card->keyword, name);
+    PPCZ_CHECK(is_int(v), PPCZ_ERR_INPUT, "%s:%d: *%s: %s= needs an integer",
+               card->where.file, card->where.line, card->keyword, name);
     *value = (int)v;
     return 0;
 }
@@ -332,9 +328,8 @@ int ppcz_deck_param_int(const ppcz_deck_card *card, const char *name, int *value
 int ppcz_deck_copy_name(char *dest, const char *src, const ppcz_deck_card *card, const char *what)
 {
     size_t n = strlen(src);
-    if (n == 0 || n >= PPCZ_NAME_MAX)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: %s '%s' is empty or too long",
-                         card->where.file, card->where.line, card->keyword, what, src);
+    PPCZ_CHECK(n > 0 && n < PPCZ_NAME_MAX, PPCZ_ERR_INPUT, "%s:%d: *%s: %s '%s' is empty or too long",
+               card->where.file, card->where.line, card->keyword, what, src);
     memcpy(dest, src, n + 1);
     ppcz_deck_upper(dest);
     return 0;
@@ -345,8 +340,7 @@ int ppcz_deck_each_data(ppcz_deck_lines *lines, ppcz_deck_card *card,
 {
     for (;;) {
         int got = ppcz_deck_lines_next(lines, card);
-        if (got < 0)
-            return got;
+        PPCZ_CALL(got);
         if (got == 0)
             return 0;
         if (card->is_keyword) {
@@ -355,4 +349,16 @@ int ppcz_deck_each_data(ppcz_deck_lines *lines, ppcz_deck_card *card,
         }
         PPCZ_CALL(handle(card, context));
     }
+}
+
+static int drop_data(const ppcz_deck_card *card, void *context)
+{
+    (void)card;
+    (void)context;
+    return 0;
+}
+
+int ppcz_deck_skip_data(ppcz_deck_lines *lines, ppcz_deck_card *card)
+{
+    return ppcz_deck_each_data(lines, card, drop_data, NULL);
 }

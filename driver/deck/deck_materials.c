@@ -14,15 +14,14 @@
 
 /* --- materials and sections --- */
 
-static ppcz_material *current_material(ppcz_model *model, const ppcz_deck_card *card, int *status)
+/* The material a property keyword belongs to: the last *MATERIAL. */
+static int current_material(ppcz_model *model, const ppcz_deck_card *card,
+                            ppcz_material **material)
 {
-    if (model->material_count == 0) {
-        *status = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s outside a *MATERIAL", WHERE(card),
-                            card->keyword);
-        return NULL;
-    }
-    *status = 0;
-    return &model->materials[model->material_count - 1];
+    PPCZ_CHECK(model->material_count > 0, PPCZ_ERR_INPUT, "%s:%d: *%s outside a *MATERIAL",
+               WHERE(card), card->keyword);
+    *material = &model->materials[model->material_count - 1];
+    return 0;
 }
 
 /* Read the single data line of a material keyword into values. */
@@ -31,14 +30,11 @@ static int material_line(ppcz_deck_lines *lines, ppcz_deck_card *card, const cha
 {
     ppcz_source where = card->where;
     int got = ppcz_deck_lines_next(lines, card);
-    if (got < 0)
-        return got;
-    if (got == 0 || card->is_keyword) {
-        if (got)
-            ppcz_deck_lines_unread(lines, card);
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s needs a data line", where.file,
-                         where.line, keyword);
-    }
+    PPCZ_CALL(got);
+    if (got == 1 && card->is_keyword)
+        ppcz_deck_lines_unread(lines, card);
+    PPCZ_CHECK(got == 1 && !card->is_keyword, PPCZ_ERR_INPUT, "%s:%d: *%s needs a data line",
+               where.file, where.line, keyword);
     int n = 0;
     while (n < card->field_count && n < max_count) {
         if (ppcz_deck_field_is_blank(card, n))
@@ -49,44 +45,40 @@ static int material_line(ppcz_deck_lines *lines, ppcz_deck_card *card, const cha
     }
     while (n > 0 && ppcz_deck_field_is_blank(card, n - 1))
         n--;
-    if (n < min_count || card->field_count > max_count)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s needs %d value%s, got %d", WHERE(card),
-                         keyword, min_count, min_count > 1 ? "s" : "", card->field_count);
+    PPCZ_CHECK(n >= min_count && card->field_count <= max_count, PPCZ_ERR_INPUT,
+               "%s:%d: *%s needs %d value%s, got %d", WHERE(card), keyword, min_count,
+               min_count > 1 ? "s" : "", card->field_count);
     *count = n;
     /* Further lines (temperature or void-ratio dependence) are not supported. */
     got = ppcz_deck_lines_next(lines, card);
-    if (got < 0)
-        return got;
-    if (got == 1 && !card->is_keyword)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: only one data line (no temperature or "
-                         "void-ratio dependence) is supported", WHERE(card), keyword);
+    PPCZ_CALL(got);
+    PPCZ_CHECK(got == 0 || card->is_keyword, PPCZ_ERR_INPUT, "%s:%d: *%s: only one data line "
+               "(no temperature or void-ratio dependence) is supported", WHERE(card), keyword);
     if (got == 1)
         ppcz_deck_lines_unread(lines, card);
     return 0;
 }
 
-int ppcz_deck_read_material_keyword(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card)
+int ppcz_deck_read_material_property(ppcz_deck_lines *lines, ppcz_model *model,
+                                     ppcz_step *step, ppcz_deck_card *card)
 {
-    int status;
-    ppcz_material *mat = current_material(model, card, &status);
-    if (!mat)
-        return status;
+    (void)step;
+    ppcz_material *mat = NULL;
+    PPCZ_CALL(current_material(model, card, &mat));
     double values[4];
     int n;
     if (strcmp(card->keyword, "ELASTIC") == 0) {
         const char *type = ppcz_deck_param(card, "TYPE");
-        if (type && strcmp(type, "ISOTROPIC") != 0 && strcmp(type, "isotropic") != 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *ELASTIC, TYPE=%s: only ISOTROPIC",
-                             WHERE(card), type);
+        PPCZ_CHECK(!type || strcmp(type, "ISOTROPIC") == 0 || strcmp(type, "isotropic") == 0,
+                   PPCZ_ERR_INPUT, "%s:%d: *ELASTIC, TYPE=%s: only ISOTROPIC", WHERE(card), type);
         PPCZ_CALL(material_line(lines, card, "ELASTIC", values, 2, 2, &n));
         mat->young = values[0];
         mat->poisson = values[1];
         mat->has_elastic = 1;
     } else if (strcmp(card->keyword, "PERMEABILITY") == 0) {
         const char *specific = ppcz_deck_param(card, "SPECIFIC");
-        if (!specific)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *PERMEABILITY needs SPECIFIC= (the "
-                             "specific weight of the pore fluid)", WHERE(card));
+        PPCZ_CHECK(specific, PPCZ_ERR_INPUT, "%s:%d: *PERMEABILITY needs SPECIFIC= (the "
+                   "specific weight of the pore fluid)", WHERE(card));
         PPCZ_CALL(ppcz_deck_param_double(card, "SPECIFIC", &mat->specific_weight));
         PPCZ_CALL(material_line(lines, card, "PERMEABILITY", values, 1, 2, &n));
         mat->permeability = values[0];
@@ -99,11 +91,13 @@ int ppcz_deck_read_material_keyword(ppcz_deck_lines *lines, ppcz_model *model, p
     return 0;
 }
 
-int ppcz_deck_read_material(ppcz_model *model, ppcz_deck_card *card)
+int ppcz_deck_read_material(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                            ppcz_deck_card *card)
 {
+    (void)lines; /* the properties follow as keywords of their own */
+    (void)step;
     const char *name = ppcz_deck_param(card, "NAME");
-    if (!name || !name[0])
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *MATERIAL needs NAME=", WHERE(card));
+    PPCZ_CHECK(name && name[0], PPCZ_ERR_INPUT, "%s:%d: *MATERIAL needs NAME=", WHERE(card));
     PPCZ_CALL(PPCZ_MODEL_GROW(model->materials, model->material_capacity,
                          model->material_count + 1));
     ppcz_material *mat = &model->materials[model->material_count++];
@@ -112,13 +106,14 @@ int ppcz_deck_read_material(ppcz_model *model, ppcz_deck_card *card)
     return ppcz_deck_copy_name(mat->name, name, card, "material name");
 }
 
-int ppcz_deck_read_solid_section(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card)
+int ppcz_deck_read_solid_section(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                                 ppcz_deck_card *card)
 {
+    (void)step;
     const char *elset = ppcz_deck_param(card, "ELSET");
     const char *material = ppcz_deck_param(card, "MATERIAL");
-    if (!elset || !material)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *SOLID SECTION needs ELSET= and MATERIAL=",
-                         WHERE(card));
+    PPCZ_CHECK(elset && material, PPCZ_ERR_INPUT,
+               "%s:%d: *SOLID SECTION needs ELSET= and MATERIAL=", WHERE(card));
     PPCZ_CALL(PPCZ_MODEL_GROW(model->sections, model->section_capacity, model->section_count + 1));
     ppcz_section *s = &model->sections[model->section_count++];
     s->where = card->where;
@@ -126,15 +121,14 @@ int ppcz_deck_read_solid_section(ppcz_deck_lines *lines, ppcz_model *model, ppcz
     PPCZ_CALL(ppcz_deck_copy_name(s->elset, elset, card, "element set"));
     PPCZ_CALL(ppcz_deck_copy_name(s->material, material, card, "material"));
     int got = ppcz_deck_lines_next(lines, card);
-    if (got < 0)
-        return got;
+    PPCZ_CALL(got);
     if (got == 1 && card->is_keyword) {
         ppcz_deck_lines_unread(lines, card);
     } else if (got == 1 && !ppcz_deck_field_is_blank(card, 0)) {
         PPCZ_CALL(ppcz_deck_field_double(card, "SOLID SECTION", 0, &s->thickness));
-        if (!(s->thickness > 0))
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *SOLID SECTION thickness %g must be "
-                             "positive", WHERE(card), s->thickness);
+        PPCZ_CHECK(s->thickness > 0, PPCZ_ERR_INPUT,
+                   "%s:%d: *SOLID SECTION thickness %g must be positive", WHERE(card),
+                   s->thickness);
     }
     return 0;
 }
@@ -158,9 +152,8 @@ static int initial_data(const ppcz_deck_card *card, void *context)
     int max = c->type == PPCZ_INITIAL_STRESS_GEOSTATIC ? 6 : c->type == PPCZ_INITIAL_STRESS ? 4 : 4;
     ic->count = 0;
     for (int i = 1; i < card->field_count && i <= 8; i++) {
-        if (ic->count == max)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *INITIAL CONDITIONS: more than %d "
-                             "values", WHERE(card), max);
+        PPCZ_CHECK(ic->count < max, PPCZ_ERR_INPUT,
+                   "%s:%d: *INITIAL CONDITIONS: more than %d values", WHERE(card), max);
         if (ppcz_deck_field_is_blank(card, i))
             ic->values[ic->count++] = 0.0;
         else
@@ -168,18 +161,17 @@ static int initial_data(const ppcz_deck_card *card, void *context)
                                         &ic->values[ic->count++]));
     }
     int min = c->type == PPCZ_INITIAL_STRESS_GEOSTATIC ? 5 : 1;
-    if (ic->count < min)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *INITIAL CONDITIONS needs %d values, got %d",
-                         WHERE(card), min, ic->count);
+    PPCZ_CHECK(ic->count >= min, PPCZ_ERR_INPUT,
+               "%s:%d: *INITIAL CONDITIONS needs %d values, got %d", WHERE(card), min, ic->count);
     return 0;
 }
 
-int ppcz_deck_read_initial(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card)
+int ppcz_deck_read_initial(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                           ppcz_deck_card *card)
 {
+    (void)step;
     const char *type = ppcz_deck_param(card, "TYPE");
-    if (!type)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *INITIAL CONDITIONS needs TYPE=",
-                         WHERE(card));
+    PPCZ_CHECK(type, PPCZ_ERR_INPUT, "%s:%d: *INITIAL CONDITIONS needs TYPE=", WHERE(card));
     char upper[PPCZ_NAME_MAX];
     PPCZ_CALL(ppcz_deck_copy_name(upper, type, card, "type"));
     initial_context c = {.model = model};
@@ -198,9 +190,8 @@ int ppcz_deck_read_initial(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_
 static int amplitude_data(const ppcz_deck_card *card, void *context)
 {
     ppcz_amplitude *a = context;
-    if (card->field_count % 2 != 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE %s needs time, value pairs",
-                         WHERE(card), a->name);
+    PPCZ_CHECK(card->field_count % 2 == 0, PPCZ_ERR_INPUT,
+               "%s:%d: *AMPLITUDE %s needs time, value pairs", WHERE(card), a->name);
     for (int i = 0; i < card->field_count; i += 2) {
         double *t = realloc(a->time, sizeof *t * (size_t)(a->count + 1));
         if (t)
@@ -208,94 +199,103 @@ static int amplitude_data(const ppcz_deck_card *card, void *context)
         double *v = realloc(a->value, sizeof *v * (size_t)(a->count + 1));
         if (v)
             a->value = v;
-        if (!t || !v)
-            return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory");
+        PPCZ_CHECK(t && v, PPCZ_ERR_NOMEM, "out of memory");
         PPCZ_CALL(ppcz_deck_field_double(card, "AMPLITUDE", i, &a->time[a->count]));
         PPCZ_CALL(ppcz_deck_field_double(card, "AMPLITUDE", i + 1, &a->value[a->count]));
-        if (a->count > 0 && a->time[a->count] < a->time[a->count - 1])
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE %s: times must not decrease",
-                             WHERE(card), a->name);
+        PPCZ_CHECK(a->count == 0 || !(a->time[a->count] < a->time[a->count - 1]),
+                   PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE %s: times must not decrease", WHERE(card),
+                   a->name);
         a->count++;
     }
     return 0;
 }
 
-int ppcz_deck_read_amplitude(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card)
+int ppcz_deck_read_amplitude(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                             ppcz_deck_card *card)
 {
+    (void)step;
     const char *name = ppcz_deck_param(card, "NAME");
-    if (!name)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE needs NAME=", WHERE(card));
+    PPCZ_CHECK(name, PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE needs NAME=", WHERE(card));
     const char *definition = ppcz_deck_param(card, "DEFINITION");
-    if (definition && strcmp(definition, "TABULAR") != 0 && strcmp(definition, "tabular"))
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE, DEFINITION=%s: only TABULAR",
-                         WHERE(card), definition);
+    PPCZ_CHECK(!definition || strcmp(definition, "TABULAR") == 0 ||
+                   strcmp(definition, "tabular") == 0,
+               PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE, DEFINITION=%s: only TABULAR", WHERE(card),
+               definition);
     const char *time = ppcz_deck_param(card, "TIME");
-    if (time && strcmp(time, "STEP TIME") != 0 && strcmp(time, "step time") != 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE, TIME=%s: only STEP TIME",
-                         WHERE(card), time);
+    PPCZ_CHECK(!time || strcmp(time, "STEP TIME") == 0 || strcmp(time, "step time") == 0,
+               PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE, TIME=%s: only STEP TIME", WHERE(card), time);
     PPCZ_CALL(PPCZ_MODEL_GROW(model->amplitudes, model->amplitude_capacity,
                          model->amplitude_count + 1));
     ppcz_amplitude *a = &model->amplitudes[model->amplitude_count++];
     a->where = card->where;
     PPCZ_CALL(ppcz_deck_copy_name(a->name, name, card, "amplitude name"));
     PPCZ_CALL(ppcz_deck_each_data(lines, card, amplitude_data, a));
-    if (a->count == 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE %s has no points",
-                         a->where.file, a->where.line, a->name);
+    PPCZ_CHECK(a->count > 0, PPCZ_ERR_INPUT, "%s:%d: *AMPLITUDE %s has no points",
+               a->where.file, a->where.line, a->name);
     return 0;
+}
+
+static int add_tie(ppcz_model *model, int slave_node, int master_node, int dof)
+{
+    int n = model->tie_count + 1;
+    int *slave = realloc(model->tie_slave, sizeof *slave * (size_t)n);
+    if (slave)
+        model->tie_slave = slave;
+    int *master = realloc(model->tie_master, sizeof *master * (size_t)n);
+    if (master)
+        model->tie_master = master;
+    int *dofs = realloc(model->tie_dof, sizeof *dofs * (size_t)n);
+    if (dofs)
+        model->tie_dof = dofs;
+    PPCZ_CHECK(slave && master && dofs, PPCZ_ERR_NOMEM, "out of memory reading *EQUATION");
+    /* node ids for now; ppcz_model_resolve turns them into rows */
+    model->tie_slave[model->tie_count] = slave_node;
+    model->tie_master[model->tie_count] = master_node;
+    model->tie_dof[model->tie_count] = dof;
+    model->tie_count++;
+    return 0;
+}
+
+/* One equation: its term count on card, then its terms line. */
+static int equation(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card)
+{
+    int terms;
+    PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 0, &terms));
+    PPCZ_CHECK(terms == 2, PPCZ_ERR_INPUT,
+               "%s:%d: *EQUATION with %d terms: only two-term ties are supported", WHERE(card),
+               terms);
+    int got = ppcz_deck_lines_next(lines, card);
+    PPCZ_CHECK(got > 0 && !card->is_keyword, PPCZ_ERR_INPUT,
+               "%s:%d: *EQUATION needs its terms line", WHERE(card));
+    int node_a, dof_a, node_b, dof_b;
+    double ca, cb;
+    PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 0, &node_a));
+    PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 1, &dof_a));
+    PPCZ_CALL(ppcz_deck_field_double(card, "EQUATION", 2, &ca));
+    PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 3, &node_b));
+    PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 4, &dof_b));
+    PPCZ_CALL(ppcz_deck_field_double(card, "EQUATION", 5, &cb));
+    PPCZ_CHECK(dof_a == dof_b && ca != 0 && !(fabs(ca + cb) > 1e-12 * fabs(ca)), PPCZ_ERR_INPUT,
+               "%s:%d: *EQUATION: only ties of one dof with opposite coefficients are "
+               "supported", WHERE(card));
+    return add_tie(model, node_a, node_b, dof_a);
 }
 
 /* *EQUATION: only two-term ties u(a) = u(b) (coefficients c, -c) are supported:
  * the tied dof becomes one unknown. */
-int ppcz_deck_read_equation(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card)
+int ppcz_deck_read_equation(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                            ppcz_deck_card *card)
 {
+    (void)step;
     for (;;) {
         int got = ppcz_deck_lines_next(lines, card);
-        if (got < 0)
-            return got;
+        PPCZ_CALL(got);
         if (got == 0)
             return 0;
         if (card->is_keyword) {
             ppcz_deck_lines_unread(lines, card);
             return 0;
         }
-        int terms;
-        PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 0, &terms));
-        if (terms != 2)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *EQUATION with %d terms: only two-term "
-                             "ties are supported", WHERE(card), terms);
-        got = ppcz_deck_lines_next(lines, card);
-        if (got <= 0 || card->is_keyword)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *EQUATION needs its terms line",
-                             WHERE(card));
-        int node_a, dof_a, node_b, dof_b;
-        double ca, cb;
-        PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 0, &node_a));
-        PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 1, &dof_a));
-        PPCZ_CALL(ppcz_deck_field_double(card, "EQUATION", 2, &ca));
-        PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 3, &node_b));
-        PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 4, &dof_b));
-        PPCZ_CALL(ppcz_deck_field_double(card, "EQUATION", 5, &cb));
-        if (dof_a != dof_b || ca == 0 || fabs(ca + cb) > 1e-12 * fabs(ca))
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *EQUATION: only ties of one dof with "
-                             "opposite coefficients are supported", WHERE(card));
-        int n = model->tie_count + 1;
-        int *slave = realloc(model->tie_slave, sizeof *slave * (size_t)n);
-        if (slave)
-            model->tie_slave = slave;
-        int *master = realloc(model->tie_master, sizeof *master * (size_t)n);
-        if (master)
-            model->tie_master = master;
-        int *dof = realloc(model->tie_dof, sizeof *dof * (size_t)n);
-        if (dof)
-            model->tie_dof = dof;
-        if (!slave || !master || !dof)
-            return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory reading *EQUATION");
-        /* node ids for now; ppcz_model_resolve turns them into rows */
-        model->tie_slave[model->tie_count] = node_a;
-        model->tie_master[model->tie_count] = node_b;
-        model->tie_dof[model->tie_count] = dof_a;
-        model->tie_count++;
+        PPCZ_CALL(equation(lines, model, card));
     }
 }
-

@@ -1,7 +1,8 @@
-/* deck_private.h: inside driver/deck/ only: the deck reader's parts: logical lines ("cards") of an
- * Abaqus-style input file, and the keyword handlers that fill a model. */
-#ifndef PPCZ_DECK_H
-#define PPCZ_DECK_H
+/* deck_private.h: inside driver/deck/ only: the deck reader's parts: logical
+ * lines ("cards") of an Abaqus-style input file, and the keyword handlers
+ * that the keyword table of deck_reader.c calls to fill a model. */
+#ifndef PPCZ_DECK_PRIVATE_H
+#define PPCZ_DECK_PRIVATE_H
 
 #include <stdio.h>
 
@@ -39,13 +40,20 @@ typedef struct ppcz_deck_lines {
     int pending_count;
 } ppcz_deck_lines;
 
+/* --- cards (deck_lines.c) --- */
 int ppcz_deck_lines_open(ppcz_deck_lines *lines, ppcz_model *model, const char *path);
+/* Closes every file still open; NULL is fine. */
 void ppcz_deck_lines_close(ppcz_deck_lines *lines);
 /* Next card: 1 got one, 0 end of input, negative on error.  *INCLUDE is
  * followed here and never returned. */
 int ppcz_deck_lines_next(ppcz_deck_lines *lines, ppcz_deck_card *card);
 /* Put a card back so that the next call returns it again. */
 void ppcz_deck_lines_unread(ppcz_deck_lines *lines, const ppcz_deck_card *card);
+/* Read data cards until the next keyword, calling handle on each. */
+int ppcz_deck_each_data(ppcz_deck_lines *lines, ppcz_deck_card *card,
+                        int (*handle)(const ppcz_deck_card *card, void *context), void *context);
+/* Read and drop data cards until the next keyword. */
+int ppcz_deck_skip_data(ppcz_deck_lines *lines, ppcz_deck_card *card);
 
 /* Parameter lookup: value or NULL when absent ("" for a bare flag). */
 const char *ppcz_deck_param(const ppcz_deck_card *card, const char *name);
@@ -58,22 +66,43 @@ int ppcz_deck_param_int(const ppcz_deck_card *card, const char *name, int *value
 void ppcz_deck_upper(char *text);
 int ppcz_deck_copy_name(char *dest, const char *src, const ppcz_deck_card *card, const char *what);
 
-/* Keyword handlers (deck_reader.c: model data; deck_steps.c: history data). */
-int ppcz_deck_read_model(ppcz_deck_lines *lines, ppcz_model *model);
-int ppcz_deck_read_step(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card);
-/* *BOUNDARY, *CFLOW, *CLOAD, *DLOAD data into a step's load list. */
+/* --- keyword handlers ---
+ * One signature for every row of the keyword table (deck_reader.c): card
+ * holds the keyword line; the handler reads its data lines.  step is the
+ * open step in history data and model->base in model data; handlers of
+ * model-data keywords ignore it. */
+typedef int (*ppcz_deck_handler)(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                                 ppcz_deck_card *card);
+
+/* The mesh (deck_mesh.c). */
+int ppcz_deck_read_node(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_element(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_ngen(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_elgen(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_nset(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_elset(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_user_element(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_uel_property(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+/* *PARAMETER (deck_parameters.c). */
+int ppcz_deck_read_parameter(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+/* Materials and the model's state (deck_materials.c).  material_property
+ * reads *ELASTIC, *PERMEABILITY and *POROUS BULK MODULI. */
+int ppcz_deck_read_material(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_material_property(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_solid_section(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_initial(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_amplitude(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_equation(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+/* History data (deck_steps.c).  begin_step appends a step to the model and
+ * reads the *STEP line; end_step checks and completes it at *END STEP.
+ * loads reads *BOUNDARY (also in model data), *CFLOW, *CLOAD, *DLOAD;
+ * procedure *STATIC, *GEOSTATIC, *SOILS; output *OUTPUT, *NODE OUTPUT and
+ * *ELEMENT OUTPUT. */
+int ppcz_deck_begin_step(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_end_step(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
 int ppcz_deck_read_loads(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-/* Model-data keywords of deck_materials.c. */
-int ppcz_deck_read_material(ppcz_model *model, ppcz_deck_card *card);
-int ppcz_deck_read_material_keyword(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card);
-int ppcz_deck_read_solid_section(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card);
-int ppcz_deck_read_initial(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card);
-int ppcz_deck_read_amplitude(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card);
-int ppcz_deck_read_equation(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card);
-/* Keywords both readers skip with a warning. */
-int ppcz_deck_is_harmless(const char *keyword);
-/* Read data cards until the next keyword, calling handle on each. */
-int ppcz_deck_each_data(ppcz_deck_lines *lines, ppcz_deck_card *card,
-                   int (*handle)(const ppcz_deck_card *card, void *context), void *context);
+int ppcz_deck_read_procedure(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_output(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_controls(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
 
 #endif

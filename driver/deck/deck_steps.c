@@ -1,6 +1,7 @@
-/* deck_steps.c: the history data of a deck: *STEP ... *END STEP with its
+/* deck_steps.c: the history data of a deck: *STEP and *END STEP, the
  * procedure (*STATIC, *GEOSTATIC, *SOILS), loads and boundary conditions,
- * output requests and solution controls. */
+ * output requests and solution controls.  The keyword table of deck_reader.c
+ * calls these between *STEP and *END STEP (and *BOUNDARY in model data too). */
 #include "deck_private.h"
 
 #include <math.h>
@@ -10,13 +11,6 @@
 #include "ppcz_error.h"
 
 #define WHERE(card) (card)->where.file, (card)->where.line
-
-static int skip_data(const ppcz_deck_card *card, void *context)
-{
-    (void)card;
-    (void)context;
-    return 0;
-}
 
 static int add_load(ppcz_step *step, const ppcz_load *load)
 {
@@ -37,9 +31,8 @@ static int boundary_data(const ppcz_deck_card *card, void *context)
     ppcz_load load = c->prototype;
     load.where = card->where;
     PPCZ_CALL(ppcz_deck_copy_name(load.target, card->fields[0], card, "node or node set"));
-    if (card->field_count < 2)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *BOUNDARY needs a node and a dof",
-                         WHERE(card));
+    PPCZ_CHECK(card->field_count >= 2, PPCZ_ERR_INPUT, "%s:%d: *BOUNDARY needs a node and a dof",
+               WHERE(card));
     char type[PPCZ_NAME_MAX];
     snprintf(type, sizeof type, "%s", card->fields[1]);
     ppcz_deck_upper(type);
@@ -60,15 +53,13 @@ static int boundary_data(const ppcz_deck_card *card, void *context)
         if (!ppcz_deck_field_is_blank(card, 3))
             PPCZ_CALL(ppcz_deck_field_double(card, "BOUNDARY", 3, &load.magnitude));
     }
-    if (last < first)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *BOUNDARY: last dof %d before first %d",
-                         WHERE(card), last, first);
+    PPCZ_CHECK(last >= first, PPCZ_ERR_INPUT, "%s:%d: *BOUNDARY: last dof %d before first %d",
+               WHERE(card), last, first);
     for (int dof = first; dof <= last; dof++) {
         if (dof >= 3 && dof <= 7)
             continue; /* rotations and dof 3 (uz) do not exist in plane strain */
-        if (dof != 1 && dof != 2 && dof != 8)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *BOUNDARY: dof %d; this driver knows "
-                             "1, 2, 8", WHERE(card), dof);
+        PPCZ_CHECK(dof == 1 || dof == 2 || dof == 8, PPCZ_ERR_INPUT,
+                   "%s:%d: *BOUNDARY: dof %d; this driver knows 1, 2, 8", WHERE(card), dof);
         load.dof = dof;
         PPCZ_CALL(add_load(c->step, &load));
     }
@@ -88,20 +79,17 @@ static int concentrated_data(const ppcz_deck_card *card, void *context)
         if (!ppcz_deck_field_is_blank(card, 1)) {
             int dof;
             PPCZ_CALL(ppcz_deck_field_int(card, keyword, 1, &dof));
-            if (dof != 8)
-                return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CFLOW: dof %d (leave blank or 8)",
-                                 WHERE(card), dof);
+            PPCZ_CHECK(dof == 8, PPCZ_ERR_INPUT, "%s:%d: *CFLOW: dof %d (leave blank or 8)",
+                       WHERE(card), dof);
         }
     } else {
         PPCZ_CALL(ppcz_deck_field_int(card, keyword, 1, &load.dof));
-        if (load.dof != 1 && load.dof != 2)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CLOAD: dof %d (1 or 2)", WHERE(card),
-                             load.dof);
+        PPCZ_CHECK(load.dof == 1 || load.dof == 2, PPCZ_ERR_INPUT,
+                   "%s:%d: *CLOAD: dof %d (1 or 2)", WHERE(card), load.dof);
     }
     PPCZ_CALL(ppcz_deck_field_double(card, keyword, 2, &load.magnitude));
-    if (card->field_count > 3)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s needs 3 fields, got %d", WHERE(card),
-                         keyword, card->field_count);
+    PPCZ_CHECK(card->field_count <= 3, PPCZ_ERR_INPUT, "%s:%d: *%s needs 3 fields, got %d",
+               WHERE(card), keyword, card->field_count);
     return add_load(c->step, &load);
 }
 
@@ -112,21 +100,28 @@ static int dload_data(const ppcz_deck_card *card, void *context)
     ppcz_load load = c->prototype;
     load.where = card->where;
     PPCZ_CALL(ppcz_deck_copy_name(load.target, card->fields[0], card, "element or element set"));
-    if (card->field_count != 3)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *DLOAD needs 3 fields, got %d", WHERE(card),
-                         card->field_count);
+    PPCZ_CHECK(card->field_count == 3, PPCZ_ERR_INPUT, "%s:%d: *DLOAD needs 3 fields, got %d",
+               WHERE(card), card->field_count);
     char type[16];
     snprintf(type, sizeof type, "%s", card->fields[1]);
     ppcz_deck_upper(type);
-    if (type[0] != 'P' || type[1] < '1' || type[1] > '4' || type[2] != '\0')
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *DLOAD type %s: only face pressures P1-P4",
-                         WHERE(card), card->fields[1]);
+    PPCZ_CHECK(type[0] == 'P' && type[1] >= '1' && type[1] <= '4' && type[2] == '\0',
+               PPCZ_ERR_INPUT, "%s:%d: *DLOAD type %s: only face pressures P1-P4", WHERE(card),
+               card->fields[1]);
     load.dof = type[1] - '0';
     PPCZ_CALL(ppcz_deck_field_double(card, "DLOAD", 2, &load.magnitude));
     return add_load(c->step, &load);
 }
 
-int ppcz_deck_read_loads(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card)
+/* A keyword parameter's value in upper case (at most 15 characters kept). */
+static void upper_value(char upper[16], const char *value)
+{
+    snprintf(upper, 16, "%s", value);
+    ppcz_deck_upper(upper);
+}
+
+int ppcz_deck_read_loads(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                         ppcz_deck_card *card)
 {
     (void)model;
     load_context c = {.step = step};
@@ -136,19 +131,16 @@ int ppcz_deck_read_loads(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *s
     const char *op = ppcz_deck_param(card, "OP");
     if (op) {
         char upper[16];
-        snprintf(upper, sizeof upper, "%s", op);
-        ppcz_deck_upper(upper);
-        if (strcmp(upper, "NEW") == 0)
-            c.prototype.op_new = 1;
-        else if (strcmp(upper, "MOD") != 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s, OP=%s (MOD or NEW)", WHERE(card),
-                             card->keyword, op);
+        upper_value(upper, op);
+        PPCZ_CHECK(strcmp(upper, "NEW") == 0 || strcmp(upper, "MOD") == 0, PPCZ_ERR_INPUT,
+                   "%s:%d: *%s, OP=%s (MOD or NEW)", WHERE(card), card->keyword, op);
+        c.prototype.op_new = strcmp(upper, "NEW") == 0;
     }
     for (int i = 0; i < card->param_count; i++) {
         const char *name = card->param_name[i];
-        if (strcmp(name, "AMPLITUDE") && strcmp(name, "OP"))
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: parameter %s is not supported",
-                             WHERE(card), card->keyword, name);
+        PPCZ_CHECK(strcmp(name, "AMPLITUDE") == 0 || strcmp(name, "OP") == 0, PPCZ_ERR_INPUT,
+                   "%s:%d: *%s: parameter %s is not supported", WHERE(card), card->keyword,
+                   name);
     }
     int (*handle)(const ppcz_deck_card *, void *);
     if (strcmp(card->keyword, "BOUNDARY") == 0) {
@@ -181,8 +173,7 @@ static int procedure_data(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_ste
                           : step->procedure == PPCZ_PROCEDURE_GEOSTATIC ? "GEOSTATIC"
                                                                         : "SOILS";
     int got = ppcz_deck_lines_next(lines, card);
-    if (got < 0)
-        return got;
+    PPCZ_CALL(got);
     if (got == 0 || card->is_keyword) {
         if (got)
             ppcz_deck_lines_unread(lines, card);
@@ -190,20 +181,20 @@ static int procedure_data(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_ste
     }
     double *slots[4] = {&step->initial_increment, &step->period, &step->min_increment,
                         &step->max_increment};
-    if (card->field_count > 4)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s needs at most 4 values, got %d",
-                         WHERE(card), keyword, card->field_count);
+    PPCZ_CHECK(card->field_count <= 4, PPCZ_ERR_INPUT, "%s:%d: *%s needs at most 4 values, got %d",
+               WHERE(card), keyword, card->field_count);
     for (int i = 0; i < card->field_count; i++)
         if (!ppcz_deck_field_is_blank(card, i))
             PPCZ_CALL(ppcz_deck_field_double(card, keyword, i, slots[i]));
     return 0;
 }
 
-static int read_procedure(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_step *step)
+int ppcz_deck_read_procedure(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                             ppcz_deck_card *card)
 {
-    if (step->procedure)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: a second procedure in step %s",
-                         WHERE(card), step->name);
+    (void)model;
+    PPCZ_CHECK(!step->procedure, PPCZ_ERR_INPUT, "%s:%d: a second procedure in step %s",
+               WHERE(card), step->name);
     if (strcmp(card->keyword, "STATIC") == 0) {
         step->procedure = PPCZ_PROCEDURE_STATIC;
         step->automatic = ppcz_deck_param(card, "DIRECT") == NULL;
@@ -219,40 +210,42 @@ static int read_procedure(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_ste
         step->automatic = step->procedure == PPCZ_PROCEDURE_CONSOLIDATION
                               ? step->utol > 0
                               : ppcz_deck_param(card, "DIRECT") == NULL;
-        if (step->procedure == PPCZ_PROCEDURE_CONSOLIDATION && ppcz_deck_param(card, "UTOL") &&
-            !(step->utol > 0))
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *SOILS: UTOL must be positive",
-                             WHERE(card));
+        PPCZ_CHECK(step->procedure != PPCZ_PROCEDURE_CONSOLIDATION ||
+                       !ppcz_deck_param(card, "UTOL") || step->utol > 0,
+                   PPCZ_ERR_INPUT, "%s:%d: *SOILS: UTOL must be positive", WHERE(card));
     }
     for (int i = 0; i < card->param_count; i++) {
         const char *p = card->param_name[i];
-        if (strcmp(p, "DIRECT") && strcmp(p, "CONSOLIDATION") && strcmp(p, "UTOL") &&
-            strcmp(p, "END") && strcmp(p, "PERIOD"))
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: parameter %s is not supported",
-                             WHERE(card), card->keyword, p);
+        PPCZ_CHECK(!strcmp(p, "DIRECT") || !strcmp(p, "CONSOLIDATION") || !strcmp(p, "UTOL") ||
+                       !strcmp(p, "END") || !strcmp(p, "PERIOD"),
+                   PPCZ_ERR_INPUT, "%s:%d: *%s: parameter %s is not supported", WHERE(card),
+                   card->keyword, p);
     }
     return procedure_data(lines, card, step);
 }
 
-static int read_output(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_step *step)
+int ppcz_deck_read_output(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                          ppcz_deck_card *card)
 {
+    (void)model;
     int history = ppcz_deck_param(card, "HISTORY") != NULL;
     if (ppcz_deck_param(card, "FREQUENCY") && !history) {
         int frequency;
         PPCZ_CALL(ppcz_deck_param_int(card, "FREQUENCY", &frequency));
-        if (frequency < 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: FREQUENCY must not be negative",
-                             WHERE(card), card->keyword);
+        PPCZ_CHECK(frequency >= 0, PPCZ_ERR_INPUT, "%s:%d: *%s: FREQUENCY must not be negative",
+                   WHERE(card), card->keyword);
         step->output_frequency = frequency;
     }
-    if (ppcz_deck_param(card, "TIME INTERVAL") || ppcz_deck_param(card, "NUMBER INTERVAL"))
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *%s: only FREQUENCY= is supported",
-                         WHERE(card), card->keyword);
-    return ppcz_deck_each_data(lines, card, skip_data, NULL); /* variable lists: we write all */
+    PPCZ_CHECK(!ppcz_deck_param(card, "TIME INTERVAL") && !ppcz_deck_param(card, "NUMBER INTERVAL"),
+               PPCZ_ERR_INPUT, "%s:%d: *%s: only FREQUENCY= is supported", WHERE(card),
+               card->keyword);
+    return ppcz_deck_skip_data(lines, card); /* variable lists: we write all */
 }
 
-static int read_controls(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_step *step)
+int ppcz_deck_read_controls(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                            ppcz_deck_card *card)
 {
+    (void)model;
     const char *parameters = ppcz_deck_param(card, "PARAMETERS");
     char upper[64] = "";
     if (parameters)
@@ -264,9 +257,8 @@ static int read_controls(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_step
         if (!parameters)
             return 0;
     }
-    if (strcmp(upper, "FIELD") != 0)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CONTROLS: only PARAMETERS=FIELD (R_n, C_n) "
-                         "is supported", WHERE(card));
+    PPCZ_CHECK(strcmp(upper, "FIELD") == 0, PPCZ_ERR_INPUT,
+               "%s:%d: *CONTROLS: only PARAMETERS=FIELD (R_n, C_n) is supported", WHERE(card));
     const char *field = ppcz_deck_param(card, "FIELD");
     char which[64] = "GLOBAL";
     if (field)
@@ -274,21 +266,19 @@ static int read_controls(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_step
     ppcz_deck_upper(which);
     int displacement = strcmp(which, "GLOBAL") == 0 || strcmp(which, "DISPLACEMENT") == 0;
     int flow = strcmp(which, "GLOBAL") == 0 || strcmp(which, "PORE FLUID") == 0;
-    if (!displacement && !flow)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CONTROLS, FIELD=%s (GLOBAL, DISPLACEMENT or "
-                         "PORE FLUID)", WHERE(card), which);
+    PPCZ_CHECK(displacement || flow, PPCZ_ERR_INPUT,
+               "%s:%d: *CONTROLS, FIELD=%s (GLOBAL, DISPLACEMENT or PORE FLUID)", WHERE(card),
+               which);
     int got = ppcz_deck_lines_next(lines, card);
-    if (got <= 0 || card->is_keyword)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CONTROLS, PARAMETERS=FIELD needs R_n, C_n",
-                         WHERE(card));
+    PPCZ_CHECK(got > 0 && !card->is_keyword, PPCZ_ERR_INPUT,
+               "%s:%d: *CONTROLS, PARAMETERS=FIELD needs R_n, C_n", WHERE(card));
     double r = 5e-3, c = 1e-2;
     if (!ppcz_deck_field_is_blank(card, 0))
         PPCZ_CALL(ppcz_deck_field_double(card, "CONTROLS", 0, &r));
     if (!ppcz_deck_field_is_blank(card, 1))
         PPCZ_CALL(ppcz_deck_field_double(card, "CONTROLS", 1, &c));
-    if (!(r > 0) || !(c > 0))
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *CONTROLS: tolerances must be positive",
-                         WHERE(card));
+    PPCZ_CHECK(r > 0 && c > 0, PPCZ_ERR_INPUT, "%s:%d: *CONTROLS: tolerances must be positive",
+               WHERE(card));
     if (displacement) {
         step->force_tolerance = r;
         step->correction_tolerance = c;
@@ -298,33 +288,41 @@ static int read_controls(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_step
         step->flow_correction_tolerance = c;
     }
     /* further lines of the same block are not used */
-    return ppcz_deck_each_data(lines, card, skip_data, NULL);
+    return ppcz_deck_skip_data(lines, card);
 }
 
-static int finish_step(ppcz_step *step, const ppcz_source *where)
+/* AMPLITUDE=, EXTRAPOLATION= and NLGEOM of the *STEP line. */
+static int step_options(const ppcz_deck_card *card, ppcz_step *step)
 {
-    if (!step->procedure)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: step %s has no procedure (*STATIC, "
-                         "*GEOSTATIC, *SOILS)", where->file, where->line, step->name);
-    if (!(step->period > 0))
-        step->period = 1.0;
-    if (!(step->initial_increment > 0))
-        step->initial_increment = step->period;
-    if (step->initial_increment > step->period)
-        step->initial_increment = step->period;
-    if (!(step->max_increment > 0))
-        step->max_increment = step->period;
-    if (!(step->min_increment > 0))
-        step->min_increment = fmin(step->initial_increment, 1e-5 * step->period);
-    if (step->min_increment > step->initial_increment)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: step %s: minimum increment %g above the "
-                         "initial %g", where->file, where->line, step->name,
-                         step->min_increment, step->initial_increment);
+    const char *amplitude = ppcz_deck_param(card, "AMPLITUDE");
+    step->amplitude_step = -1; /* procedure default, settled at *END STEP */
+    if (amplitude) {
+        char upper[16];
+        upper_value(upper, amplitude);
+        PPCZ_CHECK(strcmp(upper, "STEP") == 0 || strcmp(upper, "RAMP") == 0, PPCZ_ERR_INPUT,
+                   "%s:%d: *STEP, AMPLITUDE=%s (RAMP or STEP)", WHERE(card), amplitude);
+        step->amplitude_step = strcmp(upper, "STEP") == 0;
+    }
+    step->extrapolate = 1;
+    const char *extrapolation = ppcz_deck_param(card, "EXTRAPOLATION");
+    if (extrapolation) {
+        char upper[16];
+        upper_value(upper, extrapolation);
+        PPCZ_CHECK(strcmp(upper, "NO") == 0 || strcmp(upper, "LINEAR") == 0, PPCZ_ERR_INPUT,
+                   "%s:%d: *STEP, EXTRAPOLATION=%s (LINEAR or NO)", WHERE(card), extrapolation);
+        step->extrapolate = strcmp(upper, "NO") != 0;
+    }
+    const char *nlgeom = ppcz_deck_param(card, "NLGEOM");
+    PPCZ_CHECK(!nlgeom || (nlgeom[0] != '\0' && nlgeom[0] != 'Y' && nlgeom[0] != 'y'),
+               PPCZ_ERR_INPUT, "%s:%d: *STEP, NLGEOM: only small displacements", WHERE(card));
     return 0;
 }
 
-int ppcz_deck_read_step(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card)
+int ppcz_deck_begin_step(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *base,
+                         ppcz_deck_card *card)
 {
+    (void)lines; /* the step's keywords come through the keyword table */
+    (void)base;
     PPCZ_CALL(PPCZ_MODEL_GROW(model->steps, model->step_capacity, model->step_count + 1));
     ppcz_step *step = &model->steps[model->step_count++];
     memset(step, 0, sizeof *step);
@@ -339,78 +337,36 @@ int ppcz_deck_read_step(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_car
         snprintf(step->name, sizeof step->name, "Step-%d", model->step_count);
     if (ppcz_deck_param(card, "INC"))
         PPCZ_CALL(ppcz_deck_param_int(card, "INC", &step->max_increments));
-    if (step->max_increments < 1)
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP: INC=%d must be positive", WHERE(card),
-                         step->max_increments);
-    const char *amplitude = ppcz_deck_param(card, "AMPLITUDE");
-    step->amplitude_step = -1; /* procedure default, settled below */
-    if (amplitude) {
-        char upper[16];
-        snprintf(upper, sizeof upper, "%s", amplitude);
-        ppcz_deck_upper(upper);
-        if (strcmp(upper, "STEP") == 0)
-            step->amplitude_step = 1;
-        else if (strcmp(upper, "RAMP") == 0)
-            step->amplitude_step = 0;
-        else
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP, AMPLITUDE=%s (RAMP or STEP)",
-                             WHERE(card), amplitude);
-    }
-    step->extrapolate = 1;
-    const char *extrapolation = ppcz_deck_param(card, "EXTRAPOLATION");
-    if (extrapolation) {
-        char upper[16];
-        snprintf(upper, sizeof upper, "%s", extrapolation);
-        ppcz_deck_upper(upper);
-        if (strcmp(upper, "NO") == 0)
-            step->extrapolate = 0;
-        else if (strcmp(upper, "LINEAR") != 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP, EXTRAPOLATION=%s (LINEAR or NO)",
-                             WHERE(card), extrapolation);
-    }
-    const char *nlgeom = ppcz_deck_param(card, "NLGEOM");
-    if (nlgeom && (nlgeom[0] == '\0' || nlgeom[0] == 'Y' || nlgeom[0] == 'y'))
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP, NLGEOM: only small displacements",
-                         WHERE(card));
-    ppcz_source step_where = card->where;
-    for (;;) {
-        int got = ppcz_deck_lines_next(lines, card);
-        if (got < 0)
-            return got;
-        if (got == 0)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP %s has no *END STEP",
-                             step_where.file, step_where.line, step->name);
-        if (!card->is_keyword)
-            return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: data line '%.40s' without a keyword "
-                             "that takes it", WHERE(card), card->text);
-        const char *k = card->keyword;
-        int status;
-        if (strcmp(k, "END STEP") == 0)
-            break;
-        if (strcmp(k, "STATIC") == 0 || strcmp(k, "GEOSTATIC") == 0 ||
-            strcmp(k, "SOILS") == 0)
-            status = read_procedure(lines, card, step);
-        else if (strcmp(k, "BOUNDARY") == 0 || strcmp(k, "CFLOW") == 0 ||
-                 strcmp(k, "CLOAD") == 0 || strcmp(k, "DLOAD") == 0)
-            status = ppcz_deck_read_loads(lines, model, step, card);
-        else if (strcmp(k, "OUTPUT") == 0 || strcmp(k, "NODE OUTPUT") == 0 ||
-                 strcmp(k, "ELEMENT OUTPUT") == 0)
-            status = read_output(lines, card, step);
-        else if (strcmp(k, "CONTROLS") == 0)
-            status = read_controls(lines, card, step);
-        else if (strcmp(k, "STEP") == 0)
-            status = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *STEP inside step %s (missing *END "
-                               "STEP)", WHERE(card), step->name);
-        else if (ppcz_deck_is_harmless(k)) {
-            ppcz_model_warn(model, &card->where, "*%s has no effect in ppcz-run: skipped", k);
-            status = ppcz_deck_each_data(lines, card, skip_data, NULL);
-        } else
-            status = PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: unknown keyword *%s in a step",
-                               WHERE(card), k);
-        if (status < 0)
-            return status;
-    }
+    PPCZ_CHECK(step->max_increments >= 1, PPCZ_ERR_INPUT, "%s:%d: *STEP: INC=%d must be positive",
+               WHERE(card), step->max_increments);
+    return step_options(card, step);
+}
+
+/* At *END STEP: the defaults that depend on what the step held, and the
+ * checks of its increments.  Messages name the *STEP line. */
+int ppcz_deck_end_step(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step,
+                       ppcz_deck_card *card)
+{
+    (void)lines;
+    (void)model;
+    (void)card;
+    const ppcz_source *where = &step->where;
     if (step->amplitude_step < 0)
         step->amplitude_step = 0; /* RAMP, the Abaqus default of these procedures */
-    return finish_step(step, &step_where);
+    PPCZ_CHECK(step->procedure, PPCZ_ERR_INPUT, "%s:%d: step %s has no procedure (*STATIC, "
+               "*GEOSTATIC, *SOILS)", where->file, where->line, step->name);
+    if (!(step->period > 0))
+        step->period = 1.0;
+    if (!(step->initial_increment > 0))
+        step->initial_increment = step->period;
+    if (step->initial_increment > step->period)
+        step->initial_increment = step->period;
+    if (!(step->max_increment > 0))
+        step->max_increment = step->period;
+    if (!(step->min_increment > 0))
+        step->min_increment = fmin(step->initial_increment, 1e-5 * step->period);
+    PPCZ_CHECK(!(step->min_increment > step->initial_increment), PPCZ_ERR_INPUT,
+               "%s:%d: step %s: minimum increment %g above the initial %g", where->file,
+               where->line, step->name, step->min_increment, step->initial_increment);
+    return 0;
 }

@@ -20,7 +20,6 @@
 #include <unistd.h>
 
 /* JPROPS written when the scene asks for a scheme (ppcz_uel.h has no count). */
-enum { JPROP_COUNT = PPCZ_JPROP_CONDUCTANCE + 1 };
 
 static const char *class_elset[PPCZ_COH_CLASSES] = {
     PPCZ_ELSET_COH_MATRIX, PPCZ_ELSET_COH_GRAVEL, PPCZ_ELSET_COH_INTERFACE};
@@ -248,14 +247,14 @@ static int element_scheme_set(const struct ppcz_prep_scene *s)
     return s->integration != 0 || s->conductance != 0;
 }
 
-/* The user element's definition: 6 nodes, the PROPS and SVARS of ppcz_uel.h;
+/* The user element's definition: its nodes, the PROPS and SVARS of ppcz_uel.h;
  * active dofs 1, 2 (and 8, pore pressure) at the corners, 8 at the middle. */
 static int write_user_element(const struct deck *d)
 {
-    fprintf(d->f, "*USER ELEMENT, NODES=6, TYPE=U1, PROPERTIES=%d, COORDINATES=2, VARIABLES=%d, "
-                  "UNSYMM", PPCZ_PROP_MAX_COUNT, PPCZ_SVARS_COUNT);
+    fprintf(d->f, "*USER ELEMENT, NODES=%d, TYPE=U1, PROPERTIES=%d, COORDINATES=2, VARIABLES=%d, "
+                  "UNSYMM", PPCZ_UEL_NODES, PPCZ_PROP_MAX_COUNT, PPCZ_SVARS_COUNT);
     if (element_scheme_set(d->s))
-        fprintf(d->f, ", I PROPERTIES=%d", JPROP_COUNT);
+        fprintf(d->f, ", I PROPERTIES=%d", PPCZ_JPROP_COUNT);
     fprintf(d->f, "\n%s\n5, 8\n", d->poro ? "1, 2, 8" : "1, 2");
     return written(d);
 }
@@ -287,13 +286,13 @@ static void write_properties(FILE *f, const struct ppcz_prep_scene *s, const cha
     for (int i = 0; i < PPCZ_PROP_MAX_COUNT; i++)
         fprintf(f, i % 8 == 7 || i == PPCZ_PROP_MAX_COUNT - 1 ? "%.10g\n" : "%.10g, ", p[i]);
     if (element_scheme_set(s)) {
-        int jprops[JPROP_COUNT];
+        int jprops[PPCZ_JPROP_COUNT];
         jprops[PPCZ_JPROP_INTEGRATION] = s->integration ? PPCZ_INTEGRATION_GAUSS
                                                         : PPCZ_INTEGRATION_NODAL;
         jprops[PPCZ_JPROP_CONDUCTANCE] = s->conductance ? PPCZ_CONDUCTANCE_ELEMENT
                                                         : PPCZ_CONDUCTANCE_POINT;
-        for (int i = 0; i < JPROP_COUNT; i++)
-            fprintf(f, i == JPROP_COUNT - 1 ? "%d\n" : "%d, ", jprops[i]);
+        for (int i = 0; i < PPCZ_JPROP_COUNT; i++)
+            fprintf(f, i == PPCZ_JPROP_COUNT - 1 ? "%d\n" : "%d, ", jprops[i]);
     }
 }
 

@@ -2,12 +2,36 @@
  * keyword and data lines, *INCLUDE relative to the including file, GENERATE,
  * sets made of sets, Fortran D exponents, user elements with their active
  * dofs and properties, materials, sections, initial conditions, amplitudes,
- * steps with their procedures, loads, controls and output frequency. */
+ * steps with their procedures, loads, controls and output frequency;
+ * *PARAMETER values by their case-sensitive names. */
 #include <math.h>
 #include <string.h>
 
+#include "ppcz_deck_names.h"
 #include "test_decks.h"
 #include "test_report.h"
+
+/* tests/driver/decks/reader-parameters.inp: the names ppcz-prep writes, and
+ * one that differs from them only in case. */
+static void check_parameters(void)
+{
+    ppcz_model *m = NULL;
+    CHECK(ppcz_deck_read("tests/driver/decks/reader-parameters.inp", &m) == 0);
+    if (!m)
+        return;
+    CHECK(m->parameter_count == 4);
+    const ppcz_parameter *x = ppcz_model_parameter(m, PPCZ_PARAM_WELLBORE_X);
+    const ppcz_parameter *y = ppcz_model_parameter(m, PPCZ_PARAM_WELLBORE_Y);
+    const ppcz_parameter *r = ppcz_model_parameter(m, PPCZ_PARAM_WELLBORE_RADIUS);
+    CHECK(x && x->value == 0.04 && x->where.line == 5);
+    CHECK(y && y->value == 0.035 && y->where.line == 6); /* no blanks around '=' */
+    CHECK(r && r->value == 4.0e-3);                      /* tabs around '=' */
+    const ppcz_parameter *upper = ppcz_model_parameter(m, "Wellbore_X");
+    CHECK(upper && upper != x && upper->value == -1.5);
+    CHECK(ppcz_model_parameter(m, "WELLBORE_X") == NULL);
+    CHECK(ppcz_model_parameter(m, "wellbore") == NULL);
+    ppcz_model_destroy(m);
+}
 
 int main(void)
 {
@@ -60,7 +84,9 @@ int main(void)
     CHECK(flow->loads[3].kind == PPCZ_LOAD_CFLOW && strcmp(flow->loads[3].amplitude, "RAMP-UP") == 0);
     CHECK(flow->loads[4].kind == PPCZ_LOAD_DLOAD && flow->loads[4].dof == 3);
     CHECK(m->warnings == 1); /* *MONITOR */
+    CHECK(m->parameter_count == 0);
     ppcz_model_destroy(m);
+    check_parameters();
     /* the hand-written deck: *NGEN and *ELGEN */
     m = NULL;
     CHECK(ppcz_deck_read("decks/verify-consolidation.inp", &m) == 0);

@@ -32,6 +32,15 @@ int main(void)
     expect_bad("bad-inverted.inp", "bad-inverted.inp:8:", "element 7: inverted");
     expect_bad("bad-uel-property-count.inp", "bad-uel-property-count.inp:13:", "needs 14 values");
     expect_bad("bad-continuation.inp", "bad-continuation.inp:4:", "'three' is not a number");
+    /* *PARAMETER: name = number, one a line, each name once */
+    expect_bad("bad-parameter-no-equals.inp", "bad-parameter-no-equals.inp:4:",
+               "*PARAMETER line 'wellbore_x 0.04' is not name = value");
+    expect_bad("bad-parameter-expression.inp", "bad-parameter-expression.inp:5:",
+               "*PARAMETER a: ' 2*b' is not a finite number");
+    expect_bad("bad-parameter-twice.inp", "bad-parameter-twice.inp:7:",
+               "*PARAMETER wellbore_x is defined twice (first at line 4)");
+    expect_bad("bad-parameter-two-a-line.inp", "bad-parameter-two-a-line.inp:4:",
+               "*PARAMETER takes one name = value a line");
     /* a missing deck and a missing include */
     char message[4096];
     CHECK(test_run_program("tests/driver/decks/no-such-deck.inp --quiet", message,

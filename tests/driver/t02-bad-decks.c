@@ -32,6 +32,13 @@ int main(void)
     expect_bad("bad-inverted.inp", "bad-inverted.inp:8:", "element 7: inverted");
     expect_bad("bad-uel-property-count.inp", "bad-uel-property-count.inp:13:", "needs 14 values");
     expect_bad("bad-continuation.inp", "bad-continuation.inp:4:", "'three' is not a number");
+    /* where a keyword may stand: model data, a step, or both */
+    expect_bad("bad-model-keyword-in-step.inp", "bad-model-keyword-in-step.inp:8:",
+               "unknown keyword *NODE in a step");
+    expect_bad("bad-history-keyword-in-model.inp", "bad-history-keyword-in-model.inp:4:",
+               "unknown keyword *CLOAD");
+    expect_bad("bad-step-in-step.inp", "square-step.inp:2:",
+               "*STEP inside step Load (missing *END STEP)");
     /* *PARAMETER: name = number, one a line, each name once */
     expect_bad("bad-parameter-no-equals.inp", "bad-parameter-no-equals.inp:4:",
                "*PARAMETER line 'wellbore_x 0.04' is not name = value");

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 void ppcz_deck_upper(char *text)
@@ -31,11 +32,14 @@ static char *trim(char *text)
 /* Keep a file name for the lifetime of the model (ppcz_source points at it). */
 static int remember_file(ppcz_model *model, const char *path, const char **kept)
 {
-    char **grown = realloc(model->files, sizeof *grown * (size_t)(model->file_count + 1));
+    char **grown = ppcz_realloc(model->files, sizeof *grown * (size_t)(model->file_count + 1));
     PPCZ_CHECK(grown, PPCZ_ERR_NOMEM, "out of memory reading %s", path);
     model->files = grown;
-    model->files[model->file_count] = strdup(path);
-    PPCZ_CHECK(model->files[model->file_count], PPCZ_ERR_NOMEM, "out of memory reading %s", path);
+    size_t size = strlen(path) + 1;
+    char *copy = ppcz_malloc(size);
+    PPCZ_CHECK(copy, PPCZ_ERR_NOMEM, "out of memory reading %s", path);
+    memcpy(copy, path, size);
+    model->files[model->file_count] = copy;
     *kept = model->files[model->file_count++];
     return 0;
 }

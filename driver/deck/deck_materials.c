@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 #define WHERE(card) (card)->where.file, (card)->where.line
@@ -193,10 +194,10 @@ static int amplitude_data(const ppcz_deck_card *card, void *context)
     PPCZ_CHECK(card->field_count % 2 == 0, PPCZ_ERR_INPUT,
                "%s:%d: *AMPLITUDE %s needs time, value pairs", WHERE(card), a->name);
     for (int i = 0; i < card->field_count; i += 2) {
-        double *t = realloc(a->time, sizeof *t * (size_t)(a->count + 1));
+        double *t = ppcz_realloc(a->time, sizeof *t * (size_t)(a->count + 1));
         if (t)
             a->time = t;
-        double *v = realloc(a->value, sizeof *v * (size_t)(a->count + 1));
+        double *v = ppcz_realloc(a->value, sizeof *v * (size_t)(a->count + 1));
         if (v)
             a->value = v;
         PPCZ_CHECK(t && v, PPCZ_ERR_NOMEM, "out of memory");
@@ -238,13 +239,13 @@ int ppcz_deck_read_amplitude(ppcz_deck_lines *lines, ppcz_model *model, ppcz_ste
 static int add_tie(ppcz_model *model, int slave_node, int master_node, int dof)
 {
     int n = model->tie_count + 1;
-    int *slave = realloc(model->tie_slave, sizeof *slave * (size_t)n);
+    int *slave = ppcz_realloc(model->tie_slave, sizeof *slave * (size_t)n);
     if (slave)
         model->tie_slave = slave;
-    int *master = realloc(model->tie_master, sizeof *master * (size_t)n);
+    int *master = ppcz_realloc(model->tie_master, sizeof *master * (size_t)n);
     if (master)
         model->tie_master = master;
-    int *dofs = realloc(model->tie_dof, sizeof *dofs * (size_t)n);
+    int *dofs = ppcz_realloc(model->tie_dof, sizeof *dofs * (size_t)n);
     if (dofs)
         model->tie_dof = dofs;
     PPCZ_CHECK(slave && master && dofs, PPCZ_ERR_NOMEM, "out of memory reading *EQUATION");

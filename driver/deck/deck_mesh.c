@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 #define WHERE(card) (card)->where.file, (card)->where.line
@@ -136,7 +137,7 @@ int ppcz_deck_read_elset(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *s
 static int add_node(ppcz_model *m, int id, double x, double y, const char *doing)
 {
     PPCZ_CALL(PPCZ_MODEL_GROW(m->node_ids, m->node_capacity, m->node_count + 1));
-    double *coords = realloc(m->coords, sizeof *coords * 2 * (size_t)m->node_capacity);
+    double *coords = ppcz_realloc(m->coords, sizeof *coords * 2 * (size_t)m->node_capacity);
     PPCZ_CHECK(coords, PPCZ_ERR_NOMEM, "out of memory %s nodes", doing);
     m->coords = coords;
     m->node_ids[m->node_count] = id;
@@ -387,12 +388,12 @@ int ppcz_deck_read_uel_property(ppcz_deck_lines *lines, ppcz_model *model, ppcz_
     ppcz_user_property *p = &model->user_properties[model->user_property_count++];
     p->where = card->where;
     PPCZ_CALL_GOTO(ppcz_deck_copy_name(p->elset, elset, card, "element set"));
-    c = calloc(1, sizeof *c);
+    c = ppcz_calloc(1, sizeof *c);
     PPCZ_CHECK_GOTO(c, PPCZ_ERR_NOMEM, "out of memory");
     PPCZ_CALL_GOTO(ppcz_deck_each_data(lines, card, property_data, c));
     /* The split into reals and integers needs the element type: kept whole
      * here and split in ppcz_model_resolve. */
-    p->props = malloc(sizeof *p->props * (size_t)(c->count + 1));
+    p->props = ppcz_malloc(sizeof *p->props * (size_t)(c->count + 1));
     p->nprops = c->count;
     PPCZ_CHECK_GOTO(p->props, PPCZ_ERR_NOMEM, "out of memory");
     memcpy(p->props, c->values, sizeof *p->props * (size_t)c->count);

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 #define WHERE(card) (card)->where.file, (card)->where.line
@@ -131,7 +132,7 @@ static int read_cards(ppcz_deck_lines *lines, ppcz_model *model)
 {
     int status = 0;
     ppcz_step *step = NULL;
-    ppcz_deck_card *card = malloc(sizeof *card);
+    ppcz_deck_card *card = ppcz_malloc(sizeof *card);
     PPCZ_CHECK_GOTO(card, PPCZ_ERR_NOMEM, "out of memory");
     for (;;) {
         int got = ppcz_deck_lines_next(lines, card);
@@ -154,7 +155,7 @@ done:
 static int read_deck(const char *path, ppcz_model *model)
 {
     int status = 0;
-    ppcz_deck_lines *lines = malloc(sizeof *lines);
+    ppcz_deck_lines *lines = ppcz_malloc(sizeof *lines);
     PPCZ_CHECK_GOTO(lines, PPCZ_ERR_NOMEM, "out of memory reading %s", path);
     PPCZ_CALL_GOTO(ppcz_deck_lines_open(lines, model, path));
     PPCZ_CALL_GOTO(read_cards(lines, model));

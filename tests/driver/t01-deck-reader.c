@@ -4,10 +4,15 @@
  * dofs and properties, materials, sections, initial conditions, amplitudes,
  * steps with their procedures, loads, controls and output frequency;
  * *PARAMETER values by their case-sensitive names. */
+#include <fcntl.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_deck_names.h"
+#include "ppcz_error.h"
 #include "test_decks.h"
 #include "test_report.h"
 
@@ -31,6 +36,41 @@ static void check_parameters(void)
     CHECK(ppcz_model_parameter(m, "WELLBORE_X") == NULL);
     CHECK(ppcz_model_parameter(m, "wellbore") == NULL);
     ppcz_model_destroy(m);
+}
+
+/* Every allocation made reading deck, failed in turn: each read ends in
+ * PPCZ_ERR_NOMEM, an out-of-memory message and no model (leaks show under
+ * ASAN=1).  The deck's warnings are repeated on every read: not shown. */
+static void check_out_of_memory(const char *deck)
+{
+    fflush(stderr);
+    int saved_stderr = dup(2), null = open("/dev/null", O_WRONLY);
+    dup2(null, 2);
+    ppcz_model *m = NULL;
+    ppcz_alloc_fail_after(-1);
+    int status = ppcz_deck_read(deck, &m);
+    long count = ppcz_alloc_count();
+    ppcz_model_destroy(m);
+    int reported = 1;
+    for (long n = 0; n < count; n++) {
+        ppcz_error_clear();
+        ppcz_alloc_fail_after(n);
+        int failed = ppcz_deck_read(deck, &m);
+        ppcz_alloc_fail_after(-1);
+        if (failed != PPCZ_ERR_NOMEM || m || !strstr(ppcz_error_message(), "out of memory")) {
+            printf("  %s, allocation %ld of %ld failing: status %d, model %p (%s)\n", deck,
+                   n + 1, count, failed, (void *)m, ppcz_error_message());
+            reported = 0;
+        }
+        ppcz_model_destroy(m);
+    }
+    ppcz_error_clear();
+    fflush(stderr);
+    dup2(saved_stderr, 2);
+    close(saved_stderr);
+    close(null);
+    CHECK_MSG(status == 0 && count > 0, deck);
+    CHECK_MSG(reported, deck);
 }
 
 int main(void)
@@ -100,5 +140,7 @@ int main(void)
         CHECK(ppcz_model_nset(m, "LEFT")->count == 21);
         ppcz_model_destroy(m);
     }
+    check_out_of_memory("tests/driver/decks/reader.inp");
+    check_out_of_memory("decks/verify-consolidation.inp");
     return test_summary();
 }

@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_clock.h"
 #include "ppcz_error.h"
 
@@ -203,6 +204,7 @@ int ppcz_checkpoint_write(ppcz_analysis *a, double next_dt, int easy)
     const char *path = a->options.checkpoint_path;
     if (!path)
         return 0;
+    int status = 0;
     double now = ppcz_clock_seconds();
     checkpoint_extra x = {next_dt, a->wall_earlier + now - a->wall_start,
                           now - a->step_wall_start, easy, a->loads.injection_dof};
@@ -210,22 +212,22 @@ int ppcz_checkpoint_write(ppcz_analysis *a, double next_dt, int easy)
     describe(a, &x, &l);
     uint64_t fingerprint = model_fingerprint(a, a->step);
     size_t length = strlen(path) + 5;
-    char *tmp = malloc(length);
-    PPCZ_CHECK(tmp, PPCZ_ERR_NOMEM, "out of memory");
+    char *tmp = ppcz_malloc(length);
+    PPCZ_CHECK_GOTO(tmp, PPCZ_ERR_NOMEM, "out of memory");
     snprintf(tmp, length, "%s.tmp", path);
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     hid_t file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     int bad = file < 0 || write_items(file, &l, CHECKPOINT_FORMAT, &fingerprint, tmp) < 0;
     if (file >= 0 && H5Fclose(file) < 0)
         bad = 1;
-    if (bad || rename(tmp, path) != 0) {
-        remove(tmp);
-        free(tmp);
-        return PPCZ_FAIL(PPCZ_ERR_IO, "cannot write the checkpoint %s", path);
-    }
-    free(tmp);
+    PPCZ_CHECK_GOTO(!bad && rename(tmp, path) == 0, PPCZ_ERR_IO, "cannot write the checkpoint %s",
+                    path);
     a->checkpoint_wall = now;
-    return 0;
+done:
+    if (status < 0 && tmp)
+        remove(tmp); /* the previous checkpoint, if any, stays whole */
+    free(tmp);
+    return status;
 }
 
 static int read_attribute(hid_t file, const char *name, hid_t type, void *value)
@@ -239,27 +241,28 @@ static int read_attribute(hid_t file, const char *name, hid_t type, void *value)
 
 static int read_array(hid_t file, const array_item *item, const char *path)
 {
+    int status = 0;
     hid_t set = H5Lexists(file, item->name, H5P_DEFAULT) > 0
                     ? H5Dopen2(file, item->name, H5P_DEFAULT) : -1;
-    PPCZ_CHECK(set >= 0, PPCZ_ERR_INPUT, "%s: no dataset %s: not a ppcz checkpoint", path,
-               item->name);
+    PPCZ_CHECK_GOTO(set >= 0, PPCZ_ERR_INPUT, "%s: no dataset %s: not a ppcz checkpoint", path,
+                    item->name);
     hid_t space = H5Dget_space(set);
     hsize_t dims[1] = {0};
     int rank = H5Sget_simple_extent_ndims(space);
     if (rank == 1)
         H5Sget_simple_extent_dims(space, dims, NULL);
     H5Sclose(space);
-    if (rank != 1 || dims[0] != item->count) {
+    PPCZ_CHECK_GOTO(rank == 1 && dims[0] == item->count, PPCZ_ERR_INPUT,
+                    "%s: %s holds %llu values, this model needs %zu: "
+                    "the checkpoint is of another model",
+                    path, item->name, (unsigned long long)dims[0], item->count);
+    herr_t read =
+        item->count == 0 ? 0 : H5Dread(set, item->type, H5S_ALL, H5S_ALL, H5P_DEFAULT, item->data);
+    PPCZ_CHECK_GOTO(read >= 0, PPCZ_ERR_IO, "%s: cannot read %s", path, item->name);
+done:
+    if (set >= 0)
         H5Dclose(set);
-        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s: %s holds %llu values, this model needs %zu: "
-                         "the checkpoint is of another model", path, item->name,
-                         (unsigned long long)dims[0], item->count);
-    }
-    herr_t status = item->count == 0 ? 0 : H5Dread(set, item->type, H5S_ALL, H5S_ALL,
-                                                     H5P_DEFAULT, item->data);
-    H5Dclose(set);
-    PPCZ_CHECK(status >= 0, PPCZ_ERR_IO, "%s: cannot read %s", path, item->name);
-    return 0;
+    return status;
 }
 
 static int read_items(ppcz_analysis *a, hid_t file, const char *path, checkpoint_extra *x)

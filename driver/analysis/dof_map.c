@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 static int dof_slot(int dof) { return dof == 8 ? 2 : dof - 1; }
@@ -57,9 +58,9 @@ int ppcz_dof_map_build(ppcz_analysis *a)
 {
     const ppcz_model *m = a->model;
     int nodes = m->node_count;
-    a->node_dof = malloc(sizeof(int) * 3 * (size_t)nodes);
-    a->fracture_node = calloc((size_t)nodes + 1, 1);
-    a->element_dof_start = malloc(sizeof(int) * ((size_t)m->element_count + 1));
+    a->node_dof = ppcz_malloc(sizeof(int) * 3 * (size_t)nodes);
+    a->fracture_node = ppcz_calloc((size_t)nodes + 1, 1);
+    a->element_dof_start = ppcz_malloc(sizeof(int) * ((size_t)m->element_count + 1));
     PPCZ_CHECK(a->node_dof && a->fracture_node && a->element_dof_start, PPCZ_ERR_NOMEM,
                "out of memory numbering dofs");
     for (int i = 0; i < 3 * nodes; i++)
@@ -103,9 +104,9 @@ int ppcz_dof_map_build(ppcz_analysis *a)
                 a->node_dof[3 * node + s] = a->node_dof[3 * master + s];
             }
     a->dof_count = count;
-    a->dof_field = malloc((size_t)count + 1);
-    a->dof_node = malloc(sizeof(int) * ((size_t)count + 1));
-    a->element_dofs = malloc(sizeof(int) * ((size_t)total + 1));
+    a->dof_field = ppcz_malloc((size_t)count + 1);
+    a->dof_node = ppcz_malloc(sizeof(int) * ((size_t)count + 1));
+    a->element_dofs = ppcz_malloc(sizeof(int) * ((size_t)total + 1));
     PPCZ_CHECK(a->dof_field && a->dof_node && a->element_dofs, PPCZ_ERR_NOMEM,
                "out of memory numbering dofs");
     for (int node = nodes - 1; node >= 0; node--)

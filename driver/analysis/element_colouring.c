@@ -11,19 +11,18 @@
 
 #include <stdlib.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 /* The elements that touch each dof (compressed rows, in element order). */
 static int dof_elements_build(const ppcz_analysis *a, int **start_out, int **elements_out)
 {
+    int status = 0;
     const int count = a->model->element_count, dofs = a->dof_count;
-    int *start = calloc((size_t)dofs + 1, sizeof *start);
-    int *elements = malloc(sizeof *elements * ((size_t)a->element_dof_start[count] + 1));
-    if (!start || !elements) {
-        free(start);
-        free(elements);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory colouring %d elements", count);
-    }
+    int *start = ppcz_calloc((size_t)dofs + 1, sizeof *start);
+    int *elements = ppcz_malloc(sizeof *elements * ((size_t)a->element_dof_start[count] + 1));
+    PPCZ_CHECK_GOTO(start && elements, PPCZ_ERR_NOMEM, "out of memory colouring %d elements",
+                    count);
     for (int k = 0; k < a->element_dof_start[count]; k++)
         start[a->element_dofs[k] + 1]++;
     for (int g = 0; g < dofs; g++)
@@ -36,7 +35,11 @@ static int dof_elements_build(const ppcz_analysis *a, int **start_out, int **ele
     start[0] = 0;
     *start_out = start;
     *elements_out = elements;
-    return 0;
+    start = elements = NULL; /* the caller's now */
+done:
+    free(start);
+    free(elements);
+    return status;
 }
 
 /* Colour of each element: the smallest not taken by an earlier neighbour. */
@@ -44,7 +47,7 @@ static int greedy_colours(const ppcz_analysis *a, const int *dof_start,
                           const int *dof_elements, int *colour, int *colour_count)
 {
     const int count = a->model->element_count;
-    int *taken_by = malloc(sizeof *taken_by * ((size_t)count + 1)); /* stamp: element */
+    int *taken_by = ppcz_malloc(sizeof *taken_by * ((size_t)count + 1)); /* stamp: element */
     PPCZ_CHECK(taken_by, PPCZ_ERR_NOMEM, "out of memory colouring %d elements", count);
     *colour_count = 0;
     for (int e = 0; e < count; e++) {
@@ -71,39 +74,41 @@ static int greedy_colours(const ppcz_analysis *a, const int *dof_start,
 
 int ppcz_element_colouring_build(ppcz_analysis *a)
 {
+    int status = 0;
     const int count = a->model->element_count;
     int *dof_start = NULL, *dof_elements = NULL;
-    int *colour = malloc(sizeof *colour * ((size_t)count + 1));
-    PPCZ_CHECK(colour, PPCZ_ERR_NOMEM, "out of memory colouring %d elements", count);
-    int status = dof_elements_build(a, &dof_start, &dof_elements);
-    if (status == 0)
-        status = greedy_colours(a, dof_start, dof_elements, colour, &a->colour_count);
+    int *colour = ppcz_malloc(sizeof *colour * ((size_t)count + 1));
+    PPCZ_CHECK_GOTO(colour, PPCZ_ERR_NOMEM, "out of memory colouring %d elements", count);
+    PPCZ_CALL_GOTO(dof_elements_build(a, &dof_start, &dof_elements));
+    PPCZ_CALL_GOTO(greedy_colours(a, dof_start, dof_elements, colour, &a->colour_count));
+    a->colour_start = ppcz_calloc((size_t)a->colour_count + 2, sizeof *a->colour_start);
+    a->colour_elements = ppcz_malloc(sizeof *a->colour_elements * ((size_t)count + 1));
+    PPCZ_CHECK_GOTO(a->colour_start && a->colour_elements, PPCZ_ERR_NOMEM,
+                    "out of memory colouring %d elements", count);
+    /* elements by colour, in element order within each */
+    for (int e = 0; e < count; e++)
+        a->colour_start[colour[e] + 2]++;
+    for (int c = 0; c < a->colour_count; c++)
+        a->colour_start[c + 2] += a->colour_start[c + 1];
+    for (int e = 0; e < count; e++)
+        a->colour_elements[a->colour_start[colour[e] + 1]++] = e;
+    a->shared_colours = 0;
+    while (a->shared_colours < a->colour_count &&
+           a->colour_start[a->shared_colours + 1] - a->colour_start[a->shared_colours] >= 64)
+        a->shared_colours++;
+done:
     free(dof_start);
     free(dof_elements);
-    if (status == 0) {
-        a->colour_start = calloc((size_t)a->colour_count + 2, sizeof *a->colour_start);
-        a->colour_elements = malloc(sizeof *a->colour_elements * ((size_t)count + 1));
-        if (!a->colour_start || !a->colour_elements)
-            status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory colouring %d elements", count);
-    }
-    if (status == 0) { /* elements by colour, in element order within each */
-        for (int e = 0; e < count; e++)
-            a->colour_start[colour[e] + 2]++;
-        for (int c = 0; c < a->colour_count; c++)
-            a->colour_start[c + 2] += a->colour_start[c + 1];
-        for (int e = 0; e < count; e++)
-            a->colour_elements[a->colour_start[colour[e] + 1]++] = e;
-        a->shared_colours = 0;
-        while (a->shared_colours < a->colour_count &&
-               a->colour_start[a->shared_colours + 1] - a->colour_start[a->shared_colours] >= 64)
-            a->shared_colours++;
-    }
     free(colour);
+    if (status < 0)
+        ppcz_element_colouring_free(a);
     return status;
 }
 
 void ppcz_element_colouring_free(ppcz_analysis *a)
 {
+    if (!a)
+        return;
     free(a->colour_start);
     free(a->colour_elements);
     a->colour_start = a->colour_elements = NULL;

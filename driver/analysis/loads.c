@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 double ppcz_amplitude_value(const ppcz_amplitude *amp, double t)
@@ -32,6 +33,8 @@ double ppcz_amplitude_value(const ppcz_amplitude *amp, double t)
 
 void ppcz_loads_free(ppcz_load_state *l)
 {
+    if (!l)
+        return;
     free(l->prescribed);
     free(l->bc_start);
     free(l->bc_end);
@@ -47,28 +50,32 @@ void ppcz_loads_free(ppcz_load_state *l)
 
 int ppcz_loads_allocate(ppcz_analysis *a)
 {
+    int status = 0;
     ppcz_load_state *l = &a->loads;
     size_t n = (size_t)a->dof_count + 1, f = 4 * (size_t)a->model->element_count + 1;
-    l->prescribed = calloc(n, 1);
-    l->bc_start = calloc(n, sizeof(double));
-    l->bc_end = calloc(n, sizeof(double));
-    l->bc_amplitude = malloc(n * sizeof(int));
-    l->load_start = calloc(n, sizeof(double));
-    l->load_end = calloc(n, sizeof(double));
-    l->load_amplitude = malloc(n * sizeof(int));
-    l->pressure_start = calloc(f, sizeof(double));
-    l->pressure_end = calloc(f, sizeof(double));
-    l->pressure_amplitude = malloc(f * sizeof(int));
-    PPCZ_CHECK(l->prescribed && l->bc_start && l->bc_end && l->bc_amplitude && l->load_start &&
-                   l->load_end && l->load_amplitude && l->pressure_start && l->pressure_end &&
-                   l->pressure_amplitude,
-               PPCZ_ERR_NOMEM, "out of memory for the loads");
+    l->prescribed = ppcz_calloc(n, 1);
+    l->bc_start = ppcz_calloc(n, sizeof(double));
+    l->bc_end = ppcz_calloc(n, sizeof(double));
+    l->bc_amplitude = ppcz_malloc(n * sizeof(int));
+    l->load_start = ppcz_calloc(n, sizeof(double));
+    l->load_end = ppcz_calloc(n, sizeof(double));
+    l->load_amplitude = ppcz_malloc(n * sizeof(int));
+    l->pressure_start = ppcz_calloc(f, sizeof(double));
+    l->pressure_end = ppcz_calloc(f, sizeof(double));
+    l->pressure_amplitude = ppcz_malloc(f * sizeof(int));
+    PPCZ_CHECK_GOTO(l->prescribed && l->bc_start && l->bc_end && l->bc_amplitude && l->load_start &&
+                        l->load_end && l->load_amplitude && l->pressure_start && l->pressure_end &&
+                        l->pressure_amplitude,
+                    PPCZ_ERR_NOMEM, "out of memory for the loads");
     for (size_t i = 0; i < n; i++)
         l->bc_amplitude[i] = l->load_amplitude[i] = -1;
     for (size_t i = 0; i < f; i++)
         l->pressure_amplitude[i] = -1;
     l->injection_dof = -1;
-    return 0;
+done:
+    if (status < 0) /* all or none: ppcz_loads_begin_step allocates when there are none */
+        ppcz_loads_free(l);
+    return status;
 }
 
 static int amplitude_row(const ppcz_model *m, const char *name)

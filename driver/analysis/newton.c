@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 typedef struct field_measure {
@@ -111,12 +112,11 @@ static void dof_label(const ppcz_analysis *a, int g, int *node_id, int *dof)
 }
 
 /* Hold dofs with an empty row or column; report each once per step. */
-static void hold_unstiffened(ppcz_analysis *a)
+static int hold_unstiffened(ppcz_analysis *a)
 {
     const ppcz_sparse_pattern *p = &a->pattern;
-    double *row_max = calloc((size_t)p->n + 1, sizeof *row_max);
-    if (!row_max)
-        return; /* then a singular factorization reports it */
+    double *row_max = ppcz_calloc((size_t)p->n + 1, sizeof *row_max);
+    PPCZ_CHECK(row_max, PPCZ_ERR_NOMEM, "out of memory looking for unstiffened dofs (%d)", p->n);
     for (int j = 0; j < p->n; j++) {
         double column_max = 0;
         for (int q = p->column_start[j]; q < p->column_start[j + 1]; q++) {
@@ -137,6 +137,7 @@ static void hold_unstiffened(ppcz_analysis *a)
                         "%g", a->step, node_id, dof, a->x[g]);
     }
     free(row_max);
+    return 0;
 }
 
 /* Rows of fixed dofs become identity rows (scaled by their diagonal). */
@@ -333,7 +334,7 @@ static void step_back(ppcz_analysis *a, field_measure f[2])
  * 1 cut back (a singular matrix), negative on a fatal error. */
 static int solve_and_correct(ppcz_analysis *a, field_measure f[2], int it, double eta)
 {
-    hold_unstiffened(a);
+    PPCZ_CALL(hold_unstiffened(a));
     fix_rows(a);
     dump_matrix(a);
     int status = ppcz_solver_solve_system(a->solver, a->values, a->residual, eta, a->correction);

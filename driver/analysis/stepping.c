@@ -14,6 +14,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_clock.h"
 #include "ppcz_error.h"
 
@@ -71,8 +72,8 @@ void ppcz_run_options_default(ppcz_run_options *o)
 static int build_materials(ppcz_analysis *a)
 {
     const ppcz_model *m = a->model;
-    a->materials = calloc((size_t)m->material_count + 1, sizeof *a->materials);
-    a->porosity = calloc((size_t)m->node_count + 1, sizeof *a->porosity);
+    a->materials = ppcz_calloc((size_t)m->material_count + 1, sizeof *a->materials);
+    a->porosity = ppcz_calloc((size_t)m->node_count + 1, sizeof *a->porosity);
     PPCZ_CHECK(a->materials && a->porosity, PPCZ_ERR_NOMEM, "out of memory");
     for (int i = 0; i < m->material_count; i++) {
         const ppcz_material *mat = &m->materials[i];
@@ -141,21 +142,21 @@ static int allocate_state(ppcz_analysis *a)
 {
     const ppcz_model *m = a->model;
     size_t n = (size_t)a->dof_count + 1;
-    a->x = calloc(n, sizeof(double));
-    a->x_start = calloc(n, sizeof(double));
-    a->x_initial = calloc(n, sizeof(double));
-    a->last_change = calloc(n, sizeof(double));
-    a->repeat_change = calloc(n, sizeof(double));
-    a->newton_step = calloc(n, sizeof(double));
-    a->internal = calloc(n, sizeof(double));
-    a->external = calloc(n, sizeof(double));
-    a->residual = calloc(n, sizeof(double));
-    a->correction = calloc(n, sizeof(double));
-    a->held = calloc(n, 1);
-    a->values = calloc((size_t)a->pattern.nnz + 1, sizeof(double));
-    a->svars_start_index = malloc(sizeof(int) * ((size_t)m->element_count + 1));
-    a->energy = calloc(8 * (size_t)m->element_count + 1, sizeof(double));
-    a->energy_start = calloc(8 * (size_t)m->element_count + 1, sizeof(double));
+    a->x = ppcz_calloc(n, sizeof(double));
+    a->x_start = ppcz_calloc(n, sizeof(double));
+    a->x_initial = ppcz_calloc(n, sizeof(double));
+    a->last_change = ppcz_calloc(n, sizeof(double));
+    a->repeat_change = ppcz_calloc(n, sizeof(double));
+    a->newton_step = ppcz_calloc(n, sizeof(double));
+    a->internal = ppcz_calloc(n, sizeof(double));
+    a->external = ppcz_calloc(n, sizeof(double));
+    a->residual = ppcz_calloc(n, sizeof(double));
+    a->correction = ppcz_calloc(n, sizeof(double));
+    a->held = ppcz_calloc(n, 1);
+    a->values = ppcz_calloc((size_t)a->pattern.nnz + 1, sizeof(double));
+    a->svars_start_index = ppcz_malloc(sizeof(int) * ((size_t)m->element_count + 1));
+    a->energy = ppcz_calloc(8 * (size_t)m->element_count + 1, sizeof(double));
+    a->energy_start = ppcz_calloc(8 * (size_t)m->element_count + 1, sizeof(double));
     PPCZ_CHECK(a->x && a->x_start && a->x_initial && a->internal && a->external && a->residual &&
                    a->correction && a->held && a->values && a->svars_start_index &&
                    a->last_change && a->repeat_change && a->newton_step && a->energy &&
@@ -168,8 +169,8 @@ static int allocate_state(ppcz_analysis *a)
             total += m->user_types[m->elements[e].user_type].variables;
     }
     a->svars_start_index[m->element_count] = total;
-    a->svars = calloc((size_t)total + 1, sizeof(double));
-    a->svars_start = calloc((size_t)total + 1, sizeof(double));
+    a->svars = ppcz_calloc((size_t)total + 1, sizeof(double));
+    a->svars_start = ppcz_calloc((size_t)total + 1, sizeof(double));
     PPCZ_CHECK(a->svars && a->svars_start, PPCZ_ERR_NOMEM, "out of memory for the state variables");
     for (int node = 0; node < m->node_count; node++) {
         int g = a->node_dof[3 * node + 2];
@@ -191,58 +192,66 @@ static int create_solver(ppcz_analysis *a)
     return ppcz_solver_create(&a->pattern, &solver, &a->solver);
 }
 
+/* The settings that come from the environment (ppcz_run_options_default). */
+static int check_environment(const ppcz_run_options *options)
+{
+    PPCZ_CHECK(options->rate_check_from >= 0, PPCZ_ERR_INPUT,
+               "PPCZ_RATE_CHECK_FROM=%s: not an iteration number "
+               "(0 to 1000; 0 for no convergence-rate check)",
+               getenv("PPCZ_RATE_CHECK_FROM") ? getenv("PPCZ_RATE_CHECK_FROM") : "");
+    PPCZ_CHECK(!(options->slow_cutback < 0), PPCZ_ERR_INPUT,
+               "PPCZ_SLOW_CUTBACK=%s: not a factor between 0 and 1",
+               getenv("PPCZ_SLOW_CUTBACK") ? getenv("PPCZ_SLOW_CUTBACK") : "");
+    PPCZ_CHECK(options->reuse_solve == PPCZ_REUSE_SOLVE_SINGLE ||
+                   options->reuse_solve == PPCZ_REUSE_SOLVE_UMFPACK,
+               PPCZ_ERR_INPUT, "PPCZ_REUSE_SOLVE=%s: not 'single' or 'umfpack'",
+               getenv("PPCZ_REUSE_SOLVE") ? getenv("PPCZ_REUSE_SOLVE") : "");
+    return 0;
+}
+
+/* A restart's state: the loads and the checkpoint's state. */
+static int restore(ppcz_analysis *a)
+{
+    PPCZ_CHECK(a->options.output_path, PPCZ_ERR_INPUT,
+               "a restart goes on writing a results file; none was given");
+    PPCZ_CALL(ppcz_loads_allocate(a));
+    return ppcz_checkpoint_read(a);
+}
+
 int ppcz_analysis_create(ppcz_model *model, const ppcz_run_options *options,
                          ppcz_analysis **out)
 {
     *out = NULL;
-    ppcz_analysis *a = calloc(1, sizeof *a);
-    PPCZ_CHECK(a, PPCZ_ERR_NOMEM, "out of memory creating the analysis");
+    int status = 0;
+    ppcz_analysis *a = ppcz_calloc(1, sizeof *a);
+    PPCZ_CHECK_GOTO(a, PPCZ_ERR_NOMEM, "out of memory creating the analysis");
     a->model = model;
     a->options = *options;
     a->wall_start = ppcz_clock_seconds();
     model->quiet = options->quiet;
-    int status = 0;
-    if (options->rate_check_from < 0)
-        status = PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_RATE_CHECK_FROM=%s: not an iteration number "
-                           "(0 to 1000; 0 for no convergence-rate check)",
-                           getenv("PPCZ_RATE_CHECK_FROM") ? getenv("PPCZ_RATE_CHECK_FROM") : "");
-    if (status == 0 && options->slow_cutback < 0)
-        status = PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_SLOW_CUTBACK=%s: not a factor between 0 and 1",
-                           getenv("PPCZ_SLOW_CUTBACK") ? getenv("PPCZ_SLOW_CUTBACK") : "");
-    if (status == 0 && options->reuse_solve != PPCZ_REUSE_SOLVE_SINGLE &&
-        options->reuse_solve != PPCZ_REUSE_SOLVE_UMFPACK)
-        status = PPCZ_FAIL(PPCZ_ERR_INPUT, "PPCZ_REUSE_SOLVE=%s: not 'single' or 'umfpack'",
-                           getenv("PPCZ_REUSE_SOLVE") ? getenv("PPCZ_REUSE_SOLVE") : "");
-    if (status == 0) status = ppcz_user_element_library_open(options->uel_plugin, &a->library);
-    if (status == 0) status = check_procedures(a);
-    if (status == 0) status = build_materials(a);
-    if (status == 0) status = ppcz_dof_map_build(a);
-    if (status == 0) status = ppcz_sparse_pattern_build(a);
-    if (status == 0) status = ppcz_element_colouring_build(a);
-    if (status == 0) status = thread_count(a);
-    if (status == 0) status = allocate_state(a);
-    if (status == 0)
-        status = create_solver(a);
-    if (status == 0) {
-        a->fracture_volume_initial = ppcz_volumes_fracture(a, a->x_initial);
-        a->bulk_storage_initial = ppcz_volumes_bulk_storage(a, a->x_initial);
-    }
-    if (status == 0 && options->restart) {
-        if (!options->output_path)
-            status = PPCZ_FAIL(PPCZ_ERR_INPUT, "a restart goes on writing a results file; "
-                               "none was given");
-        if (status == 0) status = ppcz_loads_allocate(a);
-        if (status == 0) status = ppcz_checkpoint_read(a);
-    }
+    PPCZ_CALL_GOTO(check_environment(options));
+    PPCZ_CALL_GOTO(ppcz_user_element_library_open(options->uel_plugin, &a->library));
+    PPCZ_CALL_GOTO(check_procedures(a));
+    PPCZ_CALL_GOTO(build_materials(a));
+    PPCZ_CALL_GOTO(ppcz_dof_map_build(a));
+    PPCZ_CALL_GOTO(ppcz_sparse_pattern_build(a));
+    PPCZ_CALL_GOTO(ppcz_element_colouring_build(a));
+    PPCZ_CALL_GOTO(thread_count(a));
+    PPCZ_CALL_GOTO(allocate_state(a));
+    PPCZ_CALL_GOTO(create_solver(a));
+    a->fracture_volume_initial = ppcz_volumes_fracture(a, a->x_initial);
+    a->bulk_storage_initial = ppcz_volumes_bulk_storage(a, a->x_initial);
+    if (options->restart)
+        PPCZ_CALL_GOTO(restore(a));
     a->checkpoint_wall = a->wall_start;
-    if (status == 0 && options->output_path)
-        status = ppcz_analysis_results_open(a);
-    if (status < 0) {
+    if (options->output_path)
+        PPCZ_CALL_GOTO(ppcz_analysis_results_open(a));
+done:
+    if (status < 0)
         ppcz_analysis_destroy(a);
-        return status;
-    }
-    *out = a;
-    return 0;
+    else
+        *out = a;
+    return status;
 }
 
 void ppcz_analysis_destroy(ppcz_analysis *a)

@@ -36,6 +36,8 @@ int ppcz_user_element_library_open(const char *plugin, ppcz_user_element_library
 
 void ppcz_user_element_library_close(ppcz_user_element_library *library)
 {
+    if (!library)
+        return;
     if (library->handle)
         dlclose(library->handle);
     memset(library, 0, sizeof *library);

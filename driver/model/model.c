@@ -7,11 +7,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 int ppcz_model_create(ppcz_model **model)
 {
-    *model = calloc(1, sizeof **model);
+    *model = ppcz_calloc(1, sizeof **model);
     PPCZ_CHECK(*model, PPCZ_ERR_NOMEM, "out of memory creating a model");
     return 0;
 }
@@ -74,7 +75,7 @@ int ppcz_model_grow(void **array, int *capacity, int needed, size_t item_size)
     int grown = *capacity ? *capacity : 16;
     while (grown < needed)
         grown *= 2;
-    void *bigger = realloc(*array, item_size * (size_t)grown);
+    void *bigger = ppcz_realloc(*array, item_size * (size_t)grown);
     PPCZ_CHECK(bigger, PPCZ_ERR_NOMEM, "out of memory growing the model to %d items", needed);
     memset((char *)bigger + item_size * (size_t)*capacity, 0,
            item_size * (size_t)(grown - *capacity));
@@ -175,7 +176,7 @@ static int target_label(const char *target, int *label)
 
 static int copy_rows(const int *rows, int n, int **out, int *count)
 {
-    *out = malloc(sizeof **out * (size_t)(n > 0 ? n : 1));
+    *out = ppcz_malloc(sizeof **out * (size_t)(n > 0 ? n : 1));
     PPCZ_CHECK(*out, PPCZ_ERR_NOMEM, "out of memory");
     memcpy(*out, rows, sizeof **out * (size_t)n);
     *count = n;

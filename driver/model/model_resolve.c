@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 static const ppcz_model *sort_model;
@@ -29,8 +30,8 @@ static int build_orders(ppcz_model *m)
 {
     free(m->node_order);
     free(m->element_order);
-    m->node_order = malloc(sizeof(int) * (size_t)(m->node_count + 1));
-    m->element_order = malloc(sizeof(int) * (size_t)(m->element_count + 1));
+    m->node_order = ppcz_malloc(sizeof(int) * (size_t)(m->node_count + 1));
+    m->element_order = ppcz_malloc(sizeof(int) * (size_t)(m->element_count + 1));
     PPCZ_CHECK(m->node_order && m->element_order, PPCZ_ERR_NOMEM,
                "out of memory indexing the model");
     for (int i = 0; i < m->node_count; i++)
@@ -68,7 +69,7 @@ static int resolve_set(ppcz_model *m, ppcz_set *set, int is_node)
             set->ids[unique++] = set->ids[i];
     set->count = unique;
     free(set->rows);
-    set->rows = malloc(sizeof(int) * (size_t)(set->count + 1));
+    set->rows = ppcz_malloc(sizeof(int) * (size_t)(set->count + 1));
     PPCZ_CHECK(set->rows, PPCZ_ERR_NOMEM, "out of memory");
     for (int i = 0; i < set->count; i++) {
         int row = is_node ? ppcz_model_node_row(m, set->ids[i])
@@ -192,7 +193,7 @@ static int split_properties(ppcz_user_property *prop, const ppcz_user_type *t)
                "values (PROPERTIES=%d, I PROPERTIES=%d of type %s), got %d",
                prop->where.file, prop->where.line, prop->elset, want, t->properties,
                t->integer_properties, t->type, prop->nprops);
-    prop->jprops = malloc(sizeof(int) * (size_t)(t->integer_properties + 1));
+    prop->jprops = ppcz_malloc(sizeof(int) * (size_t)(t->integer_properties + 1));
     PPCZ_CHECK(prop->jprops, PPCZ_ERR_NOMEM, "out of memory");
     for (int k = 0; k < t->integer_properties; k++) {
         double v = prop->props[t->properties + k];
@@ -246,86 +247,93 @@ static double linear_in_height(const double *v, int count, double y)
     return v[0] + (v[2] - v[0]) * (y - v[1]) / (v[3] - v[1]);
 }
 
+/* The values of one *INITIAL CONDITIONS line at the nodes or elements it names. */
+static int resolve_initial(ppcz_model *m, const ppcz_initial *ic)
+{
+    int status = 0;
+    int *rows = NULL, count = 0;
+    if (ic->type == PPCZ_INITIAL_PORE_PRESSURE || ic->type == PPCZ_INITIAL_RATIO) {
+        PPCZ_CALL_GOTO(ppcz_model_target_nodes(m, ic->target, &ic->where, &rows, &count));
+        for (int k = 0; k < count; k++) {
+            double y = m->coords[2 * rows[k] + 1];
+            double v = linear_in_height(ic->values, ic->count, y);
+            PPCZ_CHECK_GOTO(!(ic->type == PPCZ_INITIAL_RATIO && !(v >= 0)), PPCZ_ERR_INPUT,
+                            "%s:%d: void ratio %g is negative", ic->where.file, ic->where.line, v);
+            (ic->type == PPCZ_INITIAL_RATIO ? m->void_ratio : m->initial_pore_pressure)[rows[k]] =
+                v;
+        }
+        goto done;
+    }
+    PPCZ_CALL_GOTO(ppcz_model_target_elements(m, ic->target, &ic->where, &rows, &count));
+    for (int k = 0; k < count; k++) {
+        ppcz_element *e = &m->elements[rows[k]];
+        if (e->kind == PPCZ_USER)
+            continue; /* the user element keeps its own state */
+        if (ic->type == PPCZ_INITIAL_STRESS) {
+            for (int c = 0; c < 4; c++)
+                e->initial_stress[c] = c < ic->count ? ic->values[c] : 0.0;
+        } else {
+            /* GEOSTATIC: vertical stress linear in y, horizontal K0 times it */
+            double y = 0;
+            for (int a = 0; a < 4; a++)
+                y += 0.25 * m->coords[2 * e->nodes[a] + 1];
+            const double *v = ic->values;
+            double sv = v[1] == v[3] ? v[0] : v[0] + (v[2] - v[0]) * (y - v[1]) / (v[3] - v[1]);
+            double k0x = v[4], k0z = ic->count > 5 ? v[5] : v[4];
+            e->initial_stress[0] = k0x * sv;
+            e->initial_stress[1] = sv;
+            e->initial_stress[2] = k0z * sv;
+            e->initial_stress[3] = 0.0;
+        }
+    }
+done:
+    free(rows);
+    return status;
+}
+
 static int resolve_initials(ppcz_model *m)
 {
     free(m->initial_pore_pressure);
     free(m->void_ratio);
-    m->initial_pore_pressure = calloc((size_t)m->node_count + 1, sizeof(double));
-    m->void_ratio = calloc((size_t)m->node_count + 1, sizeof(double));
+    m->initial_pore_pressure = ppcz_calloc((size_t)m->node_count + 1, sizeof(double));
+    m->void_ratio = ppcz_calloc((size_t)m->node_count + 1, sizeof(double));
     PPCZ_CHECK(m->initial_pore_pressure && m->void_ratio, PPCZ_ERR_NOMEM, "out of memory");
-    for (int i = 0; i < m->initial_count; i++) {
-        const ppcz_initial *ic = &m->initials[i];
-        int *rows = NULL, count = 0;
-        if (ic->type == PPCZ_INITIAL_PORE_PRESSURE || ic->type == PPCZ_INITIAL_RATIO) {
-            PPCZ_CALL(ppcz_model_target_nodes(m, ic->target, &ic->where, &rows, &count));
-            for (int k = 0; k < count; k++) {
-                double y = m->coords[2 * rows[k] + 1];
-                double v = linear_in_height(ic->values, ic->count, y);
-                if (ic->type == PPCZ_INITIAL_RATIO && !(v >= 0)) {
-                    free(rows);
-                    return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: void ratio %g is negative",
-                                     ic->where.file, ic->where.line, v);
-                }
-                (ic->type == PPCZ_INITIAL_RATIO ? m->void_ratio : m->initial_pore_pressure)[rows[k]] = v;
-            }
-        } else {
-            PPCZ_CALL(ppcz_model_target_elements(m, ic->target, &ic->where, &rows, &count));
-            for (int k = 0; k < count; k++) {
-                ppcz_element *e = &m->elements[rows[k]];
-                if (e->kind == PPCZ_USER)
-                    continue; /* the user element keeps its own state */
-                if (ic->type == PPCZ_INITIAL_STRESS) {
-                    for (int c = 0; c < 4; c++)
-                        e->initial_stress[c] = c < ic->count ? ic->values[c] : 0.0;
-                } else {
-                    /* GEOSTATIC: vertical stress linear in y, horizontal K0 times it */
-                    double y = 0;
-                    for (int a = 0; a < 4; a++)
-                        y += 0.25 * m->coords[2 * e->nodes[a] + 1];
-                    const double *v = ic->values;
-                    double sv = v[1] == v[3] ? v[0] : v[0] + (v[2] - v[0]) * (y - v[1]) / (v[3] - v[1]);
-                    double k0x = v[4], k0z = ic->count > 5 ? v[5] : v[4];
-                    e->initial_stress[0] = k0x * sv;
-                    e->initial_stress[1] = sv;
-                    e->initial_stress[2] = k0z * sv;
-                    e->initial_stress[3] = 0.0;
-                }
-            }
-        }
-        free(rows);
-    }
+    for (int i = 0; i < m->initial_count; i++)
+        PPCZ_CALL(resolve_initial(m, &m->initials[i]));
     return 0;
+}
+
+/* The target of one load exists (no *DLOAD on user elements), and so does its amplitude. */
+static int check_load_target(ppcz_model *m, const ppcz_load *load)
+{
+    int status = 0;
+    int *rows = NULL, count = 0;
+    if (load->kind == PPCZ_LOAD_DLOAD) {
+        PPCZ_CALL_GOTO(ppcz_model_target_elements(m, load->target, &load->where, &rows, &count));
+        for (int k = 0; k < count; k++)
+            PPCZ_CHECK_GOTO(m->elements[rows[k]].kind != PPCZ_USER, PPCZ_ERR_INPUT,
+                            "%s:%d: *DLOAD on user element %d is not supported", load->where.file,
+                            load->where.line, m->elements[rows[k]].id);
+    } else {
+        PPCZ_CALL_GOTO(ppcz_model_target_nodes(m, load->target, &load->where, &rows, &count));
+    }
+    if (load->amplitude[0]) {
+        int found = 0;
+        for (int a = 0; a < m->amplitude_count; a++)
+            found |= strcmp(m->amplitudes[a].name, load->amplitude) == 0;
+        PPCZ_CHECK_GOTO(found, PPCZ_ERR_INPUT, "%s:%d: amplitude %s does not exist",
+                        load->where.file, load->where.line, load->amplitude);
+    }
+done:
+    free(rows);
+    return status;
 }
 
 static int check_load_targets(ppcz_model *m, const ppcz_step *step)
 {
-    for (int i = 0; i < step->load_count; i++) {
-        const ppcz_load *load = &step->loads[i];
-        if (!load->target[0])
-            continue; /* OP=NEW marker */
-        int *rows = NULL, count = 0;
-        if (load->kind == PPCZ_LOAD_DLOAD) {
-            PPCZ_CALL(ppcz_model_target_elements(m, load->target, &load->where, &rows, &count));
-            for (int k = 0; k < count; k++) {
-                if (m->elements[rows[k]].kind == PPCZ_USER) {
-                    int id = m->elements[rows[k]].id;
-                    free(rows);
-                    return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *DLOAD on user element %d is not "
-                                     "supported", load->where.file, load->where.line, id);
-                }
-            }
-        } else {
-            PPCZ_CALL(ppcz_model_target_nodes(m, load->target, &load->where, &rows, &count));
-        }
-        free(rows);
-        if (load->amplitude[0]) {
-            int found = 0;
-            for (int a = 0; a < m->amplitude_count; a++)
-                found |= strcmp(m->amplitudes[a].name, load->amplitude) == 0;
-            PPCZ_CHECK(found, PPCZ_ERR_INPUT, "%s:%d: amplitude %s does not exist",
-                       load->where.file, load->where.line, load->amplitude);
-        }
-    }
+    for (int i = 0; i < step->load_count; i++)
+        if (step->loads[i].target[0]) /* empty: the OP=NEW marker */
+            PPCZ_CALL(check_load_target(m, &step->loads[i]));
     return 0;
 }
 

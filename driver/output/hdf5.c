@@ -1,11 +1,9 @@
 /* hdf5.c: the HDF5 writers of the results file and the checkpoint: a
- * dataset, a scalar attribute, each failure a PPCZ_ERR_IO naming the item. */
+ * dataset, a scalar attribute, each failure a PPCZ_ERR_IO naming the item
+ * (PPCZ_HDF5_CHECK, output.h). */
 #include "output.h"
 
 #include "ppcz_error.h"
-
-#define HDF5_CHECK(expr, ...) \
-    do { if ((expr) < 0) return PPCZ_FAIL(PPCZ_ERR_IO, __VA_ARGS__); } while (0)
 
 int ppcz_hdf5_write_dataset(hid_t where, const char *name, hid_t type, int rank,
                        const hsize_t *dims, const void *data, const char *path)
@@ -20,7 +18,7 @@ int ppcz_hdf5_write_dataset(hid_t where, const char *name, hid_t type, int rank,
         H5Dclose(set);
     if (space >= 0)
         H5Sclose(space);
-    HDF5_CHECK(status, "%s: cannot write dataset %s", path, name);
+    PPCZ_HDF5_CHECK(status, "%s: cannot write dataset %s", path, name);
     return 0;
 }
 
@@ -32,6 +30,6 @@ int ppcz_hdf5_write_attribute(hid_t where, const char *name, hid_t type, const v
     if (attr >= 0)
         H5Aclose(attr);
     H5Sclose(space);
-    HDF5_CHECK(status, "cannot write attribute %s", name);
+    PPCZ_HDF5_CHECK(status, "cannot write attribute %s", name);
     return 0;
 }

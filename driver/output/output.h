@@ -9,14 +9,16 @@
  * run killed outright leaves frames a restart can go on from.
  *
  *   results.c  the results file: create, reopen, frames, history, close
- *   hdf5.c     the HDF5 writers the checkpoint shares (HDF5's convention,
- *              negative ids, translated here and nowhere else in the driver) */
+ *   hdf5.c     the HDF5 writers the checkpoint shares; HDF5's convention,
+ *              negative ids, is translated by PPCZ_HDF5_CHECK below and
+ *              nowhere else in the driver */
 #ifndef PPCZ_OUTPUT_H
 #define PPCZ_OUTPUT_H
 
 #include <hdf5.h>
 
 #include "model/model.h"
+#include "ppcz_error.h"
 
 typedef struct ppcz_results ppcz_results;
 
@@ -54,8 +56,15 @@ int ppcz_results_write_history(ppcz_results *results, const ppcz_results_history
  * NULL results is fine. */
 int ppcz_results_close(ppcz_results *results, const char *status);
 
-/* path with its extension replaced (malloc'd): field.h5 -> field.xdmf */
+/* path with its extension replaced (ppcz_malloc'd, to free): field.h5 -> field.xdmf;
+ * NULL when out of memory */
 char *ppcz_results_path_with_extension(const char *path, const char *extension);
+
+/* HDF5's convention translated: a negative id or herr_t from an HDF5 call
+ * is a PPCZ_ERR_IO with a message naming what failed (PPCZ_CHECK's form,
+ * and PPCZ_CHECK_GOTO's in a function with a done: exit). */
+#define PPCZ_HDF5_CHECK(result, ...) PPCZ_CHECK((result) >= 0, PPCZ_ERR_IO, __VA_ARGS__)
+#define PPCZ_HDF5_CHECK_GOTO(result, ...) PPCZ_CHECK_GOTO((result) >= 0, PPCZ_ERR_IO, __VA_ARGS__)
 
 /* A dataset of `rank` dimensions, a scalar attribute: 0 or a PPCZ_ERR_IO
  * naming what could not be written (path: the file, for the message). */

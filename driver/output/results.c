@@ -25,6 +25,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_deck_names.h"
 #include "ppcz_error.h"
 #include "ppcz_uel.h"
@@ -40,9 +41,6 @@ struct ppcz_results {
     int history_count, frame_count;
     int reopened; /* by a restart: never removed, even on bad input */
 };
-
-#define RESULTS_CHECK(expr, ...) \
-    do { if ((expr) < 0) return PPCZ_FAIL(PPCZ_ERR_IO, __VA_ARGS__); } while (0)
 
 static int write_status(results_file *r, const char *status)
 {
@@ -70,7 +68,7 @@ static int count_elements(const ppcz_model *m, results_file *r)
     }
     r->bulk_count = eb;
     r->cohesive_count = ec;
-    r->cohesive_rows = malloc(sizeof(int) * ((size_t)ec + 1));
+    r->cohesive_rows = ppcz_malloc(sizeof(int) * ((size_t)ec + 1));
     PPCZ_CHECK(r->cohesive_rows, PPCZ_ERR_NOMEM, "out of memory writing the mesh");
     ec = 0;
     for (int i = 0; i < m->element_count; i++)
@@ -98,7 +96,7 @@ static int write_wellbore(const ppcz_model *m, hid_t mesh, const results_file *r
         H5Aclose(attribute);
     if (space >= 0)
         H5Sclose(space);
-    RESULTS_CHECK(written, "%s: cannot write the wellbore's centre", r->h5_path);
+    PPCZ_HDF5_CHECK(written, "%s: cannot write the wellbore's centre", r->h5_path);
     if (radius)
         PPCZ_CALL(ppcz_hdf5_write_attribute(mesh, PPCZ_RESULTS_WELLBORE_RADIUS, H5T_NATIVE_DOUBLE,
                                        &radius->value));
@@ -110,15 +108,15 @@ static int write_mesh(results_file *r)
     const ppcz_model *m = r->model;
     PPCZ_CALL(count_elements(m, r));
     hid_t mesh = H5Gcreate2(r->file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    RESULTS_CHECK(mesh, "%s: cannot create /mesh", r->h5_path);
+    PPCZ_HDF5_CHECK(mesh, "%s: cannot create /mesh", r->h5_path);
     int eb = r->bulk_count, ec = r->cohesive_count;
-    int *bulk = malloc(sizeof(int) * (4 * (size_t)eb + 1));
-    int *bulk_ids = malloc(sizeof(int) * ((size_t)eb + 1));
-    int *bulk_elset = malloc(sizeof(int) * ((size_t)eb + 1));
-    int *coh = malloc(sizeof(int) * (6 * (size_t)ec + 1));
-    int *coh_ids = malloc(sizeof(int) * ((size_t)ec + 1));
-    int *coh_elset = malloc(sizeof(int) * ((size_t)ec + 1));
-    char *names = calloc((size_t)m->elset_count + 1, PPCZ_NAME_MAX);
+    int *bulk = ppcz_malloc(sizeof(int) * (4 * (size_t)eb + 1));
+    int *bulk_ids = ppcz_malloc(sizeof(int) * ((size_t)eb + 1));
+    int *bulk_elset = ppcz_malloc(sizeof(int) * ((size_t)eb + 1));
+    int *coh = ppcz_malloc(sizeof(int) * (6 * (size_t)ec + 1));
+    int *coh_ids = ppcz_malloc(sizeof(int) * ((size_t)ec + 1));
+    int *coh_elset = ppcz_malloc(sizeof(int) * ((size_t)ec + 1));
+    char *names = ppcz_calloc((size_t)m->elset_count + 1, PPCZ_NAME_MAX);
     int status = 0;
     if (!bulk || !bulk_ids || !bulk_elset || !coh || !coh_ids || !coh_elset || !names) {
         status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory writing the mesh");
@@ -177,6 +175,8 @@ enum { HISTORY_COUNT = 9, HISTORY_VENTED = 8 };
  * file written before the column existed. */
 static int create_history_column(results_file *r, int i, hsize_t rows)
 {
+    int status = 0;
+    double *zeros = NULL;
     hsize_t size[1] = {rows}, unlimited[1] = {H5S_UNLIMITED}, chunk[1] = {256};
     hid_t type = (i == 5 || i == 6) ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
     hid_t space = H5Screate_simple(1, size, unlimited);
@@ -186,23 +186,25 @@ static int create_history_column(results_file *r, int i, hsize_t rows)
                            H5P_DEFAULT);
     H5Pclose(plist);
     H5Sclose(space);
-    RESULTS_CHECK(set, "%s: cannot create /history/%s", r->h5_path, history_names[i]);
-    herr_t status = 0;
+    PPCZ_HDF5_CHECK_GOTO(set, "%s: cannot create /history/%s", r->h5_path, history_names[i]);
     if (rows > 0) { /* only the vented volume is added this way: a double */
-        double *zeros = calloc((size_t)rows, sizeof *zeros);
-        status = zeros ? H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, zeros)
-                       : -1;
-        free(zeros);
+        zeros = ppcz_calloc((size_t)rows, sizeof *zeros);
+        PPCZ_CHECK_GOTO(zeros, PPCZ_ERR_NOMEM, "out of memory filling /history/%s",
+                        history_names[i]);
+        PPCZ_HDF5_CHECK_GOTO(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, zeros),
+                             "%s: cannot fill /history/%s", r->h5_path, history_names[i]);
     }
-    H5Dclose(set);
-    RESULTS_CHECK(status, "%s: cannot fill /history/%s", r->h5_path, history_names[i]);
-    return 0;
+done:
+    if (set >= 0)
+        H5Dclose(set);
+    free(zeros);
+    return status;
 }
 
 static int create_history(results_file *r)
 {
     r->history = H5Gcreate2(r->file, "history", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    RESULTS_CHECK(r->history, "%s: cannot create /history", r->h5_path);
+    PPCZ_HDF5_CHECK(r->history, "%s: cannot create /history", r->h5_path);
     for (int i = 0; i < HISTORY_COUNT; i++)
         PPCZ_CALL(create_history_column(r, i, 0));
     return 0;
@@ -211,7 +213,7 @@ static int create_history(results_file *r)
 static int append_history(results_file *r, int index, hid_t type, const void *value)
 {
     hid_t set = H5Dopen2(r->history, history_names[index], H5P_DEFAULT);
-    RESULTS_CHECK(set, "%s: cannot open /history/%s", r->h5_path, history_names[index]);
+    PPCZ_HDF5_CHECK(set, "%s: cannot open /history/%s", r->h5_path, history_names[index]);
     hsize_t size[1] = {(hsize_t)r->history_count + 1}, start[1] = {(hsize_t)r->history_count};
     hsize_t one[1] = {1};
     herr_t status = H5Dset_extent(set, size);
@@ -224,7 +226,7 @@ static int append_history(results_file *r, int index, hid_t type, const void *va
     H5Sclose(memory);
     H5Sclose(file_space);
     H5Dclose(set);
-    RESULTS_CHECK(status, "%s: cannot append to /history/%s", r->h5_path, history_names[index]);
+    PPCZ_HDF5_CHECK(status, "%s: cannot append to /history/%s", r->h5_path, history_names[index]);
     return 0;
 }
 
@@ -244,7 +246,7 @@ int ppcz_results_write_history(results_file *r, const ppcz_results_history *row)
     r->history_count++;
     /* flushed each increment: a run killed outright leaves a file that a
      * restart from its last checkpoint can open and cut back */
-    RESULTS_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", r->h5_path);
+    PPCZ_HDF5_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", r->h5_path);
     return 0;
 }
 
@@ -256,12 +258,9 @@ static void xdmf_item(FILE *f, const char *h5, const char *path, const char *dim
             "Format=\"HDF\">%s:%s</DataItem>\n", dims, type, precision, h5, path);
 }
 
-static int write_xdmf(const results_file *r)
+/* Frame k of the XDMF: its bulk grid and its cohesive one, where there are such elements. */
+static void write_xdmf_frame(FILE *f, const results_file *r, int k)
 {
-    char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.tmp", r->xdmf_path);
-    FILE *f = fopen(tmp, "w");
-    PPCZ_CHECK(f, PPCZ_ERR_IO, "cannot write %s", tmp);
     int n = r->model->node_count, eb = r->bulk_count, ec = r->cohesive_count;
     char nd[64], n2[64], bd[64], cd4[64], cd6[64], cd[64];
     snprintf(nd, sizeof nd, "%d", n);
@@ -270,73 +269,91 @@ static int write_xdmf(const results_file *r)
     snprintf(cd4, sizeof cd4, "%d 4", ec);
     snprintf(cd6, sizeof cd6, "%d 6", ec);
     snprintf(cd, sizeof cd, "%d", ec);
+    char group[64], path[128];
+    snprintf(group, sizeof group, "/frames/%06d", k);
+    fprintf(f,
+            "  <Grid Name=\"frame_%06d\" GridType=\"Collection\" "
+            "CollectionType=\"Spatial\">\n    <Time Value=\"%.17g\"/>\n",
+            k, r->frame_times[k]);
+    if (eb > 0) {
+        fprintf(f,
+                "    <Grid Name=\"bulk\" GridType=\"Uniform\">\n"
+                "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%d\">\n",
+                eb);
+        xdmf_item(f, r->h5_name, "/mesh/bulk", bd, "Int", 4);
+        fprintf(f, "      </Topology>\n      <Geometry GeometryType=\"XY\">\n");
+        xdmf_item(f, r->h5_name, "/mesh/nodes", n2, "Float", 8);
+        fprintf(f, "      </Geometry>\n");
+        snprintf(path, sizeof path, "%s/U", group);
+        fprintf(f, "      <Attribute Name=\"U\" AttributeType=\"Vector\" Center=\"Node\">\n");
+        xdmf_item(f, r->h5_name, path, n2, "Float", 8);
+        fprintf(f, "      </Attribute>\n");
+        snprintf(path, sizeof path, "%s/POR", group);
+        fprintf(f, "      <Attribute Name=\"POR\" AttributeType=\"Scalar\" Center=\"Node\">\n");
+        xdmf_item(f, r->h5_name, path, nd, "Float", 8);
+        fprintf(f, "      </Attribute>\n    </Grid>\n");
+    }
+    if (ec > 0) {
+        fprintf(f,
+                "    <Grid Name=\"cohesive\" GridType=\"Uniform\">\n"
+                "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%d\">\n"
+                "       <DataItem ItemType=\"HyperSlab\" Dimensions=\"%s\">\n"
+                "        <DataItem Dimensions=\"3 2\" Format=\"XML\">0 0 1 1 %d 4</DataItem>\n",
+                ec, cd4, ec);
+        xdmf_item(f, r->h5_name, "/mesh/cohesive", cd6, "Int", 4);
+        fprintf(f, "       </DataItem>\n      </Topology>\n      <Geometry GeometryType=\"XY\">\n");
+        xdmf_item(f, r->h5_name, "/mesh/nodes", n2, "Float", 8);
+        fprintf(f, "      </Geometry>\n");
+        static const char *const cell[2] = {"SDEG", "OPENING"};
+        for (int c = 0; c < 2; c++) {
+            snprintf(path, sizeof path, "%s/%s", group, cell[c]);
+            fprintf(f,
+                    "      <Attribute Name=\"%s\" AttributeType=\"Scalar\" "
+                    "Center=\"Cell\">\n",
+                    cell[c]);
+            xdmf_item(f, r->h5_name, path, cd, "Float", 8);
+            fprintf(f, "      </Attribute>\n");
+        }
+        snprintf(path, sizeof path, "%s/PF", group);
+        fprintf(f, "      <Attribute Name=\"PF\" AttributeType=\"Scalar\" Center=\"Node\">\n");
+        xdmf_item(f, r->h5_name, path, nd, "Float", 8);
+        fprintf(f, "      </Attribute>\n    </Grid>\n");
+    }
+    fprintf(f, "  </Grid>\n");
+}
+
+static int write_xdmf(const results_file *r)
+{
+    int status = 0, written = 0;
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp", r->xdmf_path);
+    FILE *f = fopen(tmp, "w");
+    PPCZ_CHECK_GOTO(f, PPCZ_ERR_IO, "cannot write %s", tmp);
     fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
                "<Grid Name=\"ppcz\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
-    for (int k = 0; k < r->frame_count; k++) {
-        char group[64], path[128];
-        snprintf(group, sizeof group, "/frames/%06d", k);
-        fprintf(f, "  <Grid Name=\"frame_%06d\" GridType=\"Collection\" "
-                "CollectionType=\"Spatial\">\n    <Time Value=\"%.17g\"/>\n", k, r->frame_times[k]);
-        if (eb > 0) {
-            fprintf(f, "    <Grid Name=\"bulk\" GridType=\"Uniform\">\n"
-                    "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%d\">\n", eb);
-            xdmf_item(f, r->h5_name, "/mesh/bulk", bd, "Int", 4);
-            fprintf(f, "      </Topology>\n      <Geometry GeometryType=\"XY\">\n");
-            xdmf_item(f, r->h5_name, "/mesh/nodes", n2, "Float", 8);
-            fprintf(f, "      </Geometry>\n");
-            snprintf(path, sizeof path, "%s/U", group);
-            fprintf(f, "      <Attribute Name=\"U\" AttributeType=\"Vector\" Center=\"Node\">\n");
-            xdmf_item(f, r->h5_name, path, n2, "Float", 8);
-            fprintf(f, "      </Attribute>\n");
-            snprintf(path, sizeof path, "%s/POR", group);
-            fprintf(f, "      <Attribute Name=\"POR\" AttributeType=\"Scalar\" Center=\"Node\">\n");
-            xdmf_item(f, r->h5_name, path, nd, "Float", 8);
-            fprintf(f, "      </Attribute>\n    </Grid>\n");
-        }
-        if (ec > 0) {
-            fprintf(f, "    <Grid Name=\"cohesive\" GridType=\"Uniform\">\n"
-                    "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%d\">\n"
-                    "       <DataItem ItemType=\"HyperSlab\" Dimensions=\"%s\">\n"
-                    "        <DataItem Dimensions=\"3 2\" Format=\"XML\">0 0 1 1 %d 4</DataItem>\n",
-                    ec, cd4, ec);
-            xdmf_item(f, r->h5_name, "/mesh/cohesive", cd6, "Int", 4);
-            fprintf(f, "       </DataItem>\n      </Topology>\n      <Geometry GeometryType=\"XY\">\n");
-            xdmf_item(f, r->h5_name, "/mesh/nodes", n2, "Float", 8);
-            fprintf(f, "      </Geometry>\n");
-            static const char *const cell[2] = {"SDEG", "OPENING"};
-            for (int c = 0; c < 2; c++) {
-                snprintf(path, sizeof path, "%s/%s", group, cell[c]);
-                fprintf(f, "      <Attribute Name=\"%s\" AttributeType=\"Scalar\" "
-                        "Center=\"Cell\">\n", cell[c]);
-                xdmf_item(f, r->h5_name, path, cd, "Float", 8);
-                fprintf(f, "      </Attribute>\n");
-            }
-            snprintf(path, sizeof path, "%s/PF", group);
-            fprintf(f, "      <Attribute Name=\"PF\" AttributeType=\"Scalar\" Center=\"Node\">\n");
-            xdmf_item(f, r->h5_name, path, nd, "Float", 8);
-            fprintf(f, "      </Attribute>\n    </Grid>\n");
-        }
-        fprintf(f, "  </Grid>\n");
-    }
+    for (int k = 0; k < r->frame_count; k++)
+        write_xdmf_frame(f, r, k);
     fprintf(f, "</Grid>\n</Domain>\n</Xdmf>\n");
-    int bad = ferror(f);
-    if (fclose(f) != 0 || bad || rename(tmp, r->xdmf_path) != 0) {
+    int bad = ferror(f), closed = fclose(f);
+    written = 1;
+    PPCZ_CHECK_GOTO(closed == 0 && !bad && rename(tmp, r->xdmf_path) == 0, PPCZ_ERR_IO,
+                    "cannot write %s", r->xdmf_path);
+done:
+    if (status < 0 && written) /* not renamed: the last XDMF stays whole */
         remove(tmp);
-        return PPCZ_FAIL(PPCZ_ERR_IO, "cannot write %s", r->xdmf_path);
-    }
-    return 0;
+    return status;
 }
 
 int ppcz_results_write_frame(results_file *r, const ppcz_results_frame *frame)
 {
     const ppcz_model *m = r->model;
     int n = m->node_count, ec = r->cohesive_count;
-    double *u = malloc(sizeof(double) * (2 * (size_t)n + 1));
-    double *por = malloc(sizeof(double) * ((size_t)n + 1));
-    double *pf = malloc(sizeof(double) * ((size_t)n + 1));
-    double *sdeg = malloc(sizeof(double) * ((size_t)ec + 1));
-    double *opening = malloc(sizeof(double) * ((size_t)ec + 1));
-    double *times = realloc(r->frame_times, sizeof(double) * ((size_t)r->frame_count + 1));
+    double *u = ppcz_malloc(sizeof(double) * (2 * (size_t)n + 1));
+    double *por = ppcz_malloc(sizeof(double) * ((size_t)n + 1));
+    double *pf = ppcz_malloc(sizeof(double) * ((size_t)n + 1));
+    double *sdeg = ppcz_malloc(sizeof(double) * ((size_t)ec + 1));
+    double *opening = ppcz_malloc(sizeof(double) * ((size_t)ec + 1));
+    double *times = ppcz_realloc(r->frame_times, sizeof(double) * ((size_t)r->frame_count + 1));
     if (times)
         r->frame_times = times;
     int status = 0;
@@ -397,7 +414,7 @@ char *ppcz_results_path_with_extension(const char *path, const char *extension)
 {
     const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
     size_t stem = dot && (!slash || dot > slash) ? (size_t)(dot - path) : strlen(path);
-    char *out = malloc(stem + strlen(extension) + 1);
+    char *out = ppcz_malloc(stem + strlen(extension) + 1);
     if (out) {
         memcpy(out, path, stem);
         strcpy(out + stem, extension);
@@ -405,19 +422,29 @@ char *ppcz_results_path_with_extension(const char *path, const char *extension)
     return out;
 }
 
+/* A copy of text, or NULL when out of memory. */
+static char *copy_text(const char *text)
+{
+    size_t size = strlen(text) + 1;
+    char *copy = ppcz_malloc(size);
+    if (copy)
+        memcpy(copy, text, size);
+    return copy;
+}
+
 /* A results file with its paths and nothing open yet. */
 static int results_attach(const char *path, const ppcz_model *model, results_file **out)
 {
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors come back as statuses */
-    results_file *r = calloc(1, sizeof *r);
+    results_file *r = ppcz_calloc(1, sizeof *r);
     PPCZ_CHECK(r, PPCZ_ERR_NOMEM, "out of memory");
     *out = r;
     r->model = model;
     r->file = r->frames = r->history = -1;
-    r->h5_path = strdup(path);
+    r->h5_path = copy_text(path);
     r->xdmf_path = ppcz_results_path_with_extension(path, ".xdmf");
     const char *slash = strrchr(path, '/');
-    r->h5_name = strdup(slash ? slash + 1 : path);
+    r->h5_name = copy_text(slash ? slash + 1 : path);
     PPCZ_CHECK(r->h5_path && r->xdmf_path && r->h5_name, PPCZ_ERR_NOMEM, "out of memory");
     return 0;
 }
@@ -425,13 +452,13 @@ static int results_attach(const char *path, const ppcz_model *model, results_fil
 static int results_create(results_file *r, const char *path)
 {
     r->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    RESULTS_CHECK(r->file, "cannot create %s", path);
+    PPCZ_HDF5_CHECK(r->file, "cannot create %s", path);
     PPCZ_CALL(write_status(r, "running"));
     PPCZ_CALL(write_mesh(r));
     r->frames = H5Gcreate2(r->file, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    RESULTS_CHECK(r->frames, "%s: cannot create /frames", path);
+    PPCZ_HDF5_CHECK(r->frames, "%s: cannot create /frames", path);
     PPCZ_CALL(create_history(r));
-    RESULTS_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", path);
+    PPCZ_HDF5_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", path);
     return 0;
 }
 
@@ -441,15 +468,15 @@ int ppcz_results_open(const char *path, const ppcz_model *model, results_file **
 {
     *out = NULL;
     results_file *r = NULL;
-    int status = results_attach(path, model, &r);
-    if (status == 0)
-        status = results_create(r, path);
-    if (status < 0) {
+    int status = 0;
+    PPCZ_CALL_GOTO(results_attach(path, model, &r));
+    PPCZ_CALL_GOTO(results_create(r, path));
+done:
+    if (status < 0)
         ppcz_results_close(r, NULL);
-        return status;
-    }
-    *out = r;
-    return 0;
+    else
+        *out = r;
+    return status;
 }
 
 /* Rows of dataset `name` under `where` (its first dimension), or -1. */
@@ -487,7 +514,7 @@ static int trim_history(results_file *r, int rows)
         herr_t status = set < 0 ? -1 : H5Dset_extent(set, size);
         if (set >= 0)
             H5Dclose(set);
-        RESULTS_CHECK(status, "%s: cannot cut /history/%s", r->h5_path, history_names[i]);
+        PPCZ_HDF5_CHECK(status, "%s: cannot cut /history/%s", r->h5_path, history_names[i]);
     }
     r->history_count = rows;
     return 0;
@@ -496,7 +523,7 @@ static int trim_history(results_file *r, int rows)
 /* Read the times of the checkpoint's frames and drop the later ones. */
 static int trim_frames(results_file *r, int frames)
 {
-    r->frame_times = malloc(sizeof(double) * ((size_t)frames + 1));
+    r->frame_times = ppcz_malloc(sizeof(double) * ((size_t)frames + 1));
     PPCZ_CHECK(r->frame_times, PPCZ_ERR_NOMEM, "out of memory");
     char name[32];
     for (int k = 0; k < frames; k++) {
@@ -516,8 +543,8 @@ static int trim_frames(results_file *r, int frames)
         snprintf(name, sizeof name, "%06d", k);
         if (H5Lexists(r->frames, name, H5P_DEFAULT) <= 0)
             break;
-        RESULTS_CHECK(H5Ldelete(r->frames, name, H5P_DEFAULT), "%s: cannot drop /frames/%s",
-                      r->h5_path, name);
+        PPCZ_HDF5_CHECK(H5Ldelete(r->frames, name, H5P_DEFAULT), "%s: cannot drop /frames/%s",
+                        r->h5_path, name);
     }
     return 0;
 }
@@ -527,7 +554,7 @@ static int results_continue(results_file *r, const char *path, int history_rows,
     const ppcz_model *model = r->model;
     PPCZ_CALL(count_elements(model, r));
     hid_t mesh = H5Gopen2(r->file, "mesh", H5P_DEFAULT);
-    RESULTS_CHECK(mesh, "%s: no /mesh: not a ppcz-run result", path);
+    PPCZ_HDF5_CHECK(mesh, "%s: no /mesh: not a ppcz-run result", path);
     long nodes = dataset_rows(mesh, "nodes"), cohesive = dataset_rows(mesh, "cohesive");
     H5Gclose(mesh);
     PPCZ_CHECK(nodes == model->node_count && cohesive == r->cohesive_count, PPCZ_ERR_INPUT,
@@ -536,13 +563,15 @@ static int results_continue(results_file *r, const char *path, int history_rows,
                path, nodes, cohesive, model->node_count, r->cohesive_count);
     r->frames = H5Gopen2(r->file, "frames", H5P_DEFAULT);
     r->history = H5Gopen2(r->file, "history", H5P_DEFAULT);
-    RESULTS_CHECK(r->frames < 0 || r->history < 0 ? -1 : 0, "%s: no /frames or /history: not "
-                  "a ppcz-run result", path);
+    PPCZ_HDF5_CHECK(r->frames < 0 || r->history < 0 ? -1 : 0,
+                    "%s: no /frames or /history: not "
+                    "a ppcz-run result",
+                    path);
     PPCZ_CALL(trim_history(r, history_rows));
     PPCZ_CALL(trim_frames(r, frames));
     r->frame_count = frames;
     PPCZ_CALL(write_status(r, "running"));
-    RESULTS_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", path);
+    PPCZ_HDF5_CHECK(H5Fflush(r->file, H5F_SCOPE_GLOBAL), "%s: cannot flush", path);
     return write_xdmf(r);
 }
 
@@ -554,19 +583,17 @@ int ppcz_results_reopen(const char *path, const ppcz_model *model, int history_r
     int status = results_attach(path, model, &r);
     if (r)
         r->reopened = 1;
-    if (status == 0) {
-        r->file = H5Fis_hdf5(path) > 0 ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT) : -1;
-        if (r->file < 0)
-            status = PPCZ_FAIL(PPCZ_ERR_IO, "cannot open %s to go on from the checkpoint", path);
-    }
-    if (status == 0)
-        status = results_continue(r, path, history_rows, frames);
-    if (status < 0) {
+    if (status < 0)
+        goto done;
+    r->file = H5Fis_hdf5(path) > 0 ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT) : -1;
+    PPCZ_HDF5_CHECK_GOTO(r->file, "cannot open %s to go on from the checkpoint", path);
+    PPCZ_CALL_GOTO(results_continue(r, path, history_rows, frames));
+done:
+    if (status < 0)
         ppcz_results_close(r, NULL);
-        return status;
-    }
-    *out = r;
-    return 0;
+    else
+        *out = r;
+    return status;
 }
 
 int ppcz_results_close(results_file *r, const char *status)

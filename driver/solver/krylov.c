@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 struct ppcz_krylov_workspace {
@@ -24,25 +25,29 @@ struct ppcz_krylov_workspace {
 
 int ppcz_krylov_workspace_create(int n, int capacity, ppcz_krylov_workspace **out)
 {
-    ppcz_krylov_workspace *w = calloc(1, sizeof *w);
-    PPCZ_CHECK(w, PPCZ_ERR_NOMEM, "out of memory for the Krylov workspace");
+    *out = NULL;
+    int status = 0;
+    ppcz_krylov_workspace *w = ppcz_calloc(1, sizeof *w);
+    PPCZ_CHECK_GOTO(w, PPCZ_ERR_NOMEM, "out of memory for the Krylov workspace");
     w->n = n;
     w->capacity = capacity;
     size_t vn = (size_t)n;
-    w->v = malloc(sizeof(double) * vn * (size_t)(capacity + 1));
-    w->z = malloc(sizeof(double) * vn * (size_t)capacity);
-    w->h = calloc((size_t)(capacity + 1) * (size_t)capacity, sizeof(double));
-    w->cs = malloc(sizeof(double) * (size_t)capacity);
-    w->sn = malloc(sizeof(double) * (size_t)capacity);
-    w->g = malloc(sizeof(double) * (size_t)(capacity + 1));
-    w->y = malloc(sizeof(double) * (size_t)capacity);
-    if (!w->v || !w->z || !w->h || !w->cs || !w->sn || !w->g || !w->y) {
+    w->v = ppcz_malloc(sizeof(double) * vn * (size_t)(capacity + 1));
+    w->z = ppcz_malloc(sizeof(double) * vn * (size_t)capacity);
+    w->h = ppcz_calloc((size_t)(capacity + 1) * (size_t)capacity, sizeof(double));
+    w->cs = ppcz_malloc(sizeof(double) * (size_t)capacity);
+    w->sn = ppcz_malloc(sizeof(double) * (size_t)capacity);
+    w->g = ppcz_malloc(sizeof(double) * (size_t)(capacity + 1));
+    w->y = ppcz_malloc(sizeof(double) * (size_t)capacity);
+    PPCZ_CHECK_GOTO(w->v && w->z && w->h && w->cs && w->sn && w->g && w->y, PPCZ_ERR_NOMEM,
+                    "out of memory for the Krylov workspace (%d vectors of %d)", 2 * capacity + 1,
+                    n);
+done:
+    if (status < 0)
         ppcz_krylov_workspace_destroy(w);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory for the Krylov workspace (%d vectors "
-                         "of %d)", 2 * capacity + 1, n);
-    }
-    *out = w;
-    return 0;
+    else
+        *out = w;
+    return status;
 }
 
 void ppcz_krylov_workspace_destroy(ppcz_krylov_workspace *w)

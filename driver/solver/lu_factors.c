@@ -23,6 +23,7 @@
 #include <string.h>
 #include <umfpack.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 #define PARTS 2            /* independent subtrees solved side by side */
@@ -219,15 +220,14 @@ static int cut_tree(const ppcz_lu_factors *f, const int *parent, cut_workspace *
 static int partition(ppcz_lu_factors *f, int *part)
 {
     const int n = f->n;
-    int *parent = malloc(sizeof(int) * (size_t)n);
-    cut_workspace w = {malloc(sizeof(int) * (size_t)n), malloc(sizeof(int) * (size_t)n),
-                       malloc(sizeof(subtree_ref) * (size_t)n),
-                       malloc(sizeof(double) * (size_t)n), malloc(sizeof(double) * (size_t)n), 0};
     int status = 0;
-    if (!parent || !w.child || !w.sibling || !w.roots || !w.weight || !w.subtree) {
-        status = PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory partitioning the LU factors");
-        goto done;
-    }
+    int *parent = ppcz_malloc(sizeof(int) * (size_t)n);
+    cut_workspace w = {
+        ppcz_malloc(sizeof(int) * (size_t)n),         ppcz_malloc(sizeof(int) * (size_t)n),
+        ppcz_malloc(sizeof(subtree_ref) * (size_t)n), ppcz_malloc(sizeof(double) * (size_t)n),
+        ppcz_malloc(sizeof(double) * (size_t)n),      0};
+    PPCZ_CHECK_GOTO(parent && w.child && w.sibling && w.roots && w.weight && w.subtree,
+                    PPCZ_ERR_NOMEM, "out of memory partitioning the LU factors");
     for (int k = 0; k < n; k++) {
         w.weight[k] = 1 + (f->l_start[k + 1] - f->l_start[k]) + (f->u_start[k + 1] - f->u_start[k]);
         w.total += w.weight[k];
@@ -255,25 +255,22 @@ done:
 
 static int order_by_part(ppcz_lu_factors *f)
 {
-    int *part = malloc(sizeof(int) * (size_t)f->n);
-    f->order = malloc(sizeof(int) * (size_t)f->n);
-    if (!part || !f->order) {
-        free(part);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory partitioning the LU factors");
+    int status = 0;
+    int *part = ppcz_malloc(sizeof(int) * (size_t)f->n);
+    f->order = ppcz_malloc(sizeof(int) * (size_t)f->n);
+    PPCZ_CHECK_GOTO(part && f->order, PPCZ_ERR_NOMEM, "out of memory partitioning the LU factors");
+    PPCZ_CALL_GOTO(partition(f, part));
+    int next[PARTS + 1] = {0};
+    for (int k = 0; k < f->n; k++)
+        next[part[k]]++;
+    f->part_start[0] = 0;
+    for (int p = 0; p <= PARTS; p++) {
+        f->part_start[p + 1] = f->part_start[p] + next[p];
+        next[p] = f->part_start[p];
     }
-    int status = partition(f, part);
-    if (status == 0) {
-        int next[PARTS + 1] = {0};
-        for (int k = 0; k < f->n; k++)
-            next[part[k]]++;
-        f->part_start[0] = 0;
-        for (int p = 0; p <= PARTS; p++) {
-            f->part_start[p + 1] = f->part_start[p] + next[p];
-            next[p] = f->part_start[p];
-        }
-        for (int k = 0; k < f->n; k++)
-            f->order[next[part[k]]++] = k;
-    }
+    for (int k = 0; k < f->n; k++)
+        f->order[next[part[k]]++] = k;
+done:
     free(part);
     return status;
 }
@@ -321,41 +318,47 @@ static void u_by_rows(ppcz_lu_factors *f)
         }
 }
 
+/* The arrays of a copy of n pivots and these counts of L and U entries. */
+static int factors_allocate(ppcz_lu_factors *f, int n, int l_count, int u_count)
+{
+    f->n = n;
+    f->row_permutation = ppcz_malloc(sizeof(int) * (size_t)n);
+    f->column_permutation = ppcz_malloc(sizeof(int) * (size_t)n);
+    f->l_start = ppcz_malloc(sizeof(int) * ((size_t)n + 1));
+    f->u_start = ppcz_malloc(sizeof(int) * ((size_t)n + 1));
+    f->l_column = ppcz_malloc(sizeof(int) * ((size_t)l_count + 1));
+    f->u_row = ppcz_malloc(sizeof(int) * ((size_t)u_count + 1));
+    f->l_value = ppcz_malloc(sizeof(float) * ((size_t)l_count + 1));
+    f->u_value = ppcz_malloc(sizeof(float) * ((size_t)u_count + 1));
+    f->ur_start = ppcz_malloc(sizeof(int) * (size_t)n);
+    f->ur_end = ppcz_malloc(sizeof(int) * (size_t)n);
+    f->ur_column = ppcz_malloc(sizeof(int) * ((size_t)u_count + 1));
+    f->ur_value = ppcz_malloc(sizeof(float) * ((size_t)u_count + 1));
+    f->u_diagonal = ppcz_malloc(sizeof(double) * (size_t)n);
+    f->row_scale = ppcz_malloc(sizeof(double) * (size_t)n);
+    f->work = ppcz_malloc(sizeof(double) * (size_t)n);
+    PPCZ_CHECK(
+        f->row_permutation && f->column_permutation && f->l_start && f->u_start && f->l_column &&
+            f->u_row && f->l_value && f->u_value && f->ur_start && f->ur_end && f->ur_column &&
+            f->ur_value && f->u_diagonal && f->row_scale && f->work,
+        PPCZ_ERR_NOMEM, "out of memory copying the LU factors (%d + %d entries)", l_count, u_count);
+    return 0;
+}
+
 int ppcz_lu_factors_copy(void *numeric, int n, int threads, ppcz_lu_factors **out)
 {
+    *out = NULL;
     int l_count, u_count, rows, columns, diagonal_count;
     int status = umfpack_di_get_lunz(&l_count, &u_count, &rows, &columns, &diagonal_count, numeric);
     PPCZ_CHECK(status == UMFPACK_OK && rows == n && columns == n, PPCZ_ERR_LIBRARY,
                "UMFPACK get_lunz: status %d", status);
-    ppcz_lu_factors *f = calloc(1, sizeof *f);
-    double *l_double = malloc(sizeof(double) * ((size_t)l_count + 1));
-    double *u_double = malloc(sizeof(double) * ((size_t)u_count + 1));
-    if (f) {
-        f->n = n;
-        f->row_permutation = malloc(sizeof(int) * (size_t)n);
-        f->column_permutation = malloc(sizeof(int) * (size_t)n);
-        f->l_start = malloc(sizeof(int) * ((size_t)n + 1));
-        f->u_start = malloc(sizeof(int) * ((size_t)n + 1));
-        f->l_column = malloc(sizeof(int) * ((size_t)l_count + 1));
-        f->u_row = malloc(sizeof(int) * ((size_t)u_count + 1));
-        f->l_value = malloc(sizeof(float) * ((size_t)l_count + 1));
-        f->u_value = malloc(sizeof(float) * ((size_t)u_count + 1));
-        f->ur_start = malloc(sizeof(int) * (size_t)n);
-        f->ur_end = malloc(sizeof(int) * (size_t)n);
-        f->ur_column = malloc(sizeof(int) * ((size_t)u_count + 1));
-        f->ur_value = malloc(sizeof(float) * ((size_t)u_count + 1));
-        f->u_diagonal = malloc(sizeof(double) * (size_t)n);
-        f->row_scale = malloc(sizeof(double) * (size_t)n);
-        f->work = malloc(sizeof(double) * (size_t)n);
-    }
-    if (!f || !l_double || !u_double || !f->row_permutation || !f->column_permutation ||
-        !f->l_start || !f->u_start || !f->l_column || !f->u_row || !f->l_value ||
-        !f->u_value || !f->ur_start || !f->ur_end || !f->ur_column || !f->ur_value ||
-        !f->u_diagonal || !f->row_scale || !f->work) {
-        free(l_double), free(u_double), ppcz_lu_factors_destroy(f);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory copying the LU factors (%d + %d "
-                         "entries)", l_count, u_count);
-    }
+    status = 0;
+    ppcz_lu_factors *f = ppcz_calloc(1, sizeof *f);
+    double *l_double = ppcz_malloc(sizeof(double) * ((size_t)l_count + 1));
+    double *u_double = ppcz_malloc(sizeof(double) * ((size_t)u_count + 1));
+    PPCZ_CHECK_GOTO(f && l_double && u_double, PPCZ_ERR_NOMEM,
+                    "out of memory copying the LU factors (%d + %d entries)", l_count, u_count);
+    PPCZ_CALL_GOTO(factors_allocate(f, n, l_count, u_count));
     /* L and U come out of two calls that only read the numeric object, each
      * on its own thread (the conversion to rows and columns is most of the
      * copy's time) */
@@ -379,27 +382,27 @@ int ppcz_lu_factors_copy(void *numeric, int n, int threads, ppcz_lu_factors **ou
                 drop_diagonal(n, f->u_start, f->u_row, u_double, f->u_value);
         }
     }
-    free(l_double);
+    free(l_double); /* before the partition: at field size they are a GB */
     free(u_double);
-    if (l_status != UMFPACK_OK || u_status != UMFPACK_OK) {
-        ppcz_lu_factors_destroy(f);
-        return PPCZ_FAIL(PPCZ_ERR_LIBRARY, "UMFPACK get_numeric: status %d",
-                         l_status != UMFPACK_OK ? l_status : u_status);
-    }
+    l_double = u_double = NULL;
+    PPCZ_CHECK_GOTO(l_status == UMFPACK_OK && u_status == UMFPACK_OK, PPCZ_ERR_LIBRARY,
+                    "UMFPACK get_numeric: status %d", l_status != UMFPACK_OK ? l_status : u_status);
     if (!reciprocal) /* UMFPACK divides by its scale factors: keep what multiplies */
         for (int i = 0; i < n; i++)
             f->row_scale[i] = 1.0 / f->row_scale[i];
-    status = order_by_part(f);
-    if (status < 0) {
-        ppcz_lu_factors_destroy(f);
-        return status;
-    }
+    PPCZ_CALL_GOTO(order_by_part(f));
     u_by_rows(f);
     free(f->u_start), free(f->u_row), free(f->u_value); /* the partition's; rows serve now */
     f->u_start = f->u_row = NULL;
     f->u_value = NULL;
-    *out = f;
-    return 0;
+done:
+    free(l_double);
+    free(u_double);
+    if (status < 0)
+        ppcz_lu_factors_destroy(f);
+    else
+        *out = f;
+    return status;
 }
 
 double ppcz_lu_factors_parallel_share(const ppcz_lu_factors *f)

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_error.h"
 
 struct ppcz_solver {
@@ -20,24 +21,26 @@ int ppcz_solver_create(const ppcz_sparse_pattern *pattern, const ppcz_solver_opt
                        ppcz_solver **out)
 {
     *out = NULL;
+    int status = 0;
+    ppcz_solver *s = NULL;
     const char *name = options->backend ? options->backend : "umfpack";
     const ppcz_solver_backend *backend = NULL;
     for (size_t i = 0; i < sizeof solver_backends / sizeof *solver_backends; i++)
         if (strcmp(solver_backends[i]->name, name) == 0)
             backend = solver_backends[i];
-    PPCZ_CHECK(backend, PPCZ_ERR_INPUT, "unknown linear solver '%s' (this build has: umfpack)",
-               name);
-    ppcz_solver *s = calloc(1, sizeof *s);
-    PPCZ_CHECK(s, PPCZ_ERR_NOMEM, "out of memory creating the solver");
+    PPCZ_CHECK_GOTO(backend, PPCZ_ERR_INPUT, "unknown linear solver '%s' (this build has: umfpack)",
+                    name);
+    s = ppcz_calloc(1, sizeof *s);
+    PPCZ_CHECK_GOTO(s, PPCZ_ERR_NOMEM, "out of memory creating the solver");
     s->backend = backend;
     s->reuse = options->reuse_factorization && backend->reuse;
-    int status = backend->create(pattern, options, &s->state);
-    if (status < 0) {
-        free(s);
-        return status;
-    }
-    *out = s;
-    return 0;
+    PPCZ_CALL_GOTO(backend->create(pattern, options, &s->state));
+done:
+    if (status < 0)
+        ppcz_solver_destroy(s);
+    else
+        *out = s;
+    return status;
 }
 
 void ppcz_solver_destroy(ppcz_solver *s)

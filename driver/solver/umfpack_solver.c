@@ -21,6 +21,7 @@
 #include <string.h>
 #include <umfpack.h>
 
+#include "ppcz_alloc.h"
 #include "ppcz_clock.h"
 #include "ppcz_error.h"
 
@@ -132,8 +133,9 @@ static int umfpack_create(const ppcz_sparse_pattern *pattern, const ppcz_solver_
 {
     int single_precision_copy = options->reuse_solve == PPCZ_REUSE_SOLVE_SINGLE;
     int ordering = options->ordering;
-    umfpack_state *s = calloc(1, sizeof *s);
-    PPCZ_CHECK(s, PPCZ_ERR_NOMEM, "out of memory creating the solver");
+    int status = 0;
+    umfpack_state *s = ppcz_calloc(1, sizeof *s);
+    PPCZ_CHECK_GOTO(s, PPCZ_ERR_NOMEM, "out of memory creating the solver");
     s->stats.backend = "umfpack";
     s->single_precision_copy = single_precision_copy;
     s->stats.preconditioner = single_precision_copy ? "single-precision copy" : "UMFPACK solve";
@@ -168,19 +170,21 @@ static int umfpack_create(const ppcz_sparse_pattern *pattern, const ppcz_solver_
     s->control[UMFPACK_SYM_PIVOT_TOLERANCE] = 1e-8;
     s->control[UMFPACK_SCALE] = UMFPACK_SCALE_NONE;
     size_t n = (size_t)pattern->n;
-    s->row_scale = malloc(sizeof(double) * (n + 1));
-    s->column_scale = malloc(sizeof(double) * (n + 1));
-    s->scaled = malloc(sizeof(double) * ((size_t)pattern->nnz + 1));
-    s->scaled_rhs = malloc(sizeof(double) * (n + 1));
-    if (!s->row_scale || !s->column_scale || !s->scaled || !s->scaled_rhs) {
-        umfpack_destroy(s);
-        return PPCZ_FAIL(PPCZ_ERR_NOMEM, "out of memory creating the solver");
-    }
+    s->row_scale = ppcz_malloc(sizeof(double) * (n + 1));
+    s->column_scale = ppcz_malloc(sizeof(double) * (n + 1));
+    s->scaled = ppcz_malloc(sizeof(double) * ((size_t)pattern->nnz + 1));
+    s->scaled_rhs = ppcz_malloc(sizeof(double) * (n + 1));
+    PPCZ_CHECK_GOTO(s->row_scale && s->column_scale && s->scaled && s->scaled_rhs, PPCZ_ERR_NOMEM,
+                    "out of memory creating the solver");
     s->control[UMFPACK_ORDERING] = ordering == PPCZ_ORDERING_METIS ? UMFPACK_ORDERING_METIS
                                                                    : UMFPACK_ORDERING_AMD;
     s->stats.ordering = ordering == PPCZ_ORDERING_METIS ? "METIS" : "AMD"; /* until used */
-    *out = s;
-    return 0;
+done:
+    if (status < 0)
+        umfpack_destroy(s);
+    else
+        *out = s;
+    return status;
 }
 
 static void umfpack_destroy(void *state)
@@ -271,6 +275,31 @@ static void reuse_precondition(void *context, const double *v, double *z)
             z[i] = NAN;
 }
 
+/* GMRES's workspace and the product's two vectors, made at the first reuse:
+ * all of them or none. */
+static int krylov_workspace_create(umfpack_state *s)
+{
+    const ppcz_sparse_pattern *p = s->pattern;
+    int status = 0;
+    PPCZ_CALL_GOTO(ppcz_krylov_workspace_create(p->n, REUSE_MAX_ITERATIONS, &s->krylov));
+    s->krylov_scratch = ppcz_malloc(sizeof(double) * ((size_t)p->n + 1));
+    s->product_half = ppcz_malloc(sizeof(double) * ((size_t)p->n + 1));
+    PPCZ_CHECK_GOTO(s->krylov_scratch && s->product_half, PPCZ_ERR_NOMEM,
+                    "out of memory for the Krylov workspace");
+    s->half_column = 0;
+    while (s->half_column < p->n && 2 * p->column_start[s->half_column] < p->nnz)
+        s->half_column++;
+done:
+    if (status < 0) {
+        ppcz_krylov_workspace_destroy(s->krylov);
+        free(s->krylov_scratch);
+        free(s->product_half);
+        s->krylov = NULL;
+        s->krylov_scratch = s->product_half = NULL;
+    }
+    return status;
+}
+
 /* Try GMRES on the factors at hand.  1 solved, 0 not tried or not converged
  * (x untouched), negative an error. */
 static int umfpack_reuse(void *state, const double *values, const double *b, double forcing,
@@ -305,14 +334,13 @@ static int umfpack_reuse(void *state, const double *values, const double *b, dou
         }
         s->stats.copy_seconds += ppcz_clock_seconds() - t_copy;
     }
-    if (!s->krylov) {
-        PPCZ_CALL(ppcz_krylov_workspace_create(p->n, REUSE_MAX_ITERATIONS, &s->krylov));
-        s->krylov_scratch = malloc(sizeof(double) * ((size_t)p->n + 1));
-        s->product_half = malloc(sizeof(double) * ((size_t)p->n + 1));
-        PPCZ_CHECK(s->krylov_scratch && s->product_half, PPCZ_ERR_NOMEM,
-                   "out of memory for the Krylov workspace");
-        while (s->half_column < p->n && 2 * p->column_start[s->half_column] < p->nnz)
-            s->half_column++;
+    if (!s->krylov && krylov_workspace_create(s) < 0) {
+        /* the reuse is an optimization: without its workspace, factor */
+        fprintf(stderr, "ppcz-run: warning: %s; the matrices are factored from here on\n",
+                ppcz_error_message());
+        ppcz_error_clear();
+        s->reuse = 0;
+        return 0;
     }
     double t0 = ppcz_clock_seconds();
     double norm[2] = {0, 0};

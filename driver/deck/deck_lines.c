@@ -289,7 +289,8 @@ static int is_int(double v)
     return v == (double)(long)v && v <= INT_MAX && v >= INT_MIN;
 }
 
-int ppcz_deck_field_double(const ppcz_deck_card *card, const char *keyword, int index, double *value)
+int ppcz_deck_field_double(const ppcz_deck_card *card, const char *keyword, int index,
+                           double *value)
 {
     PPCZ_CHECK(!ppcz_deck_field_is_blank(card, index), PPCZ_ERR_INPUT,
                "%s:%d: *%s needs a number in field %d", card->where.file, card->where.line,
@@ -332,8 +333,9 @@ int ppcz_deck_param_int(const ppcz_deck_card *card, const char *name, int *value
 int ppcz_deck_copy_name(char *dest, const char *src, const ppcz_deck_card *card, const char *what)
 {
     size_t n = strlen(src);
-    PPCZ_CHECK(n > 0 && n < PPCZ_NAME_MAX, PPCZ_ERR_INPUT, "%s:%d: *%s: %s '%s' is empty or too long",
-               card->where.file, card->where.line, card->keyword, what, src);
+    PPCZ_CHECK(n > 0 && n < PPCZ_NAME_MAX, PPCZ_ERR_INPUT,
+               "%s:%d: *%s: %s '%s' is empty or too long", card->where.file, card->where.line,
+               card->keyword, what, src);
     memcpy(dest, src, n + 1);
     ppcz_deck_upper(dest);
     return 0;

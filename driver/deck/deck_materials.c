@@ -181,7 +181,8 @@ int ppcz_deck_read_initial(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step 
     else if (strcmp(upper, "RATIO") == 0)
         c.type = PPCZ_INITIAL_RATIO;
     else if (strcmp(upper, "STRESS") == 0)
-        c.type = ppcz_deck_param(card, "GEOSTATIC") ? PPCZ_INITIAL_STRESS_GEOSTATIC : PPCZ_INITIAL_STRESS;
+        c.type = ppcz_deck_param(card, "GEOSTATIC") ? PPCZ_INITIAL_STRESS_GEOSTATIC
+                                                    : PPCZ_INITIAL_STRESS;
     else
         return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: *INITIAL CONDITIONS, TYPE=%s: supported are "
                          "PORE PRESSURE, RATIO, STRESS", WHERE(card), type);

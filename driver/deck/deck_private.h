@@ -51,14 +51,16 @@ int ppcz_deck_lines_next(ppcz_deck_lines *lines, ppcz_deck_card *card);
 void ppcz_deck_lines_unread(ppcz_deck_lines *lines, const ppcz_deck_card *card);
 /* Read data cards until the next keyword, calling handle on each. */
 int ppcz_deck_each_data(ppcz_deck_lines *lines, ppcz_deck_card *card,
-                        int (*handle)(const ppcz_deck_card *card, void *context), void *context);
+                        int (*handle)(const ppcz_deck_card *card, void *context),
+                        void *context);
 /* Read and drop data cards until the next keyword. */
 int ppcz_deck_skip_data(ppcz_deck_lines *lines, ppcz_deck_card *card);
 
 /* Parameter lookup: value or NULL when absent ("" for a bare flag). */
 const char *ppcz_deck_param(const ppcz_deck_card *card, const char *name);
 /* Field parsers that fail with a message naming file:line and the keyword. */
-int ppcz_deck_field_double(const ppcz_deck_card *card, const char *keyword, int index, double *value);
+int ppcz_deck_field_double(const ppcz_deck_card *card, const char *keyword, int index,
+                           double *value);
 int ppcz_deck_field_int(const ppcz_deck_card *card, const char *keyword, int index, int *value);
 int ppcz_deck_field_is_blank(const ppcz_deck_card *card, int index);
 int ppcz_deck_param_double(const ppcz_deck_card *card, const char *name, double *value);
@@ -75,34 +77,55 @@ typedef int (*ppcz_deck_handler)(ppcz_deck_lines *lines, ppcz_model *model, ppcz
                                  ppcz_deck_card *card);
 
 /* The mesh (deck_mesh.c). */
-int ppcz_deck_read_node(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_element(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_ngen(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_elgen(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_nset(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_elset(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_user_element(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_uel_property(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_node(ppcz_deck_lines *lines, ppcz_model *model,
+                        ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_element(ppcz_deck_lines *lines, ppcz_model *model,
+                           ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_ngen(ppcz_deck_lines *lines, ppcz_model *model,
+                        ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_elgen(ppcz_deck_lines *lines, ppcz_model *model,
+                         ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_nset(ppcz_deck_lines *lines, ppcz_model *model,
+                        ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_elset(ppcz_deck_lines *lines, ppcz_model *model,
+                         ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_user_element(ppcz_deck_lines *lines, ppcz_model *model,
+                                ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_uel_property(ppcz_deck_lines *lines, ppcz_model *model,
+                                ppcz_step *step, ppcz_deck_card *card);
 /* *PARAMETER (deck_parameters.c). */
-int ppcz_deck_read_parameter(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_parameter(ppcz_deck_lines *lines, ppcz_model *model,
+                             ppcz_step *step, ppcz_deck_card *card);
 /* Materials and the model's state (deck_materials.c).  material_property
  * reads *ELASTIC, *PERMEABILITY and *POROUS BULK MODULI. */
-int ppcz_deck_read_material(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_material_property(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_solid_section(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_initial(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_amplitude(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_equation(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_material(ppcz_deck_lines *lines, ppcz_model *model,
+                            ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_material_property(ppcz_deck_lines *lines, ppcz_model *model,
+                                     ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_solid_section(ppcz_deck_lines *lines, ppcz_model *model,
+                                 ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_initial(ppcz_deck_lines *lines, ppcz_model *model,
+                           ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_amplitude(ppcz_deck_lines *lines, ppcz_model *model,
+                             ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_equation(ppcz_deck_lines *lines, ppcz_model *model,
+                            ppcz_step *step, ppcz_deck_card *card);
 /* History data (deck_steps.c).  begin_step appends a step to the model and
  * reads the *STEP line; end_step checks and completes it at *END STEP.
  * loads reads *BOUNDARY (also in model data), *CFLOW, *CLOAD, *DLOAD;
  * procedure *STATIC, *GEOSTATIC, *SOILS; output *OUTPUT, *NODE OUTPUT and
  * *ELEMENT OUTPUT. */
-int ppcz_deck_begin_step(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_end_step(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_loads(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_procedure(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_output(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
-int ppcz_deck_read_controls(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_begin_step(ppcz_deck_lines *lines, ppcz_model *model,
+                         ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_end_step(ppcz_deck_lines *lines, ppcz_model *model,
+                       ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_loads(ppcz_deck_lines *lines, ppcz_model *model,
+                         ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_procedure(ppcz_deck_lines *lines, ppcz_model *model,
+                             ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_output(ppcz_deck_lines *lines, ppcz_model *model,
+                          ppcz_step *step, ppcz_deck_card *card);
+int ppcz_deck_read_controls(ppcz_deck_lines *lines, ppcz_model *model,
+                            ppcz_step *step, ppcz_deck_card *card);
 
 #endif

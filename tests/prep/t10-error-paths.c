@@ -5,6 +5,7 @@
  * and no deck file, finished or temporary.  gmsh refusing an option is an
  * error naming the option. */
 #include "prep_test_util.h"
+#define PPCZ_TESTING /* white-box: the preprocessor's internal calls */
 #include "prep_internal.h"
 #include "ppcz_alloc.h"
 

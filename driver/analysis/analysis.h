@@ -26,7 +26,7 @@ typedef struct ppcz_run_options {
     const char *uel_plugin;    /* --uel PLUGIN.so, or NULL for the linked uel_ */
     int quiet;
     int ordering;              /* enum ppcz_ordering */
-    int reuse_factorization;   /* GMRES on earlier LU factors where cheaper (linear_solver.c) */
+    int reuse_factorization;   /* GMRES on earlier LU factors where cheaper (solver.h) */
     int reuse_solve;           /* enum ppcz_reuse_solve; default single (PPCZ_REUSE_SOLVE=
                                 * single|umfpack) */
     int max_cutbacks;          /* per increment; default 5 */
@@ -37,7 +37,7 @@ typedef struct ppcz_run_options {
                                 * 0.25 as after any failure (PPCZ_SLOW_CUTBACK=F, 0 < F < 1;
                                 * Abaqus' D_C is 0.5); -1 for a bad value */
     int trace_newton;          /* print every iteration's measures (PPCZ_TRACE_NEWTON=1) */
-    /* Checkpoint (restart.c): where the state is written to go on later, or
+    /* Checkpoint (checkpoint.c): where the state is written to go on later, or
      * NULL for none; written every checkpoint_seconds of wall time (0: only
      * when a stop is requested) after an accepted increment, and removed
      * when the run completes.  restart: go on from it instead of starting. */

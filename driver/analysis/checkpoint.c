@@ -1,4 +1,4 @@
-/* restart.c: the checkpoint, an HDF5 file with everything an analysis needs
+/* checkpoint.c: the checkpoint, an HDF5 file with everything an analysis needs
  * to go on from the end of an accepted increment as if it had never
  * stopped: the solution, the state variables of the user elements, the
  * energies, the loads in force, the volumes and counters, and the step

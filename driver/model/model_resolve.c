@@ -62,7 +62,8 @@ static int resolve_set(ppcz_model *m, ppcz_set *set, int is_node)
 {
     /* a label named twice (a set of overlapping sets, *ELGEN into the
      * master's set) is one member */
-    qsort(set->ids, (size_t)set->count, sizeof(int), compare_ints);
+    if (set->count > 0) /* an empty set has no array to sort */
+        qsort(set->ids, (size_t)set->count, sizeof(int), compare_ints);
     int unique = 0;
     for (int i = 0; i < set->count; i++)
         if (i == 0 || set->ids[i] != set->ids[i - 1])

@@ -23,6 +23,10 @@ void *ppcz_realloc(void *pointer, size_t size);
 /* n >= 0: allocations 0..n-1 from now succeed, the n-th and later fail
  * (NULL) until the next call; n < 0: none fails. */
 void ppcz_alloc_fail_after(long n);
+/* n >= 0: only the n-th allocation from now fails, the later ones succeed
+ * again, so that a result used without its NULL check crashes instead of
+ * being hidden by the next failure; n < 0: none fails. */
+void ppcz_alloc_fail_only(long n);
 long ppcz_alloc_count(void);
 
 #endif

@@ -110,20 +110,31 @@ typedef struct walk_result {
     int wrong_status; /* failures not reported as PPCZ_ERR_NOMEM "out of memory" */
     int complete;     /* failures that left a results file marked complete */
     int leftovers;    /* failures that left a temporary file, or an XDMF without its file */
+    int recovered;    /* failures of an optional allocation the run went on without */
 } walk_result;
 
 /* Allocation n fails: what the run reports and leaves behind. */
 static void fail_at(const char *name, ppcz_model *model, const ppcz_run_options *options,
-                    const run_files *files, long n, long count, walk_result *result)
+                    const run_files *files, long n, int only, long count, walk_result *result)
 {
     remove_files(files);
     ppcz_error_clear();
-    ppcz_alloc_fail_after(n);
+    if (only)
+        ppcz_alloc_fail_only(n);
+    else
+        ppcz_alloc_fail_after(n);
     int status = run_once(model, options, NULL);
     int reached = ppcz_alloc_count() > n;
     ppcz_alloc_fail_after(-1);
     char written[33];
     results_status(files->results, written);
+    /* with only this one failing, an optional allocation (a shrinking
+     * realloc, the single-precision copy, the Krylov workspace) may be done
+     * without: the run then goes on and completes */
+    if (only && reached && status == 0) {
+        result->recovered++;
+        return;
+    }
     if (!reached) {
         if (status != 0) {
             printf("  %s, no allocation failing: status %d (%s)\n", name, status,
@@ -175,10 +186,14 @@ static void walk(const char *name, ppcz_model *model, const ppcz_run_options *op
     if (status != 0)
         return;
     walk_result result = {0};
-    for (long n = 0; n <= count; n++)
-        fail_at(name, model, options, files, n, count, &result);
+    /* the n-th and all later ones fail (what running out looks like), then
+     * only the n-th (a pointer used without its check then crashes here) */
+    for (int only = 0; only < 2; only++)
+        for (long n = 0; n <= count; n++)
+            fail_at(name, model, options, files, n, only, count, &result);
     result.points = count;
-    printf("     %s: %ld allocations, each made to fail once\n", name, result.points);
+    printf("     %s: %ld allocations, each made to fail, with and without the later ones; "
+           "%d failing alone were done without\n", name, result.points, result.recovered);
     snprintf(what, sizeof what, "%s: every failure is PPCZ_ERR_NOMEM, out of memory", name);
     CHECK_MSG(result.wrong_status == 0, what);
     snprintf(what, sizeof what, "%s: no failure leaves a results file marked complete", name);

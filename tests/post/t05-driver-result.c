@@ -92,7 +92,9 @@ int main(int argc, char **argv)
         if (f) fclose(f);
     }
     /* scripts/study end to end: two runs side by side, their CSV and trends */
-    snprintf(command, sizeof command, "/usr/bin/python3 scripts/study tests/post/smoke.study -o %s/study", data);
+    snprintf(command, sizeof command,
+             "PPCZ_BIN=%sbin PPCZ_POST=%sbin/ppcz-post /usr/bin/python3 scripts/study "
+             "tests/post/smoke.study -o %s/study", build, build, data);
     CHECK(run_shell(command) == 0);
     snprintf(path, sizeof path, "%s/study/study.csv", data);
     CHECK(count_lines(path) == 2 + 1 + 2);

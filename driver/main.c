@@ -228,7 +228,8 @@ int main(int argc, char **argv)
     char *output_owned = output ? NULL : ppcz_results_path_with_extension(deck, ".h5");
     options.output_path = output ? output : output_owned;
     char *checkpoint = options.output_path
-                           ? ppcz_results_path_with_extension(options.output_path, ".restart.h5") : NULL;
+                           ? ppcz_results_path_with_extension(options.output_path, ".restart.h5")
+                           : NULL;
     if (!options.output_path || !checkpoint) {
         fprintf(stderr, "ppcz-run: out of memory\n");
         return 1;

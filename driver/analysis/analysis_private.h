@@ -163,9 +163,13 @@ typedef struct ppcz_newton_progress {
     double worst;        /* this iteration's */
     int growing, backtracks;
 } ppcz_newton_progress;
-typedef enum { PPCZ_NEWTON_GOES_ON, PPCZ_NEWTON_STEPS_BACK, PPCZ_NEWTON_DIVERGES } ppcz_newton_verdict;
+typedef enum {
+    PPCZ_NEWTON_GOES_ON,
+    PPCZ_NEWTON_STEPS_BACK,
+    PPCZ_NEWTON_DIVERGES
+} ppcz_newton_verdict;
 void ppcz_newton_progress_start(ppcz_newton_progress *p);
-ppcz_newton_verdict ppcz_newton_progress_judge(ppcz_newton_progress *p, int it, const double residual_max[2],
-                                     const double flux[2]);
+ppcz_newton_verdict ppcz_newton_progress_judge(ppcz_newton_progress *p, int it,
+                                               const double residual_max[2], const double flux[2]);
 
 #endif

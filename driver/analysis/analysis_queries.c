@@ -100,12 +100,14 @@ void ppcz_analysis_time_report(const ppcz_analysis *a, char *line, int size)
     double solve = st.solve_seconds + st.krylov_seconds;
     double other = total - a->assembly_seconds - factorization - solve;
     double percent = total > 0 ? 100 / total : 0;
-    snprintf(line, (size_t)size, "wall time: %.2f s = assembly %.2f s (%.1f %%) + factorization "
-             "%.2f s (%.1f %%) + solve %.2f s (%.1f %%) + other %.2f s (%.1f %%); assembly threads %d, "
-             "element colours %d (%d shared)", total, a->assembly_seconds,
-             a->assembly_seconds * percent, factorization, factorization * percent,
-             solve, solve * percent, other, other * percent, a->threads,
-             a->colour_count, a->shared_colours);
+    snprintf(
+        line, (size_t)size,
+        "wall time: %.2f s = assembly %.2f s (%.1f %%) + factorization "
+        "%.2f s (%.1f %%) + solve %.2f s (%.1f %%) + other %.2f s (%.1f %%); assembly threads %d, "
+        "element colours %d (%d shared)",
+        total, a->assembly_seconds, a->assembly_seconds * percent, factorization,
+        factorization * percent, solve, solve * percent, other, other * percent, a->threads,
+        a->colour_count, a->shared_colours);
     if (a->wall_earlier > 0) { /* after a restart the report is of this run alone */
         size_t used = strlen(line);
         snprintf(line + used, (size_t)size - used, "; this run only, %.2f s before the "

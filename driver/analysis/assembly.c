@@ -59,7 +59,8 @@ static int bulk_element(ppcz_analysis *a, int e, const ppcz_assembly_context *c)
         for (int k = 0; k < 4; k++)
             porosity[k] = a->porosity[el->nodes[k]];
         gather(a, e, a->x_start, u_start);
-        int flow = c->procedure == PPCZ_PROCEDURE_CONSOLIDATION ? PPCZ_CPE4P_TRANSIENT : PPCZ_CPE4P_STEADY;
+        int flow =
+            c->procedure == PPCZ_PROCEDURE_CONSOLIDATION ? PPCZ_CPE4P_TRANSIENT : PPCZ_CPE4P_STEADY;
         status = ppcz_cpe4p_evaluate(xy, el->thickness, mat, el->initial_stress, porosity, u,
                                 u_start, c->dt, flow, force, matrix);
     }

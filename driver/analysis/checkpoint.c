@@ -143,7 +143,8 @@ static void describe(ppcz_analysis *a, checkpoint_extra *x, checkpoint_layout *l
     add_real(l, "next_dt", &x->next_dt);
     add_real(l, "injected_volume", &a->injected_volume);
     add_real(l, "drained_volume", &a->drained_volume);
-    add_later_real(l, "vented_volume", &a->vented_volume); /* tenth session: no outlet before */
+    /* absent from the checkpoints of builds without the fracture outlet */
+    add_later_real(l, "vented_volume", &a->vented_volume);
     add_real(l, "far_field_volume", &a->far_field_volume);
     add_real(l, "leakoff_volume", &a->leakoff_volume);
     add_real(l, "fracture_volume_initial", &a->fracture_volume_initial);

@@ -278,9 +278,9 @@ void ppcz_newton_progress_start(ppcz_newton_progress *p)
 /* The current fluxes include the trial state's internal forces: in a
  * diverging attempt they grow with the residual, and a residual grown
  * 1e4-fold over two iterations looked smaller against them (validation
- * specimen at 57.7 s of injection, ninth session). */
-ppcz_newton_verdict ppcz_newton_progress_judge(ppcz_newton_progress *p, int it, const double residual_max[2],
-                                     const double flux[2])
+ * specimen at 57.7 s of injection; t21 replays it). */
+ppcz_newton_verdict ppcz_newton_progress_judge(ppcz_newton_progress *p, int it,
+                                               const double residual_max[2], const double flux[2])
 {
     for (int k = 0; k < 2; k++)
         if (!(p->reference[k] > 0))

@@ -502,8 +502,10 @@ int ppcz_analysis_run(ppcz_analysis *a)
         }
         int status = run_step(a, s, resume);
         if (!tracked && status == 0) {
-            a->fracture_volume_initial += ppcz_volumes_fracture(a, a->x_start) - a->step_fracture_before;
-            a->bulk_storage_initial += ppcz_volumes_bulk_storage(a, a->x_start) - a->step_bulk_before;
+            a->fracture_volume_initial +=
+                ppcz_volumes_fracture(a, a->x_start) - a->step_fracture_before;
+            a->bulk_storage_initial +=
+                ppcz_volumes_bulk_storage(a, a->x_start) - a->step_bulk_before;
         }
         if (status == PPCZ_RUN_STOPPED) {
             stop_requested = 0; /* asked of this run: the next one starts afresh */

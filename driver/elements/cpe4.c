@@ -24,8 +24,8 @@ void ppcz_bulk_effective_stress(const ppcz_bulk_material *mat, const double init
 
 /* Add B^T D B w to a stiffness whose displacement dofs of node a sit at
  * stride * a, stride * a + 1 (n x n, column-major). */
-void ppcz_bulk_add_stiffness(const ppcz_bulk_material *mat, const ppcz_quad4_point *p, double w, int stride,
-                        int n, double *k)
+void ppcz_bulk_add_stiffness(const ppcz_bulk_material *mat, const ppcz_quad4_point *p, double w,
+                             int stride, int n, double *k)
 {
     double l = mat->lambda, g = mat->shear, d = l + 2 * g;
     for (int a = 0; a < 4; a++) {

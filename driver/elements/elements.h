@@ -64,15 +64,15 @@ double ppcz_cpe4p_fluid_content(const ppcz_bulk_material *mat, const ppcz_quad4_
                            const double porosity[4], const double u[12]);
 
 /* The Abaqus UEL entry point, linked or loaded. */
-typedef void (*ppcz_user_element_function)(double *, double *, double *, double *, const int *, const int *,
-                             const int *, const double *, const int *, const double *,
-                             const int *, const int *, const double *, const double *,
-                             const double *, const double *, const int *, const double *,
-                             const double *, const int *, const int *, const int *,
-                             const double *, const int *, const int *, const double *,
-                             const double *, const int *, const int *, const int *,
-                             const double *, const int *, double *, const int *, const int *,
-                             const double *);
+typedef void (*ppcz_user_element_function)(double *, double *, double *, double *, const int *,
+                                           const int *, const int *, const double *, const int *,
+                                           const double *, const int *, const int *, const double *,
+                                           const double *, const double *, const double *,
+                                           const int *, const double *, const double *, const int *,
+                                           const int *, const int *, const double *, const int *,
+                                           const int *, const double *, const double *, const int *,
+                                           const int *, const int *, const double *, const int *,
+                                           double *, const int *, const int *, const double *);
 typedef int (*ppcz_user_element_error_function)(const char **message);
 
 typedef struct ppcz_user_element_library {

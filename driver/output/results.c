@@ -144,14 +144,21 @@ static int write_mesh(results_file *r)
     hsize_t c2[2] = {(hsize_t)ec, 6}, c1[1] = {(hsize_t)ec}, s1[1] = {(hsize_t)m->elset_count};
     hid_t string = H5Tcopy(H5T_C_S1);
     H5Tset_size(string, PPCZ_NAME_MAX);
-    if ((status = ppcz_hdf5_write_dataset(mesh, "nodes", H5T_NATIVE_DOUBLE, 2, n2, m->coords, r->h5_path)) ||
-        (status = ppcz_hdf5_write_dataset(mesh, "node_ids", H5T_NATIVE_INT, 1, n1, m->node_ids, r->h5_path)) ||
+    if ((status = ppcz_hdf5_write_dataset(mesh, "nodes", H5T_NATIVE_DOUBLE, 2, n2, m->coords,
+                                          r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "node_ids", H5T_NATIVE_INT, 1, n1, m->node_ids,
+                                          r->h5_path)) ||
         (status = ppcz_hdf5_write_dataset(mesh, "bulk", H5T_NATIVE_INT, 2, b2, bulk, r->h5_path)) ||
-        (status = ppcz_hdf5_write_dataset(mesh, "bulk_ids", H5T_NATIVE_INT, 1, b1, bulk_ids, r->h5_path)) ||
-        (status = ppcz_hdf5_write_dataset(mesh, "bulk_elset", H5T_NATIVE_INT, 1, b1, bulk_elset, r->h5_path)) ||
-        (status = ppcz_hdf5_write_dataset(mesh, "cohesive", H5T_NATIVE_INT, 2, c2, coh, r->h5_path)) ||
-        (status = ppcz_hdf5_write_dataset(mesh, "cohesive_ids", H5T_NATIVE_INT, 1, c1, coh_ids, r->h5_path)) ||
-        (status = ppcz_hdf5_write_dataset(mesh, "cohesive_elset", H5T_NATIVE_INT, 1, c1, coh_elset, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "bulk_ids", H5T_NATIVE_INT, 1, b1, bulk_ids,
+                                          r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "bulk_elset", H5T_NATIVE_INT, 1, b1, bulk_elset,
+                                          r->h5_path)) ||
+        (status =
+             ppcz_hdf5_write_dataset(mesh, "cohesive", H5T_NATIVE_INT, 2, c2, coh, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "cohesive_ids", H5T_NATIVE_INT, 1, c1, coh_ids,
+                                          r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(mesh, "cohesive_elset", H5T_NATIVE_INT, 1, c1, coh_elset,
+                                          r->h5_path)) ||
         (status = ppcz_hdf5_write_dataset(mesh, "elset_names", string, 1, s1, names, r->h5_path))) {
         /* status holds the first failure */
     }
@@ -389,13 +396,16 @@ int ppcz_results_write_frame(results_file *r, const ppcz_results_frame *frame)
     hsize_t n2[2] = {(hsize_t)n, 2}, n1[1] = {(hsize_t)n}, c1[1] = {(hsize_t)ec};
     if ((status = ppcz_hdf5_write_attribute(group, "time", H5T_NATIVE_DOUBLE, &frame->time)) ||
         (status = ppcz_hdf5_write_attribute(group, "step", H5T_NATIVE_INT, &frame->step)) ||
-        (status = ppcz_hdf5_write_attribute(group, "increment", H5T_NATIVE_INT,
-                                            &frame->increment)) ||
+        (status =
+             ppcz_hdf5_write_attribute(group, "increment", H5T_NATIVE_INT, &frame->increment)) ||
         (status = ppcz_hdf5_write_dataset(group, "U", H5T_NATIVE_DOUBLE, 2, n2, u, r->h5_path)) ||
-        (status = ppcz_hdf5_write_dataset(group, "POR", H5T_NATIVE_DOUBLE, 1, n1, por, r->h5_path)) ||
+        (status =
+             ppcz_hdf5_write_dataset(group, "POR", H5T_NATIVE_DOUBLE, 1, n1, por, r->h5_path)) ||
         (status = ppcz_hdf5_write_dataset(group, "PF", H5T_NATIVE_DOUBLE, 1, n1, pf, r->h5_path)) ||
-        (status = ppcz_hdf5_write_dataset(group, "SDEG", H5T_NATIVE_DOUBLE, 1, c1, sdeg, r->h5_path)) ||
-        (status = ppcz_hdf5_write_dataset(group, "OPENING", H5T_NATIVE_DOUBLE, 1, c1, opening, r->h5_path)))
+        (status =
+             ppcz_hdf5_write_dataset(group, "SDEG", H5T_NATIVE_DOUBLE, 1, c1, sdeg, r->h5_path)) ||
+        (status = ppcz_hdf5_write_dataset(group, "OPENING", H5T_NATIVE_DOUBLE, 1, c1, opening,
+                                          r->h5_path)))
         goto done;
     r->frame_times[r->frame_count++] = frame->time;
     if (H5Fflush(r->file, H5F_SCOPE_GLOBAL) < 0) {

@@ -64,8 +64,8 @@ void ppcz_krylov_workspace_destroy(ppcz_krylov_workspace *w)
     free(w);
 }
 
-int ppcz_krylov_gmres(ppcz_krylov_workspace *w, const ppcz_krylov_operator *op, const double *b, double *x,
-                 int max_iterations, double tolerance, double *relative_residual)
+int ppcz_krylov_gmres(ppcz_krylov_workspace *w, const ppcz_krylov_operator *op, const double *b,
+                      double *x, int max_iterations, double tolerance, double *relative_residual)
 {
     /* returns k + 1 on convergence at iteration k, -1 after max_iterations */
     const int n = w->n;

@@ -65,9 +65,8 @@ typedef struct umfpack_state {
  * solve 0.45 (0.40 at 4 cm, 0.55 on the demo deck); the single-precision
  * copy 1.0, its making counted with the factorization: 81 factorizations
  * and copies in 22.3 s against 6,193 iterations in 28.2 s, at 7.5e8 and
- * 1.2e7 flops (seventh session; 0.8 before the row products kept four sums
- * in flight).  On two threads it is faster still, but the count must not
- * depend on the thread count. */
+ * 1.2e7 flops (0.8 when the row products keep one sum in flight).  On two threads it is faster
+ * still, but the count must not depend on the thread count. */
 #define REUSE_COST_SHARE 0.5
 #define REUSE_SOLVE_SPEED_UMFPACK 0.45
 #define REUSE_SOLVE_SPEED_COPY 1.0

@@ -52,18 +52,25 @@ static void check_out_of_memory(const char *deck)
     long count = ppcz_alloc_count();
     ppcz_model_destroy(m);
     int reported = 1;
-    for (long n = 0; n < count; n++) {
-        ppcz_error_clear();
-        ppcz_alloc_fail_after(n);
-        int failed = ppcz_deck_read(deck, &m);
-        ppcz_alloc_fail_after(-1);
-        if (failed != PPCZ_ERR_NOMEM || m || !strstr(ppcz_error_message(), "out of memory")) {
-            printf("  %s, allocation %ld of %ld failing: status %d, model %p (%s)\n", deck,
-                   n + 1, count, failed, (void *)m, ppcz_error_message());
-            reported = 0;
+    /* the n-th and all later allocations fail, then only the n-th (an
+     * unchecked result then crashes instead of hiding behind the next) */
+    for (int only = 0; only < 2; only++)
+        for (long n = 0; n < count; n++) {
+            ppcz_error_clear();
+            if (only)
+                ppcz_alloc_fail_only(n);
+            else
+                ppcz_alloc_fail_after(n);
+            int failed = ppcz_deck_read(deck, &m);
+            ppcz_alloc_fail_after(-1);
+            if (failed != PPCZ_ERR_NOMEM || m || !strstr(ppcz_error_message(), "out of memory")) {
+                printf("  %s, allocation %ld of %ld failing%s: status %d, model %p (%s)\n", deck,
+                       n + 1, count, only ? " alone" : "", failed, (void *)m,
+                       ppcz_error_message());
+                reported = 0;
+            }
+            ppcz_model_destroy(m);
         }
-        ppcz_model_destroy(m);
-    }
     ppcz_error_clear();
     fflush(stderr);
     dup2(saved_stderr, 2);

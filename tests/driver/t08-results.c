@@ -72,6 +72,8 @@ static const char *write_deck(const char *name, int increments_allowed)
     return deck;
 }
 
+/* Long on purpose: the checks in the order a reader meets the feature, each
+ * a few lines; named apart they would say no more. */
 int main(void)
 {
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);

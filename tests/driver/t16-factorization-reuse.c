@@ -189,6 +189,8 @@ static void check_interface_steps(const ppcz_sparse_pattern *p0, const double *a
 
 /* preconditioner: "umfpack" (UMFPACK's solve of the old factors) or
  * "single" (their single-precision copy, the default) */
+/* Long on purpose: one matrix sequence whose solves depend on the factors
+ * the earlier ones left, checked step by step in that order. */
 static void check_linear_solver(const char *preconditioner)
 {
     int single = strcmp(preconditioner, "single") == 0;

@@ -98,6 +98,8 @@ static void check_known_answers(const char *label, const char *json, double tol)
     CHECK_MSG(json_number(json, "n_fractured", NULL) == 30, label);
 }
 
+/* Long on purpose: the checks in the order a reader meets the feature, each
+ * a few lines; named apart they would say no more. */
 int main(int argc, char **argv)
 {
     (void)argc;

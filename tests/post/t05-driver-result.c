@@ -14,6 +14,8 @@
 #include <string.h>
 #include <sys/wait.h>
 
+/* Long on purpose: the checks in the order a reader meets the feature, each
+ * a few lines; named apart they would say no more. */
 int main(int argc, char **argv)
 {
     (void)argc;

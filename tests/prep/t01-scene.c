@@ -27,6 +27,8 @@ static int message_has(const char *needle)
     return ok;
 }
 
+/* Long on purpose: the checks in the order a reader meets the feature, each
+ * a few lines; named apart they would say no more. */
 int main(void)
 {
     struct ppcz_prep_scene s;

@@ -141,6 +141,8 @@ static int flagged_middle_nodes(const struct ppcz_prep_model *m, double half_wid
     return count;
 }
 
+/* Long on purpose: the checks in the order a reader meets the feature, each
+ * a few lines; named apart they would say no more. */
 int main(void)
 {
     struct ppcz_prep_scene s;

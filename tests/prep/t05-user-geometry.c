@@ -58,6 +58,8 @@ static int write_triangle_msh(const char *geo, const char *msh)
     return rc;
 }
 
+/* Long on purpose: the checks in the order a reader meets the feature, each
+ * a few lines; named apart they would say no more. */
 int main(void)
 {
     char text[2048], geo[256], msh[256];

@@ -84,6 +84,8 @@ static int only_known_keywords(const char *deck)
     return ok;
 }
 
+/* Long on purpose: the checks in the order a reader meets the feature, each
+ * a few lines; named apart they would say no more. */
 int main(void)
 {
     CHECK(write_text(DIR "t06.ini", scene) == 0);

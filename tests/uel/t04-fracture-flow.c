@@ -39,6 +39,8 @@ static double tangential_flux(struct uel_host *h, double opening, double *into_6
     return 0.8e6 / length; /* |dp/ds| */
 }
 
+/* Long on purpose: the checks in the order a reader meets the feature, each
+ * a few lines; named apart they would say no more. */
 int main(void)
 {
     const int schemes[] = {PPCZ_INTEGRATION_NODAL, PPCZ_INTEGRATION_GAUSS};

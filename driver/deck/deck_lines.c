@@ -7,6 +7,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <limits.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -82,6 +83,9 @@ void ppcz_deck_lines_close(ppcz_deck_lines *lines)
         return;
     while (lines->depth > 0)
         fclose(lines->stack[--lines->depth].stream);
+    free(lines->node_where);
+    lines->node_where = NULL;
+    lines->node_where_capacity = 0;
 }
 
 static void push_pending(ppcz_deck_lines *lines, const char *text, const ppcz_source *where)
@@ -264,6 +268,8 @@ int ppcz_deck_field_is_blank(const ppcz_deck_card *card, int index)
     return index >= card->field_count || card->fields[index][0] == '\0';
 }
 
+/* 0: a finite number; -1: not a number; -2: nan, inf or beyond double's
+ * range (strtod's HUGE_VAL with ERANGE). */
 static int parse_double(const char *text, double *value)
 {
     char *end;
@@ -274,19 +280,27 @@ static int parse_double(const char *text, double *value)
         char copy[128];
         snprintf(copy, sizeof copy, "%s", text);
         copy[end - text] = 'e';
+        errno = 0;
         v = strtod(copy, &end);
         end = (char *)text + (end - copy);
     }
-    if (end == text || *end != '\0' || errno == ERANGE)
+    if (end == text || *end != '\0')
+        return -1;
+    if (!isfinite(v) || (errno == ERANGE && fabs(v) == HUGE_VAL))
+        return -2;
+    if (errno == ERANGE) /* underflow: refused as before */
         return -1;
     *value = v;
     return 0;
 }
 
-/* A double that is a whole number in int's range. */
-static int is_int(double v)
+/* 0: v is a whole number in int's range; -1: not whole; -2: out of range.
+ * The range is checked on the double, before any conversion. */
+static int check_int(double v)
 {
-    return v == (double)(long)v && v <= INT_MAX && v >= INT_MIN;
+    if (!(v >= INT_MIN && v <= INT_MAX))
+        return -2;
+    return v == floor(v) ? 0 : -1;
 }
 
 int ppcz_deck_field_double(const ppcz_deck_card *card, const char *keyword, int index,
@@ -295,9 +309,11 @@ int ppcz_deck_field_double(const ppcz_deck_card *card, const char *keyword, int 
     PPCZ_CHECK(!ppcz_deck_field_is_blank(card, index), PPCZ_ERR_INPUT,
                "%s:%d: *%s needs a number in field %d", card->where.file, card->where.line,
                keyword, index + 1);
-    PPCZ_CHECK(parse_double(card->fields[index], value) == 0, PPCZ_ERR_INPUT,
-               "%s:%d: *%s field %d: '%s' is not a number", card->where.file,
-               card->where.line, keyword, index + 1, card->fields[index]);
+    int parsed = parse_double(card->fields[index], value);
+    PPCZ_CHECK(parsed != -2, PPCZ_ERR_INPUT, "%s:%d: *%s: '%s' is not a finite number",
+               card->where.file, card->where.line, keyword, card->fields[index]);
+    PPCZ_CHECK(parsed == 0, PPCZ_ERR_INPUT, "%s:%d: *%s field %d: '%s' is not a number",
+               card->where.file, card->where.line, keyword, index + 1, card->fields[index]);
     return 0;
 }
 
@@ -305,7 +321,11 @@ int ppcz_deck_field_int(const ppcz_deck_card *card, const char *keyword, int ind
 {
     double v;
     PPCZ_CALL(ppcz_deck_field_double(card, keyword, index, &v));
-    PPCZ_CHECK(is_int(v), PPCZ_ERR_INPUT, "%s:%d: *%s field %d: '%s' is not an integer",
+    int checked = check_int(v);
+    PPCZ_CHECK(checked != -2, PPCZ_ERR_INPUT,
+               "%s:%d: *%s field %d: '%s' is outside the integer range [%d, %d]", card->where.file,
+               card->where.line, keyword, index + 1, card->fields[index], INT_MIN, INT_MAX);
+    PPCZ_CHECK(checked == 0, PPCZ_ERR_INPUT, "%s:%d: *%s field %d: '%s' is not an integer",
                card->where.file, card->where.line, keyword, index + 1, card->fields[index]);
     *value = (int)v;
     return 0;
@@ -314,9 +334,11 @@ int ppcz_deck_field_int(const ppcz_deck_card *card, const char *keyword, int ind
 int ppcz_deck_param_double(const ppcz_deck_card *card, const char *name, double *value)
 {
     const char *text = ppcz_deck_param(card, name);
-    PPCZ_CHECK(text && parse_double(text, value) == 0, PPCZ_ERR_INPUT,
-               "%s:%d: *%s: %s= needs a number", card->where.file, card->where.line,
-               card->keyword, name);
+    int parsed = text ? parse_double(text, value) : -1;
+    PPCZ_CHECK(parsed != -2, PPCZ_ERR_INPUT, "%s:%d: *%s: %s='%s' is not a finite number",
+               card->where.file, card->where.line, card->keyword, name, text);
+    PPCZ_CHECK(parsed == 0, PPCZ_ERR_INPUT, "%s:%d: *%s: %s= needs a number", card->where.file,
+               card->where.line, card->keyword, name);
     return 0;
 }
 
@@ -324,8 +346,13 @@ int ppcz_deck_param_int(const ppcz_deck_card *card, const char *name, int *value
 {
     double v;
     PPCZ_CALL(ppcz_deck_param_double(card, name, &v));
-    PPCZ_CHECK(is_int(v), PPCZ_ERR_INPUT, "%s:%d: *%s: %s= needs an integer",
-               card->where.file, card->where.line, card->keyword, name);
+    int checked = check_int(v);
+    PPCZ_CHECK(checked != -2, PPCZ_ERR_INPUT,
+               "%s:%d: *%s: %s='%s' is outside the integer range [%d, %d]", card->where.file,
+               card->where.line, card->keyword, name, ppcz_deck_param(card, name), INT_MIN,
+               INT_MAX);
+    PPCZ_CHECK(checked == 0, PPCZ_ERR_INPUT, "%s:%d: *%s: %s= needs an integer", card->where.file,
+               card->where.line, card->keyword, name);
     *value = (int)v;
     return 0;
 }

@@ -27,7 +27,8 @@ static int current_material(ppcz_model *model, const ppcz_deck_card *card,
 
 /* Read the single data line of a material keyword into values. */
 static int material_line(ppcz_deck_lines *lines, ppcz_deck_card *card, const char *keyword,
-                         double *values, int min_count, int max_count, int *count)
+                         double *values, int min_count, int max_count, int *count,
+                         ppcz_source *data_where)
 {
     ppcz_source where = card->where;
     int got = ppcz_deck_lines_next(lines, card);
@@ -50,6 +51,7 @@ static int material_line(ppcz_deck_lines *lines, ppcz_deck_card *card, const cha
                "%s:%d: *%s needs %d value%s, got %d", WHERE(card), keyword, min_count,
                min_count > 1 ? "s" : "", card->field_count);
     *count = n;
+    *data_where = card->where;
     /* Further lines (temperature or void-ratio dependence) are not supported. */
     got = ppcz_deck_lines_next(lines, card);
     PPCZ_CALL(got);
@@ -68,11 +70,17 @@ int ppcz_deck_read_material_property(ppcz_deck_lines *lines, ppcz_model *model,
     PPCZ_CALL(current_material(model, card, &mat));
     double values[4];
     int n;
+    ppcz_source at; /* the data line */
     if (strcmp(card->keyword, "ELASTIC") == 0) {
         const char *type = ppcz_deck_param(card, "TYPE");
         PPCZ_CHECK(!type || strcmp(type, "ISOTROPIC") == 0 || strcmp(type, "isotropic") == 0,
                    PPCZ_ERR_INPUT, "%s:%d: *ELASTIC, TYPE=%s: only ISOTROPIC", WHERE(card), type);
-        PPCZ_CALL(material_line(lines, card, "ELASTIC", values, 2, 2, &n));
+        PPCZ_CALL(material_line(lines, card, "ELASTIC", values, 2, 2, &n, &at));
+        /* Poisson's ratio is checked with the whole deck (model_resolve.c), at
+         * the *MATERIAL line, as it always was */
+        PPCZ_CHECK(values[0] > 0, PPCZ_ERR_INPUT,
+                   "%s:%d: *ELASTIC: Young's modulus %g must be positive", at.file, at.line,
+                   values[0]);
         mat->young = values[0];
         mat->poisson = values[1];
         mat->has_elastic = 1;
@@ -81,11 +89,21 @@ int ppcz_deck_read_material_property(ppcz_deck_lines *lines, ppcz_model *model,
         PPCZ_CHECK(specific, PPCZ_ERR_INPUT, "%s:%d: *PERMEABILITY needs SPECIFIC= (the "
                    "specific weight of the pore fluid)", WHERE(card));
         PPCZ_CALL(ppcz_deck_param_double(card, "SPECIFIC", &mat->specific_weight));
-        PPCZ_CALL(material_line(lines, card, "PERMEABILITY", values, 1, 2, &n));
+        PPCZ_CHECK(mat->specific_weight > 0, PPCZ_ERR_INPUT,
+                   "%s:%d: *PERMEABILITY: SPECIFIC=%g must be positive", WHERE(card),
+                   mat->specific_weight);
+        PPCZ_CALL(material_line(lines, card, "PERMEABILITY", values, 1, 2, &n, &at));
+        PPCZ_CHECK(values[0] >= 0, PPCZ_ERR_INPUT,
+                   "%s:%d: *PERMEABILITY: permeability %g must not be negative", at.file, at.line,
+                   values[0]);
         mat->permeability = values[0];
         mat->has_permeability = 1;
-    } else { /* POROUS BULK MODULI */
-        PPCZ_CALL(material_line(lines, card, "POROUS BULK MODULI", values, 1, 2, &n));
+    } else { /* POROUS BULK MODULI; 0 (or blank) is incompressible */
+        PPCZ_CALL(material_line(lines, card, "POROUS BULK MODULI", values, 1, 2, &n, &at));
+        for (int i = 0; i < n; i++)
+            PPCZ_CHECK(values[i] >= 0, PPCZ_ERR_INPUT,
+                       "%s:%d: *POROUS BULK MODULI: %s bulk modulus %g must not be negative",
+                       at.file, at.line, i == 0 ? "grain" : "fluid", values[i]);
         mat->grain_bulk = values[0];
         mat->fluid_bulk = n > 1 ? values[1] : 0.0;
     }

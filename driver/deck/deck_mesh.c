@@ -4,6 +4,7 @@
  * here; ppcz_model_resolve turns them into rows once the whole deck is read. */
 #include "deck_private.h"
 
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -133,13 +134,25 @@ int ppcz_deck_read_elset(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *s
 
 /* --- nodes and elements --- */
 
-/* doing: "reading" or "generating", for the out-of-memory message. */
-static int add_node(ppcz_model *m, int id, double x, double y, const char *doing)
+typedef struct node_context {
+    ppcz_model *model;
+    ppcz_deck_lines *lines; /* keeps the card of each node row */
+    ppcz_set *set;
+} node_context;
+
+/* doing: "reading" or "generating", for the out-of-memory message; card
+ * defines the node. */
+static int add_node(node_context *c, const ppcz_deck_card *card, int id, double x, double y,
+                    const char *doing)
 {
+    ppcz_model *m = c->model;
+    PPCZ_CALL(
+        PPCZ_MODEL_GROW(c->lines->node_where, c->lines->node_where_capacity, m->node_count + 1));
     PPCZ_CALL(PPCZ_MODEL_GROW(m->node_ids, m->node_capacity, m->node_count + 1));
     double *coords = ppcz_realloc(m->coords, sizeof *coords * 2 * (size_t)m->node_capacity);
     PPCZ_CHECK(coords, PPCZ_ERR_NOMEM, "out of memory %s nodes", doing);
     m->coords = coords;
+    c->lines->node_where[m->node_count] = card->where;
     m->node_ids[m->node_count] = id;
     m->coords[2 * m->node_count] = x;
     m->coords[2 * m->node_count + 1] = y;
@@ -147,10 +160,35 @@ static int add_node(ppcz_model *m, int id, double x, double y, const char *doing
     return 0;
 }
 
-typedef struct node_context {
-    ppcz_model *model;
-    ppcz_set *set;
-} node_context;
+static const ppcz_model *label_model;
+
+static int compare_node_rows(const void *a, const void *b)
+{
+    int ra = *(const int *)a, rb = *(const int *)b;
+    int ia = label_model->node_ids[ra], ib = label_model->node_ids[rb];
+    return ia != ib ? (ia > ib) - (ia < ib) : (ra > rb) - (ra < rb);
+}
+
+int ppcz_deck_check_node_labels(const ppcz_deck_lines *lines, const ppcz_model *model)
+{
+    int status = 0;
+    int *rows = ppcz_malloc(sizeof *rows * (size_t)(model->node_count + 1));
+    PPCZ_CHECK(rows, PPCZ_ERR_NOMEM, "out of memory checking node labels");
+    for (int i = 0; i < model->node_count; i++)
+        rows[i] = i;
+    label_model = model;
+    qsort(rows, (size_t)model->node_count, sizeof *rows, compare_node_rows);
+    for (int i = 1; i < model->node_count; i++) {
+        int first = rows[i - 1], again = rows[i];
+        const ppcz_source *a = &lines->node_where[first], *b = &lines->node_where[again];
+        PPCZ_CHECK_GOTO(model->node_ids[first] != model->node_ids[again], PPCZ_ERR_INPUT,
+                        "%s:%d: node %d is defined again (first at %s:%d)", b->file, b->line,
+                        model->node_ids[again], a->file, a->line);
+    }
+done:
+    free(rows);
+    return status;
+}
 
 static int node_data(const ppcz_deck_card *card, void *context)
 {
@@ -158,12 +196,14 @@ static int node_data(const ppcz_deck_card *card, void *context)
     int id;
     double x, y;
     PPCZ_CALL(ppcz_deck_field_int(card, "NODE", 0, &id));
+    PPCZ_CHECK(id > 0, PPCZ_ERR_INPUT, "%s:%d: *NODE: node label %d must be positive", WHERE(card),
+               id);
     PPCZ_CALL(ppcz_deck_field_double(card, "NODE", 1, &x));
     PPCZ_CALL(ppcz_deck_field_double(card, "NODE", 2, &y));
     PPCZ_CHECK(card->field_count <= 4, PPCZ_ERR_INPUT,
                "%s:%d: *NODE %d: %d coordinates; this is a 2D driver", WHERE(card), id,
                card->field_count - 1);
-    PPCZ_CALL(add_node(c->model, id, x, y, "reading"));
+    PPCZ_CALL(add_node(c, card, id, x, y, "reading"));
     if (c->set)
         PPCZ_CALL(set_add(c->set, id));
     return 0;
@@ -173,7 +213,7 @@ int ppcz_deck_read_node(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *st
                         ppcz_deck_card *card)
 {
     (void)step;
-    node_context c = {.model = model};
+    node_context c = {.model = model, .lines = lines};
     const char *nset = ppcz_deck_param(card, "NSET");
     if (nset)
         PPCZ_CALL(find_or_add_nset(model, nset, card, &c.set));
@@ -195,6 +235,8 @@ static int element_data(const ppcz_deck_card *card, void *context)
     ppcz_model *m = c->model;
     int id;
     PPCZ_CALL(ppcz_deck_field_int(card, "ELEMENT", 0, &id));
+    PPCZ_CHECK(id > 0, PPCZ_ERR_INPUT, "%s:%d: *ELEMENT: element label %d must be positive",
+               WHERE(card), id);
     int given = card->field_count - 1;
     PPCZ_CHECK(given == c->node_count, PPCZ_ERR_INPUT,
                "%s:%d: *ELEMENT %d of type %s needs %d nodes, got %d", WHERE(card), id, c->type,
@@ -436,7 +478,7 @@ static int ngen_data(const ppcz_deck_card *card, void *context)
     int count = (last - first) / step;
     for (int k = 1; k < count; k++) {
         double t = (double)k / count;
-        PPCZ_CALL(add_node(m, first + k * step, xa + t * (xb - xa), ya + t * (yb - ya),
+        PPCZ_CALL(add_node(c, card, first + k * step, xa + t * (xb - xa), ya + t * (yb - ya),
                            "generating"));
     }
     if (c->set)
@@ -449,7 +491,7 @@ int ppcz_deck_read_ngen(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step *st
                         ppcz_deck_card *card)
 {
     (void)step;
-    node_context c = {.model = model};
+    node_context c = {.model = model, .lines = lines};
     const char *nset = ppcz_deck_param(card, "NSET");
     if (nset)
         PPCZ_CALL(find_or_add_nset(model, nset, card, &c.set));
@@ -480,6 +522,14 @@ static int elgen_data(const ppcz_deck_card *card, void *context)
                "first", WHERE(card), v[0]);
     PPCZ_CHECK(v[1] >= 1 && v[4] >= 1, PPCZ_ERR_INPUT,
                "%s:%d: *ELGEN: element counts must be positive", WHERE(card));
+    /* the least and the greatest generated label, in a wider type: all are
+     * positive and ints */
+    long long rows = v[1] - 1, layers = v[4] - 1;
+    long long least = v[0] + rows * (v[3] < 0 ? v[3] : 0) + layers * (v[6] < 0 ? v[6] : 0);
+    long long greatest = v[0] + rows * (v[3] > 0 ? v[3] : 0) + layers * (v[6] > 0 ? v[6] : 0);
+    PPCZ_CHECK(least > 0 && greatest <= INT_MAX, PPCZ_ERR_INPUT,
+               "%s:%d: *ELGEN: generated element labels %lld to %lld leave 1..%d", WHERE(card),
+               least, greatest, INT_MAX);
     for (int j = 0; j < v[4]; j++)
         for (int i = 0; i < v[1]; i++) {
             int id = v[0] + i * v[3] + j * v[6];

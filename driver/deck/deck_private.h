@@ -38,11 +38,14 @@ typedef struct ppcz_deck_lines {
     char pending[2][8192]; /* physical lines read ahead or put back (a stack) */
     ppcz_source pending_where[2];
     int pending_count;
+    ppcz_source *node_where; /* the card that defined each node row, for the
+                              * duplicate-label message; owned */
+    int node_where_capacity;
 } ppcz_deck_lines;
 
 /* --- cards (deck_lines.c) --- */
 int ppcz_deck_lines_open(ppcz_deck_lines *lines, ppcz_model *model, const char *path);
-/* Closes every file still open; NULL is fine. */
+/* Closes every file still open and frees what lines holds; NULL is fine. */
 void ppcz_deck_lines_close(ppcz_deck_lines *lines);
 /* Next card: 1 got one, 0 end of input, negative on error.  *INCLUDE is
  * followed here and never returned. */
@@ -93,6 +96,9 @@ int ppcz_deck_read_user_element(ppcz_deck_lines *lines, ppcz_model *model,
                                 ppcz_step *step, ppcz_deck_card *card);
 int ppcz_deck_read_uel_property(ppcz_deck_lines *lines, ppcz_model *model,
                                 ppcz_step *step, ppcz_deck_card *card);
+/* After the last card: every node label once, else the message names both
+ * lines ("deck.inp:57: node 12 is defined again (first at deck.inp:40)"). */
+int ppcz_deck_check_node_labels(const ppcz_deck_lines *lines, const ppcz_model *model);
 /* *PARAMETER (deck_parameters.c). */
 int ppcz_deck_read_parameter(ppcz_deck_lines *lines, ppcz_model *model,
                              ppcz_step *step, ppcz_deck_card *card);

@@ -159,6 +159,7 @@ static int read_deck(const char *path, ppcz_model *model)
     PPCZ_CHECK_GOTO(lines, PPCZ_ERR_NOMEM, "out of memory reading %s", path);
     PPCZ_CALL_GOTO(ppcz_deck_lines_open(lines, model, path));
     PPCZ_CALL_GOTO(read_cards(lines, model));
+    PPCZ_CALL_GOTO(ppcz_deck_check_node_labels(lines, model));
 done:
     ppcz_deck_lines_close(lines);
     free(lines);

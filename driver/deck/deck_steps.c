@@ -183,9 +183,15 @@ static int procedure_data(ppcz_deck_lines *lines, ppcz_deck_card *card, ppcz_ste
                         &step->max_increment};
     PPCZ_CHECK(card->field_count <= 4, PPCZ_ERR_INPUT, "%s:%d: *%s needs at most 4 values, got %d",
                WHERE(card), keyword, card->field_count);
-    for (int i = 0; i < card->field_count; i++)
-        if (!ppcz_deck_field_is_blank(card, i))
-            PPCZ_CALL(ppcz_deck_field_double(card, keyword, i, slots[i]));
+    static const char *const names[4] = {"initial increment", "time period", "minimum increment",
+                                         "maximum increment"};
+    for (int i = 0; i < card->field_count; i++) {
+        if (ppcz_deck_field_is_blank(card, i))
+            continue; /* the default, settled at *END STEP */
+        PPCZ_CALL(ppcz_deck_field_double(card, keyword, i, slots[i]));
+        PPCZ_CHECK(*slots[i] > 0, PPCZ_ERR_INPUT, "%s:%d: *%s: %s %g must be positive", WHERE(card),
+                   keyword, names[i], *slots[i]);
+    }
     return 0;
 }
 

@@ -45,9 +45,15 @@ static int build_orders(ppcz_model *m)
         PPCZ_CHECK(m->node_ids[m->node_order[i]] != m->node_ids[m->node_order[i - 1]],
                    PPCZ_ERR_INPUT, "node %d is defined twice", m->node_ids[m->node_order[i]]);
     for (int i = 1; i < m->element_count; i++) {
-        const ppcz_element *e = &m->elements[m->element_order[i]];
-        PPCZ_CHECK(e->id != m->elements[m->element_order[i - 1]].id, PPCZ_ERR_INPUT,
-                   "%s:%d: element %d is defined twice", e->where.file, e->where.line, e->id);
+        int row = m->element_order[i], before = m->element_order[i - 1];
+        if (m->elements[row].id != m->elements[before].id)
+            continue;
+        /* qsort keeps no order among equal labels: the lower row came first */
+        const ppcz_element *first = &m->elements[row < before ? row : before];
+        const ppcz_element *again = &m->elements[row < before ? before : row];
+        return PPCZ_FAIL(PPCZ_ERR_INPUT, "%s:%d: element %d is defined twice (first at %s:%d)",
+                         again->where.file, again->where.line, again->id, first->where.file,
+                         first->where.line);
     }
     return 0;
 }

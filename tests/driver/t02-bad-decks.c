@@ -48,6 +48,33 @@ int main(void)
                "*PARAMETER wellbore_x is defined twice (first at line 4)");
     expect_bad("bad-parameter-two-a-line.inp", "bad-parameter-two-a-line.inp:4:",
                "*PARAMETER takes one name = value a line");
+    /* every number is finite, in range, and checked at its line */
+    expect_bad("bad-cflow-nan.inp", "bad-cflow-nan.inp:8:", "*CFLOW: 'nan' is not a finite number");
+    expect_bad("bad-increment-nan.inp",
+               "bad-increment-nan.inp:6:", "*STATIC: 'nan' is not a finite number");
+    expect_bad("bad-increment-negative.inp", "bad-increment-negative.inp:6:",
+               "*STATIC: initial increment -1e-05 must be positive");
+    expect_bad("bad-bulk-moduli-nan.inp",
+               "bad-bulk-moduli-nan.inp:5:", "*POROUS BULK MODULI: 'nan' is not a finite number");
+    expect_bad("bad-permeability-inf.inp",
+               "bad-permeability-inf.inp:5:", "*PERMEABILITY: 'inf' is not a finite number");
+    expect_bad("bad-initial-stress-nan.inp", "bad-initial-stress-nan.inp:5:",
+               "*INITIAL CONDITIONS: 'nan' is not a finite number");
+    expect_bad("bad-node-overflow.inp",
+               "bad-node-overflow.inp:4:", "*NODE: '1e309' is not a finite number");
+    expect_bad("bad-young-negative.inp",
+               "bad-young-negative.inp:6:", "*ELASTIC: Young's modulus -1e+09 must be positive");
+    expect_bad("bad-integer-range.inp", "bad-integer-range.inp:4:",
+               "*ELEMENT field 1: '1.5e35' is outside the integer range");
+    /* labels are positive and defined once; a second definition names the first */
+    expect_bad("bad-node-label-zero.inp",
+               "bad-node-label-zero.inp:4:", "*NODE: node label 0 must be positive");
+    expect_bad("bad-node-label-negative.inp",
+               "bad-node-label-negative.inp:4:", "*NODE: node label -1 must be positive");
+    expect_bad("bad-node-twice.inp", "bad-node-twice.inp:4:",
+               "node 3 is defined again (first at tests/driver/decks/square-mesh.inp:5)");
+    expect_bad("bad-element-twice.inp", "bad-element-twice.inp:4:",
+               "element 1 is defined twice (first at tests/driver/decks/square-mesh.inp:8)");
     /* a missing deck and a missing include */
     char message[4096];
     CHECK(test_run_program("tests/driver/decks/no-such-deck.inp --quiet", message,

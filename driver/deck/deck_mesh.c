@@ -4,6 +4,7 @@
  * here; ppcz_model_resolve turns them into rows once the whole deck is read. */
 #include "deck_private.h"
 
+#include <errno.h>
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
@@ -86,8 +87,13 @@ static int set_data(const ppcz_deck_card *card, void *context)
         if (card->fields[i][0] == '\0')
             continue;
         char *end;
+        errno = 0;
         long id = strtol(card->fields[i], &end, 10);
         if (*end == '\0') {
+            /* labels are positive ints: a larger one would wrap onto another label */
+            PPCZ_CHECK(errno == 0 && id > 0 && id <= INT_MAX, PPCZ_ERR_INPUT,
+                       "%s:%d: *%s: label '%s' must be between 1 and %d", WHERE(card), keyword,
+                       card->fields[i], INT_MAX);
             PPCZ_CALL(set_add(c->set, (int)id));
             continue;
         }

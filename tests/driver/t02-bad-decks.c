@@ -66,7 +66,11 @@ int main(void)
                "bad-young-negative.inp:6:", "*ELASTIC: Young's modulus -1e+09 must be positive");
     expect_bad("bad-integer-range.inp", "bad-integer-range.inp:4:",
                "*ELEMENT field 1: '1.5e35' is outside the integer range");
+    expect_bad("bad-specific-nan.inp",
+               "bad-specific-nan.inp:4:", "*PERMEABILITY: SPECIFIC='nan' is not a finite number");
     /* labels are positive and defined once; a second definition names the first */
+    expect_bad("bad-set-label-range.inp", "bad-set-label-range.inp:4:",
+               "*NSET: label '4294967297' must be between 1 and 2147483647");
     expect_bad("bad-node-label-zero.inp",
                "bad-node-label-zero.inp:4:", "*NODE: node label 0 must be positive");
     expect_bad("bad-node-label-negative.inp",

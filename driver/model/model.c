@@ -2,6 +2,8 @@
  * nodes, elements and sets by label, and the targets loads refer to. */
 #include "model.h"
 
+#include <errno.h>
+#include <limits.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -164,14 +166,21 @@ ppcz_set *ppcz_model_elset(const ppcz_model *model, const char *name)
 }
 
 /* A target is a label when it parses as an integer, a set name otherwise. */
-static int target_label(const char *target, int *label)
+/* 1 and the label when target is a number, 0 when it names a set; a number
+ * outside the labels' range 1..INT_MAX is an error at the load's line. */
+static int target_label(const char *target, const ppcz_source *where, int *label, int *is_label)
 {
     char *end;
-    long v = strtol(target, &end, 10);
-    if (end == target || *end != '\0')
+    errno = 0;
+    long long v = strtoll(target, &end, 10);
+    *is_label = end != target && *end == '\0';
+    if (!*is_label)
         return 0;
+    PPCZ_CHECK(errno == 0 && v >= 1 && v <= INT_MAX, PPCZ_ERR_INPUT,
+               "%s:%d: label %s must be between 1 and %d", where->file, where->line, target,
+               INT_MAX);
     *label = (int)v;
-    return 1;
+    return 0;
 }
 
 static int copy_rows(const int *rows, int n, int **out, int *count)
@@ -187,7 +196,9 @@ int ppcz_model_target_nodes(const ppcz_model *model, const char *target,
                             const ppcz_source *where, int **rows, int *count)
 {
     int label;
-    if (target_label(target, &label)) {
+    int is_label;
+    PPCZ_CALL(target_label(target, where, &label, &is_label));
+    if (is_label) {
         int row = ppcz_model_node_row(model, label);
         PPCZ_CHECK(row >= 0, PPCZ_ERR_INPUT, "%s:%d: node %d does not exist", where->file,
                    where->line, label);
@@ -203,7 +214,9 @@ int ppcz_model_target_elements(const ppcz_model *model, const char *target,
                                const ppcz_source *where, int **rows, int *count)
 {
     int label;
-    if (target_label(target, &label)) {
+    int is_label;
+    PPCZ_CALL(target_label(target, where, &label, &is_label));
+    if (is_label) {
         int row = ppcz_model_element_row(model, label);
         PPCZ_CHECK(row >= 0, PPCZ_ERR_INPUT, "%s:%d: element %d does not exist", where->file,
                    where->line, label);

@@ -71,6 +71,8 @@ int main(void)
     /* labels are positive and defined once; a second definition names the first */
     expect_bad("bad-set-label-range.inp", "bad-set-label-range.inp:4:",
                "*NSET: label '4294967297' must be between 1 and 2147483647");
+    expect_bad("bad-load-label-range.inp",
+               "bad-load-label-range.inp:10:", "label 4294967297 must be between 1 and 2147483647");
     expect_bad("bad-node-label-zero.inp",
                "bad-node-label-zero.inp:4:", "*NODE: node label 0 must be positive");
     expect_bad("bad-node-label-negative.inp",

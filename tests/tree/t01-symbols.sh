@@ -37,7 +37,8 @@ globals() {
 # --- a. each library's prefix --------------------------------------------
 # library, the pattern a symbol must match, a pattern it must not match.
 # A named OpenMP critical section, #pragma omp critical(name), is the global
-# .gomp_critical_user_name: its name must carry the prefix too.
+# .gomp_critical_user_name: its name must carry the prefix too.  AddressSanitizer
+# (ASAN=1) adds __odr_asan.NAME beside each global variable NAME: NAME is checked.
 check_prefix() {
     local name=$1 allowed=$2 refused=$3 file=$lib/$1
     if [ ! -f "$file" ]; then
@@ -49,7 +50,7 @@ check_prefix() {
     fi
     local bad
     bad=$(printf '%s\n' "$syms" |
-          awk -v ok="$allowed" -v no="$refused" '{ name = $2; sub(/^\.gomp_critical_user_/, "", name) }
+          awk -v ok="$allowed" -v no="$refused" '{ name = $2; sub(/^\.gomp_critical_user_/, "", name); sub(/^__odr_asan\./, "", name) }
               !(name ~ ok) || (no != "" && name ~ no) { print $2 "  (" $1 ")" }')
     if [ -z "$bad" ]; then
         pass "$name: every global symbol ($(printf '%s\n' "$syms" | wc -l)) matches $allowed${refused:+, none $refused}"

@@ -24,6 +24,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "ppcz_alloc.h"
 #include "ppcz_deck_names.h"
@@ -40,6 +41,7 @@ struct ppcz_results {
     double *frame_times;
     int history_count, frame_count;
     int reopened; /* by a restart: never removed, even on bad input */
+    int created, xdmf_written; /* what this run made: the only files it may remove */
 };
 
 static int write_status(results_file *r, const char *status)
@@ -329,7 +331,7 @@ static void write_xdmf_frame(FILE *f, const results_file *r, int k)
     fprintf(f, "  </Grid>\n");
 }
 
-static int write_xdmf(const results_file *r)
+static int write_xdmf(results_file *r)
 {
     int status = 0, written = 0;
     char tmp[4200];
@@ -345,6 +347,7 @@ static int write_xdmf(const results_file *r)
     written = 1;
     PPCZ_CHECK_GOTO(closed == 0 && !bad && rename(tmp, r->xdmf_path) == 0, PPCZ_ERR_IO,
                     "cannot write %s", r->xdmf_path);
+    r->xdmf_written = 1;
 done:
     if (status < 0 && written) /* not renamed: the last XDMF stays whole */
         remove(tmp);
@@ -459,10 +462,23 @@ static int results_attach(const char *path, const ppcz_model *model, results_fil
     return 0;
 }
 
+/* A path the results may be written to: absent, or a regular file (a device
+ * node, a directory or a pipe named as the output is not ours to replace). */
+static int check_target(const char *path)
+{
+    struct stat st;
+    PPCZ_CHECK(stat(path, &st) != 0 || S_ISREG(st.st_mode), PPCZ_ERR_IO,
+               "%s exists and is not a regular file: give the results another name", path);
+    return 0;
+}
+
 static int results_create(results_file *r, const char *path)
 {
+    PPCZ_CALL(check_target(path));
+    PPCZ_CALL(check_target(r->xdmf_path));
     r->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     PPCZ_HDF5_CHECK(r->file, "cannot create %s", path);
+    r->created = 1;
     PPCZ_CALL(write_status(r, "running"));
     PPCZ_CALL(write_mesh(r));
     r->frames = H5Gcreate2(r->file, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -595,6 +611,8 @@ int ppcz_results_reopen(const char *path, const ppcz_model *model, int history_r
         r->reopened = 1;
     if (status < 0)
         goto done;
+    PPCZ_CALL_GOTO(check_target(path));
+    PPCZ_CALL_GOTO(check_target(r->xdmf_path));
     r->file = H5Fis_hdf5(path) > 0 ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT) : -1;
     PPCZ_HDF5_CHECK_GOTO(r->file, "cannot open %s to go on from the checkpoint", path);
     PPCZ_CALL_GOTO(results_continue(r, path, history_rows, frames));
@@ -621,10 +639,10 @@ int ppcz_results_close(results_file *r, const char *status)
         H5Gclose(r->frames);
     if (r->file >= 0 && H5Fclose(r->file) < 0 && result == 0)
         result = PPCZ_FAIL(PPCZ_ERR_IO, "%s: cannot close", r->h5_path);
-    if (!status) { /* bad input: present nothing as a result */
-        if (r->h5_path)
+    if (!status) { /* bad input: present nothing as a result, of what this run made */
+        if (r->created && r->h5_path)
             remove(r->h5_path);
-        if (r->xdmf_path)
+        if (r->xdmf_written && r->xdmf_path)
             remove(r->xdmf_path);
     }
     free(r->h5_path); free(r->xdmf_path); free(r->h5_name);

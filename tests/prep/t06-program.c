@@ -6,6 +6,7 @@
 #include "prep_test_util.h"
 
 #include <ctype.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #define BIN PPCZ_PREP_BIN
@@ -193,5 +194,13 @@ int main(void)
     /* A deck path that cannot be written: refused, nothing half-written. */
     CHECK(run(DIR "t06.ini -o " DIR "no-such-dir/x.inp") != 0);
     CHECK(stderr_has("cannot create the deck"));
+    /* A pipe named as the deck is not renamed over: refused, left as it was. */
+    unlink(DIR "t06-pipe.inp");
+    CHECK(mkfifo(DIR "t06-pipe.inp", 0644) == 0);
+    CHECK(run(DIR "t06.ini -o " DIR "t06-pipe.inp") != 0);
+    CHECK(stderr_has("t06-pipe.inp exists and is not a regular file"));
+    struct stat pipe_state;
+    CHECK(stat(DIR "t06-pipe.inp", &pipe_state) == 0 && S_ISFIFO(pipe_state.st_mode));
+    unlink(DIR "t06-pipe.inp");
     return test_summary();
 }

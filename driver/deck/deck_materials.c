@@ -276,9 +276,22 @@ static int add_tie(ppcz_model *model, int slave_node, int master_node, int dof)
     return 0;
 }
 
+/* The reader of *EQUATION's data: an equation takes two lines, so its
+ * handler reads the second into the card the loop reads into. */
+typedef struct equation_context {
+    ppcz_deck_lines *lines;
+    ppcz_model *model;
+    ppcz_deck_card *card;
+} equation_context;
+
 /* One equation: its term count on card, then its terms line. */
-static int equation(ppcz_deck_lines *lines, ppcz_model *model, ppcz_deck_card *card)
+static int equation(const ppcz_deck_card *first, void *context)
 {
+    equation_context *c = context;
+    ppcz_deck_lines *lines = c->lines;
+    ppcz_model *model = c->model;
+    ppcz_deck_card *card = c->card; /* the same card as first, writable */
+    (void)first;
     int terms;
     PPCZ_CALL(ppcz_deck_field_int(card, "EQUATION", 0, &terms));
     PPCZ_CHECK(terms == 2, PPCZ_ERR_INPUT,
@@ -307,15 +320,6 @@ int ppcz_deck_read_equation(ppcz_deck_lines *lines, ppcz_model *model, ppcz_step
                             ppcz_deck_card *card)
 {
     (void)step;
-    for (;;) {
-        int got = ppcz_deck_lines_next(lines, card);
-        PPCZ_CALL(got);
-        if (got == 0)
-            return 0;
-        if (card->is_keyword) {
-            ppcz_deck_lines_unread(lines, card);
-            return 0;
-        }
-        PPCZ_CALL(equation(lines, model, card));
-    }
+    equation_context c = {.lines = lines, .model = model, .card = card};
+    return ppcz_deck_each_data(lines, card, equation, &c);
 }

@@ -267,6 +267,18 @@ static void xdmf_item(FILE *f, const char *h5, const char *path, const char *dim
             "Format=\"HDF\">%s:%s</DataItem>\n", dims, type, precision, h5, path);
 }
 
+/* One field of a frame: group/name, a Vector or a Scalar at a Node or a Cell. */
+static void xdmf_attribute(FILE *f, const char *h5, const char *group, const char *name,
+                           const char *type, const char *centre, const char *dims)
+{
+    char path[128];
+    snprintf(path, sizeof path, "%s/%s", group, name);
+    fprintf(f, "      <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"%s\">\n", name, type,
+            centre);
+    xdmf_item(f, h5, path, dims, "Float", 8);
+    fprintf(f, "      </Attribute>\n");
+}
+
 /* Frame k of the XDMF: its bulk grid and its cohesive one, where there are such elements. */
 static void write_xdmf_frame(FILE *f, const results_file *r, int k)
 {
@@ -278,7 +290,7 @@ static void write_xdmf_frame(FILE *f, const results_file *r, int k)
     snprintf(cd4, sizeof cd4, "%d 4", ec);
     snprintf(cd6, sizeof cd6, "%d 6", ec);
     snprintf(cd, sizeof cd, "%d", ec);
-    char group[64], path[128];
+    char group[64];
     snprintf(group, sizeof group, "/frames/%06d", k);
     fprintf(f,
             "  <Grid Name=\"frame_%06d\" GridType=\"Collection\" "
@@ -293,14 +305,9 @@ static void write_xdmf_frame(FILE *f, const results_file *r, int k)
         fprintf(f, "      </Topology>\n      <Geometry GeometryType=\"XY\">\n");
         xdmf_item(f, r->h5_name, "/mesh/nodes", n2, "Float", 8);
         fprintf(f, "      </Geometry>\n");
-        snprintf(path, sizeof path, "%s/U", group);
-        fprintf(f, "      <Attribute Name=\"U\" AttributeType=\"Vector\" Center=\"Node\">\n");
-        xdmf_item(f, r->h5_name, path, n2, "Float", 8);
-        fprintf(f, "      </Attribute>\n");
-        snprintf(path, sizeof path, "%s/POR", group);
-        fprintf(f, "      <Attribute Name=\"POR\" AttributeType=\"Scalar\" Center=\"Node\">\n");
-        xdmf_item(f, r->h5_name, path, nd, "Float", 8);
-        fprintf(f, "      </Attribute>\n    </Grid>\n");
+        xdmf_attribute(f, r->h5_name, group, "U", "Vector", "Node", n2);
+        xdmf_attribute(f, r->h5_name, group, "POR", "Scalar", "Node", nd);
+        fprintf(f, "    </Grid>\n");
     }
     if (ec > 0) {
         fprintf(f,
@@ -313,20 +320,10 @@ static void write_xdmf_frame(FILE *f, const results_file *r, int k)
         fprintf(f, "       </DataItem>\n      </Topology>\n      <Geometry GeometryType=\"XY\">\n");
         xdmf_item(f, r->h5_name, "/mesh/nodes", n2, "Float", 8);
         fprintf(f, "      </Geometry>\n");
-        static const char *const cell[2] = {"SDEG", "OPENING"};
-        for (int c = 0; c < 2; c++) {
-            snprintf(path, sizeof path, "%s/%s", group, cell[c]);
-            fprintf(f,
-                    "      <Attribute Name=\"%s\" AttributeType=\"Scalar\" "
-                    "Center=\"Cell\">\n",
-                    cell[c]);
-            xdmf_item(f, r->h5_name, path, cd, "Float", 8);
-            fprintf(f, "      </Attribute>\n");
-        }
-        snprintf(path, sizeof path, "%s/PF", group);
-        fprintf(f, "      <Attribute Name=\"PF\" AttributeType=\"Scalar\" Center=\"Node\">\n");
-        xdmf_item(f, r->h5_name, path, nd, "Float", 8);
-        fprintf(f, "      </Attribute>\n    </Grid>\n");
+        xdmf_attribute(f, r->h5_name, group, "SDEG", "Scalar", "Cell", cd);
+        xdmf_attribute(f, r->h5_name, group, "OPENING", "Scalar", "Cell", cd);
+        xdmf_attribute(f, r->h5_name, group, "PF", "Scalar", "Node", nd);
+        fprintf(f, "    </Grid>\n");
     }
     fprintf(f, "  </Grid>\n");
 }

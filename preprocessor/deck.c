@@ -10,6 +10,7 @@
 #include "ppcz_alloc.h"
 #include "ppcz_deck_names.h"
 #include "ppcz_error.h"
+#include "ppcz_path.h"
 #include "ppcz_uel.h"
 
 #include <math.h>
@@ -619,9 +620,7 @@ int ppcz_prep_write_deck(const struct ppcz_prep_scene *s, const struct ppcz_prep
     char *tmp = ppcz_malloc(len + 16);
     int *quad_id = ppcz_malloc((size_t)(m->quad_count ? m->quad_count : 1) * sizeof(int));
     PPCZ_CHECK_GOTO(tmp && quad_id, PPCZ_ERR_NOMEM, "%s: no memory to write the deck", path);
-    struct stat target;
-    PPCZ_CHECK_GOTO(stat(path, &target) != 0 || S_ISREG(target.st_mode), PPCZ_ERR_IO,
-                    "%s exists and is not a regular file: give the deck another name", path);
+    PPCZ_CALL_GOTO(ppcz_path_check_output(path, "deck"));
     snprintf(tmp, len + 16, "%s.tmp.XXXXXX", path);
     fd = mkstemp(tmp);
     PPCZ_CHECK_GOTO(fd >= 0, PPCZ_ERR_IO, "%s: cannot create the deck (temporary %s)", path, tmp);

@@ -24,11 +24,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "ppcz_alloc.h"
 #include "ppcz_deck_names.h"
 #include "ppcz_error.h"
+#include "ppcz_path.h"
 #include "ppcz_uel.h"
 
 typedef struct ppcz_results results_file;
@@ -459,20 +459,10 @@ static int results_attach(const char *path, const ppcz_model *model, results_fil
     return 0;
 }
 
-/* A path the results may be written to: absent, or a regular file (a device
- * node, a directory or a pipe named as the output is not ours to replace). */
-static int check_target(const char *path)
-{
-    struct stat st;
-    PPCZ_CHECK(stat(path, &st) != 0 || S_ISREG(st.st_mode), PPCZ_ERR_IO,
-               "%s exists and is not a regular file: give the results another name", path);
-    return 0;
-}
-
 static int results_create(results_file *r, const char *path)
 {
-    PPCZ_CALL(check_target(path));
-    PPCZ_CALL(check_target(r->xdmf_path));
+    PPCZ_CALL(ppcz_path_check_output(path, "results"));
+    PPCZ_CALL(ppcz_path_check_output(r->xdmf_path, "results"));
     r->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     PPCZ_HDF5_CHECK(r->file, "cannot create %s", path);
     r->created = 1;
@@ -608,8 +598,8 @@ int ppcz_results_reopen(const char *path, const ppcz_model *model, int history_r
         r->reopened = 1;
     if (status < 0)
         goto done;
-    PPCZ_CALL_GOTO(check_target(path));
-    PPCZ_CALL_GOTO(check_target(r->xdmf_path));
+    PPCZ_CALL_GOTO(ppcz_path_check_output(path, "results"));
+    PPCZ_CALL_GOTO(ppcz_path_check_output(r->xdmf_path, "results"));
     r->file = H5Fis_hdf5(path) > 0 ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT) : -1;
     PPCZ_HDF5_CHECK_GOTO(r->file, "cannot open %s to go on from the checkpoint", path);
     PPCZ_CALL_GOTO(results_continue(r, path, history_rows, frames));

@@ -176,7 +176,10 @@ static void write_header(FILE *f, const struct ppcz_prep_scene *s, const struct 
         fprintf(f, "** geometry: %s\n", info->geometry_path);
     else
         fprintf(f, "** mesh: %s, size %g m; seed %llu\n",
-                s->mesh_method == PPCZ_MESH_CONFORMING ? "conforming (gmsh)" : "structured",
+                s->mesh_method == PPCZ_MESH_CONFORMING ? "conforming (gmsh)"
+                : s->wellbore_diameter > 0 && s->wellbore_mesh == PPCZ_WELLBORE_ROUND
+                    ? "structured, round wellbore"
+                    : "structured",
                 s->mesh_size, (unsigned long long)s->seed);
     if (info->packing) {
         const struct ppcz_prep_packing *p = info->packing;

@@ -32,6 +32,7 @@
 
 enum ppcz_prep_grading { PPCZ_GRADING_FULLER_WALRAVEN = 0, PPCZ_GRADING_UNIFORM = 1 };
 enum ppcz_prep_mesh_method { PPCZ_MESH_STRUCTURED = 0, PPCZ_MESH_CONFORMING = 1 };
+enum ppcz_prep_wellbore_mesh { PPCZ_WELLBORE_STAIRCASE = 0, PPCZ_WELLBORE_ROUND = 1 };
 enum ppcz_prep_insertion {
     PPCZ_INSERT_GLOBAL = 0, PPCZ_INSERT_REGION = 1, PPCZ_INSERT_LINE = 2, PPCZ_INSERT_NONE = 3
 };
@@ -71,7 +72,8 @@ struct ppcz_prep_scene {
 
     int mesh_method;            /* enum ppcz_prep_mesh_method */
     double mesh_size;           /* background element size (m) */
-    double wellbore_mesh_size;  /* near the wellbore (conforming mesh) (m) */
+    int wellbore_mesh;          /* structured: enum ppcz_prep_wellbore_mesh */
+    double wellbore_mesh_size;  /* on the wellbore wall (conforming, round) (m) */
     double gravel_mesh_size;    /* on gravel boundaries (conforming mesh) (m) */
     double min_quality;         /* smallest scaled Jacobian accepted */
     double core_width, core_height; /* structured: uniform band around x = 0 / y = 0 (0 = all) */

@@ -30,6 +30,13 @@ int ppcz_prep_gmsh_set_option(const char *name, double value);
  * PPCZ_ERR_INPUT naming the file when gmsh crashed on it. */
 int ppcz_prep_gmsh_probe(const char *path);
 
+/* The structured mesh's round wellbore (wellbore_ring.c): the grid cells in a
+ * box around the hole become a ring of quads ending on the circle; *mesh (the
+ * grid of lines gx, gy, phases marked) is replaced. */
+int ppcz_prep_wellbore_ring(const struct ppcz_prep_scene *scene,
+                            const struct ppcz_prep_packing *packing, const double *gx, int nx,
+                            const double *gy, int ny, struct ppcz_prep_mesh **mesh);
+
 /* A PROPS value as the decks write it, then end (deck.c). */
 void ppcz_prep_write_property(FILE *f, double value, const char *end);
 /* The native deck (deck_native.c): whether the scene has a native form

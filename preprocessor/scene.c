@@ -44,6 +44,7 @@ static const struct scene_key keys[] = {
     {"wellbore", "y_m", K_DOUBLE, F(wellbore_y), 1, -1e6, 1e6, NULL},
     {"mesh", "method", K_ENUM, F(mesh_method), 1, 0, 0, "structured|conforming"},
     {"mesh", "size_m", K_DOUBLE, F(mesh_size), 1, 1e-9, 1e6, NULL},
+    {"mesh", "wellbore", K_ENUM, F(wellbore_mesh), 1, 0, 0, "staircase|round"},
     {"mesh", "wellbore_size_m", K_DOUBLE, F(wellbore_mesh_size), 1, 0, 1e6, NULL},
     {"mesh", "gravel_size_m", K_DOUBLE, F(gravel_mesh_size), 1, 0, 1e6, NULL},
     {"mesh", "min_quality", K_DOUBLE, F(min_quality), 1, 0, 1, NULL},

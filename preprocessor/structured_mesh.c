@@ -3,7 +3,8 @@
  * lines and growing geometrically outside it (verification scenes: fine along
  * the crack, coarse far away); each quad takes the phase of the gravel its
  * centroid lies in (staircase interfaces); quads whose centroid is in the
- * wellbore are removed (a staircase hole). */
+ * wellbore are removed (a staircase hole), or a ring of quads replaces the
+ * cells around it (a round hole, wellbore_ring.c). */
 #include "prep_internal.h"
 #include "ppcz_alloc.h"
 #include "ppcz_clock.h"
@@ -139,7 +140,9 @@ int ppcz_prep_structured_mesh(const struct ppcz_prep_scene *s, const struct ppcz
     PPCZ_CALL_GOTO(ppcz_prep_mesh_create((nx + 1) * (ny + 1), nx * ny, &m));
     fill_grid(m, gx, nx, gy, ny);
     mark_gravel(m, packing, gx, nx, gy, ny);
-    if (s->wellbore_diameter > 0)
+    if (s->wellbore_diameter > 0 && s->wellbore_mesh == PPCZ_WELLBORE_ROUND)
+        PPCZ_CALL_GOTO(ppcz_prep_wellbore_ring(s, packing, gx, nx, gy, ny, &m));
+    else if (s->wellbore_diameter > 0)
         drill_wellbore(m, s, gx, nx, gy);
     PPCZ_CALL_GOTO(ppcz_prep_mesh_compact(m));
     PPCZ_CALL_GOTO(ppcz_prep_mesh_check(m, s->min_quality));

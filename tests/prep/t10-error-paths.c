@@ -87,7 +87,7 @@ static int insert(struct stages *t)
 static int renumber(struct stages *t) { return ppcz_prep_renumber(t->model); }
 static int deck(struct stages *t)
 {
-    struct ppcz_prep_deck_info info = {"t10.ini", NULL, t->packing, t->mesh};
+    struct ppcz_prep_deck_info info = {.scene_path = "t10.ini", .packing = t->packing, .mesh = t->mesh};
     return ppcz_prep_write_deck(&t->scene, t->model, &info, DECK);
 }
 

@@ -206,6 +206,9 @@ struct ppcz_prep_mesh {
     double max_aspect;
     double min_edge, max_edge;
     double seconds;
+    /* The structured mesh's round wellbore (0 without): nodes on the wall,
+     * quads across the ring, the box's cells across in x and y. */
+    int ring_wall_nodes, ring_layers, ring_box_cells[2];
 };
 
 /* A mesh of node_count nodes and quad_count quads, coordinates and corners

@@ -56,6 +56,10 @@ static void report_mesh(FILE *out, const struct ppcz_prep_mesh *mesh)
             mesh->quad_count, mesh->quad_count - gravel, gravel, mesh->node_count,
             mesh->min_quality, mesh->mean_quality, mesh->max_aspect, mesh->min_edge,
             mesh->max_edge, mesh->seconds);
+    if (mesh->ring_wall_nodes > 0)
+        fprintf(out, "wellbore: round, %d wall nodes, a ring of %d quads across to a box of %d x %d "
+                "grid cells\n", mesh->ring_wall_nodes, mesh->ring_layers, mesh->ring_box_cells[0],
+                mesh->ring_box_cells[1]);
 }
 
 static void report_model(FILE *out, const struct ppcz_prep_model *model)

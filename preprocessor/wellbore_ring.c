@@ -191,6 +191,10 @@ int ppcz_prep_wellbore_ring(const struct ppcz_prep_scene *s, const struct ppcz_p
             kept++;
         }
     m->quad_count = kept;
+    m->ring_wall_nodes = r.n;
+    m->ring_layers = r.layers;
+    m->ring_box_cells[0] = r.i1 - r.i0;
+    m->ring_box_cells[1] = r.j1 - r.j0;
     mark_ring(m, first, packing);
     ppcz_prep_mesh_destroy(grid);
     *mesh = m;

@@ -85,6 +85,7 @@ static struct ppcz_prep_mesh *mesh_and_check(const char *what, const struct ppcz
     snprintf(name, sizeof name, "%s: quad areas less the domain's without the wall polygon", what);
     test_error_bound(name, fabs(area - expected) / expected, 1e-12);
     CHECK(w->inside == 0);
+    CHECK(m->ring_wall_nodes == w->count && m->ring_layers >= 2); /* what ppcz-prep reports */
     CHECK(w->count >= 16);
     CHECK(m->min_quality >= 0.5);
     return m;

@@ -27,6 +27,8 @@ static void table(int toughness, const double *cells, int count)
     fflush(stdout);
     for (int i = 0; i < count; i++) {
         kgd_case c = toughness ? kgd_toughness_case(cells[i]) : kgd_viscosity_case(cells[i]);
+        if (!toughness)
+            c.gap = KGD_M_GAP;
         kgd_result r;
         char name[64];
         snprintf(name, sizeof name, "bench-kgd-%c-%g.inp", toughness ? 'K' : 'M', cells[i]);

@@ -15,13 +15,9 @@ kgd_case kgd_viscosity_case(double cell)
      * G_c = 0.05 J/m^2 gives K_m = 0.05; the strength makes the cohesive zone
      * E' G_c / tn0^2 about two cells long.  The plate reaches 800 m (40 l): at
      * 200 m its clamped edges raised the K-vertex pressure by 1.5 points.
-     * The gap g0 joins the flow width everywhere: it must stay small beside
-     * the fully-broken opening 2 G_c / tn0 (1.8-3.5 um at 0.25-1 m cells, as
-     * tn0 grows with refinement).  g0 = 1 um carried a large part of the flow
-     * in the process zone and ran the crack 2 % long at 0.25 m cells
-     * (docs/accuracy.md); 10 nm and 1 nm give the same result there. */
+     * g0 = 1 um here; the accuracy runs (t10, kgd-bench) use KGD_M_GAP. */
     kgd_case c = {.regime = KGD_VISCOSITY, .young = 30e9, .poisson = 0.25, .injection = 1e-4,
-                  .viscosity = 1e-3, .fracture_energy = 0.05, .penalty = 1e12, .gap = 1e-8,
+                  .viscosity = 1e-3, .fracture_energy = 0.05, .penalty = 1e12, .gap = 1e-6,
                   .duration = 100, .cell = cell, .path_length = 24, .domain = 800,
                   .tolerance = 1e-9};
     /* The scheme that converges on this case (docs/driver.md): Gauss points,
@@ -44,7 +40,6 @@ kgd_case kgd_toughness_case(double cell)
     c.viscosity = 1e-6;
     double e_plane = c.young / (1 - c.poisson * c.poisson);
     c.fracture_energy = 1e12 / e_plane;
-    c.gap = 1e-6; /* 1 % of 2 G_c / tn0 (88 um at 0.5 m); 10 nm: 107 cutbacks, no gain */
     c.strength = sqrt(e_plane * c.fracture_energy / (4 * cell)); /* zone about 4 cells */
     c.path_length = 30;
     return c;

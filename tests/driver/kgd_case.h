@@ -37,6 +37,16 @@ typedef struct kgd_result {
     int increments, iterations, cutbacks, status;
 } kgd_result;
 
+/* The M-vertex gap g0 of the accuracy runs (t10, kgd-bench).  g0 joins the
+ * flow width everywhere, so it must stay small beside the fully-broken
+ * opening 2 G_c / tn0, which falls as the cells shrink (3.5, 2.5, 1.8 um at
+ * 1, 0.5, 0.25 m): g0 = 1 um carried much of the process zone's flow and ran
+ * the crack 2 % long at 0.25 m; 10 nm and 1 nm agree there (docs/accuracy.md).
+ * The cases keep 1 um (K-vertex: 1 % of its 88 um; 10 nm gained nothing and
+ * took 107 cutbacks at 0.5 m), as do the solver comparisons of t30: with
+ * 10 nm, PETSc + MUMPS did not converge the 2 m M-vertex's first increment. */
+#define KGD_M_GAP 1e-8
+
 /* The documented M-vertex (K_m < 0.1) and K-vertex (K_m > 5) cases at a cell size. */
 kgd_case kgd_viscosity_case(double cell);
 kgd_case kgd_toughness_case(double cell);

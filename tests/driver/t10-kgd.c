@@ -75,6 +75,7 @@ int main(void)
     const char *only = getenv("KGD_ONLY");
     if (!only || only[0] == 'M') {
         kgd_case m = kgd_viscosity_case(cell_m);
+        m.gap = KGD_M_GAP;
         check("KGD M-vertex", &m, test_path("kgd-viscosity.inp"));
     }
     if (!only || only[0] == 'K') {

@@ -54,8 +54,8 @@ static void warn_class(ppcz_analysis *a, const ppcz_user_property *p, const stru
         return;
     double length = c->softest * energy / (strength * strength), cells = length / c->longest;
     *worst = fmin(*worst, cells);
-    if (cells >= COHESIVE_ZONE_MIN_CELLS)
-        return;
+    if (cells >= COHESIVE_ZONE_MIN_CELLS * (1 - 1e-9))
+        return; /* a zone made exactly 2 elements long (the KGD cases) may round below */
     ppcz_model_warn(a->model, &p->where,
                     "cohesive elements of %s under-resolve their mode %s process zone: "
                     "E' G_%sc / t_%s0^2 = %.3g m (E' = %.3g GPa of the bulk around them, "

@@ -114,6 +114,9 @@ int main(int argc, char **argv)
     CHECK(count_lines(path) == 2 + 1 + 2);
     snprintf(command, sizeof command, "grep -c ',done,' %s/study/study.csv", data);
     CHECK(run_capture(command, out, sizeof out) == 0 && atoi(out) == 2);
+    snprintf(command, sizeof command, "grep -c ',breakdown_MPa \\[MPa\\],' %s/study/study.csv", data);
+    CHECK_MSG(run_capture(command, out, sizeof out) == 0 && atoi(out) == 1,
+              "the study table has the breakdown pressure column");
     snprintf(path, sizeof path, "%s/study/study.png", data);
     FILE *png = fopen(path, "rb");
     CHECK(png != NULL);

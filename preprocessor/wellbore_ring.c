@@ -96,7 +96,7 @@ static void grade_layers(double wall_cell, double box_cell, struct ring *r)
     r->frac[r->layers] = 1;
 }
 
-/* Phase by centroid over every gravel near the box. */
+/* Phase by centroid, as the grid's (every gravel, a bounding-box test first). */
 static void mark_ring(struct ppcz_prep_mesh *m, int first, const struct ppcz_prep_packing *packing)
 {
     for (int q = first; q < m->quad_count; q++) {

@@ -11,24 +11,32 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ppcz_uel.h"
 #include "test_decks.h"
 #include "test_report.h"
 
 /* The coupled crack deck; with an outlet at the fluid node next to the injection when asked:
- * most of the injection then leaves there. */
+ * most of the injection then leaves there.  For measurements (docs/uel.md), not for make
+ * check: T12_REFINE=r divides the cells by r, T12_SCHEME=verified gives the element Gauss
+ * points and the element-opening conductance. */
 static const char *write_deck(const char *name, int outlet)
 {
-    static double xs[128], ys[128];
-    test_crack c = {.xs = xs, .ys = ys, .path_cells = 8, .bulk_type = "CPE4P", .coupled = 1};
-    c.nx = test_graded_lines(0.5, 8, 1.4, 20.0, xs, 128);
-    c.ny = test_graded_lines(0.25, 0, 1.4, 20.0, ys, 128);
+    static double xs[512], ys[512];
+    const char *refine = getenv("T12_REFINE"), *scheme = getenv("T12_SCHEME");
+    int r = refine && atoi(refine) > 0 && atoi(refine) <= 32 ? atoi(refine) : 1;
+    static const int verified[2] = {PPCZ_INTEGRATION_GAUSS, PPCZ_CONDUCTANCE_ELEMENT};
+    int gauss = scheme && strcmp(scheme, "verified") == 0;
+    test_crack c = {.xs = xs, .ys = ys, .path_cells = 8 * r, .bulk_type = "CPE4P", .coupled = 1,
+                    .integer_properties = gauss ? 2 : 0};
+    c.nx = test_graded_lines(0.5 / r, 8 * r, 1.4, 20.0, xs, 512);
+    c.ny = test_graded_lines(0.25 / r, 0, 1.4, 20.0, ys, 512);
     const char *deck = test_path(name);
     FILE *f = fopen(deck, "w");
     test_write_crack_mesh(f, &c);
     if (outlet)
         fprintf(f, "*NSET, NSET=OUTLET\n%d\n*BOUNDARY\nOUTLET, 8, 8, 0.0\n",
                 TEST_FLUID_BASE + 1);
-    test_write_coupled_injection(f, 1e12, 5.0, 0.5, 10);
+    test_write_coupled_injection(f, 1e12, 5.0, 0.5, 10, gauss ? verified : NULL);
     fclose(f);
     return deck;
 }

@@ -26,7 +26,7 @@ static const char *write_deck(const char *name, double normal_stiffness)
     const char *deck = test_path(name);
     FILE *f = fopen(deck, "w");
     test_write_crack_mesh(f, &c);
-    test_write_coupled_injection(f, normal_stiffness, 1.0, 0.25, 0);
+    test_write_coupled_injection(f, normal_stiffness, 1.0, 0.25, 0, NULL);
     fclose(f);
     return deck;
 }

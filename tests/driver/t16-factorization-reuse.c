@@ -316,7 +316,7 @@ static const char *write_deck(const char *name)
     const char *deck = test_path(name);
     FILE *f = fopen(deck, "w");
     test_write_crack_mesh(f, &c);
-    test_write_coupled_injection(f, 1e12, 1.0, 0.25, 0);
+    test_write_coupled_injection(f, 1e12, 1.0, 0.25, 0, NULL);
     fclose(f);
     return deck;
 }

@@ -36,7 +36,7 @@ static const char *write_deck(const char *name, double injection, double shut_in
     snprintf(path, sizeof path, "%s", test_path(name));
     FILE *f = fopen(path, "w");
     test_write_crack_mesh(f, &c);
-    test_write_coupled_injection(f, 1e12, injection, 0.25, 3);
+    test_write_coupled_injection(f, 1e12, injection, 0.25, 3, NULL);
     fprintf(f, "*STEP, NAME=shut-in, INC=1000\n*SOILS, CONSOLIDATION, UTOL=1e7\n"
                "0.05, %g, 1e-8, 0.25\n*CFLOW, OP=NEW\n*END STEP\n", shut_in);
     fclose(f);

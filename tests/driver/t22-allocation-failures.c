@@ -32,7 +32,7 @@ static const char *write_deck(void)
     if (!f)
         return NULL;
     test_write_crack_mesh(f, &c);
-    test_write_coupled_injection(f, 1e12, 0.05, 0.02, 1);
+    test_write_coupled_injection(f, 1e12, 0.05, 0.02, 1, NULL);
     fclose(f);
     return deck;
 }

@@ -283,19 +283,22 @@ void test_write_crack_mesh(FILE *f, const test_crack *c)
 }
 
 void test_write_coupled_injection(FILE *f, double normal_stiffness, double period,
-                                  double max_increment, int output_frequency)
+                                  double max_increment, int output_frequency, const int *jprops)
 {
+    char integers[32] = "";
+    if (jprops)
+        snprintf(integers, sizeof integers, ", %d, %d", jprops[0], jprops[1]);
     fprintf(f, "*NSET, NSET=FAR\nFAR_X, FAR_Y\n"
                "*SOLID SECTION, ELSET=BULK, MATERIAL=SANDSTONE\n1.0\n*MATERIAL, NAME=SANDSTONE\n"
                "*ELASTIC\n10e9, 0.25\n*PERMEABILITY, SPECIFIC=1e4\n1e-7\n"
                "*POROUS BULK MODULI\n40e9, 2e9\n"
                "*INITIAL CONDITIONS, TYPE=RATIO\nALLBULK, 0.2\n");
     fprintf(f, "*UEL PROPERTY, ELSET=CRACK\n%g, 1e12, 1e5, 1e5, 1.0, 1.0, 2.0, 1e-3,\n"
-               "1.0, 1e-12, 1e-12, 1e-6, 0.0, 1.0, 0.0, 1.0\n"
+               "1.0, 1e-12, 1e-12, 1e-6, 0.0, 1.0, 0.0, 1.0%s\n"
                "*BOUNDARY\nXSYMM, 1, 1\nFAR, 1, 2\nFAR, 8, 8, 0.0\n"
                "*STEP, NAME=inject, AMPLITUDE=STEP, INC=1000\n*SOILS, CONSOLIDATION, UTOL=1e7\n"
                "0.01, %g, 1e-8, %g\n*CONTROLS, PARAMETERS=FIELD\n1e-10, 1e-4\n"
-               "*CFLOW\nINJECT, , 5e-5\n", normal_stiffness, period, max_increment);
+               "*CFLOW\nINJECT, , 5e-5\n", normal_stiffness, integers, period, max_increment);
     if (output_frequency > 0)
         fprintf(f, "*OUTPUT, FIELD, FREQUENCY=%d\n", output_frequency);
     fprintf(f, "*END STEP\n");

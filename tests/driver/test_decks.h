@@ -84,8 +84,9 @@ void test_write_crack_mesh(FILE *f, const test_crack *c);
  * sandstone, the 14-dof PPCZ properties with this normal stiffness, the far
  * sides drained and fixed, and one consolidation step injecting 5e-5 at
  * INJECT over period (dt0 0.01, dtmax max_increment; *OUTPUT every
- * output_frequency increments when > 0). */
+ * output_frequency increments when > 0); jprops, when not NULL, the element's
+ * JPROPS(1..2) (the crack then needs integer_properties = 2). */
 void test_write_coupled_injection(FILE *f, double normal_stiffness, double period,
-                                  double max_increment, int output_frequency);
+                                  double max_increment, int output_frequency, const int *jprops);
 /* Lines 0 = x_0 < ... : n_uniform cells of size h, then cells growing by ratio up to xmax. */
 int test_graded_lines(double h, int n_uniform, double ratio, double xmax, double *lines, int max);

@@ -114,9 +114,17 @@ int main(int argc, char **argv)
     CHECK(count_lines(path) == 2 + 1 + 2);
     snprintf(command, sizeof command, "grep -c ',done,' %s/study/study.csv", data);
     CHECK(run_capture(command, out, sizeof out) == 0 && atoi(out) == 2);
-    snprintf(command, sizeof command, "grep -c ',breakdown_MPa \\[MPa\\],' %s/study/study.csv", data);
+    snprintf(command, sizeof command,
+             "grep -c ',breakdown_MPa \\[MPa\\],peak_pressure_MPa \\[MPa\\],' %s/study/study.csv", data);
     CHECK_MSG(run_capture(command, out, sizeof out) == 0 && atoi(out) == 1,
-              "the study table has the breakdown pressure column");
+              "the study table has the breakdown and peak pressure columns");
+    /* each run injected, so its peak pressure is a positive number */
+    snprintf(command, sizeof command,
+             "/usr/bin/python3 -c \"import csv,sys; r=list(csv.DictReader(l for l in open(sys.argv[1]) "
+             "if l[0] != '#')); print(sum(float(x['peak_pressure_MPa [MPa]']) > 0 for x in r))\" "
+             "%s/study/study.csv", data);
+    CHECK_MSG(run_capture(command, out, sizeof out) == 0 && atoi(out) == 2,
+              "both runs' peak injection pressures are positive");
     snprintf(path, sizeof path, "%s/study/study.png", data);
     FILE *png = fopen(path, "rb");
     CHECK(png != NULL);

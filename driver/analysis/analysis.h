@@ -94,6 +94,7 @@ void ppcz_analysis_volumes(const ppcz_analysis *analysis, ppcz_volumes *volumes)
 double ppcz_volumes_balance_error(const ppcz_volumes *volumes);
 int ppcz_analysis_newton_iterations(const ppcz_analysis *analysis); /* total */
 int ppcz_analysis_cutbacks(const ppcz_analysis *analysis);          /* total */
+int ppcz_analysis_dof_count(const ppcz_analysis *analysis);         /* unknowns solved for */
 /* One line on Newton: iterations (with the attempts given up), cutbacks, UTOL repeats. */
 void ppcz_analysis_newton_report(const ppcz_analysis *analysis, char *line, int size);
 /* One line on where the wall time went since the

@@ -17,6 +17,7 @@ int ppcz_analysis_step(const ppcz_analysis *a) { return a->step; }
 int ppcz_analysis_increment(const ppcz_analysis *a) { return a->increment; }
 int ppcz_analysis_newton_iterations(const ppcz_analysis *a) { return a->newton_iterations; }
 int ppcz_analysis_cutbacks(const ppcz_analysis *a) { return a->cutbacks; }
+int ppcz_analysis_dof_count(const ppcz_analysis *a) { return a->dof_count; }
 
 void ppcz_analysis_newton_report(const ppcz_analysis *a, char *line, int size)
 {

@@ -146,6 +146,7 @@ int kgd_run(const kgd_case *c, const char *deck_path, kgd_result *r)
 {
     static double xs[1025], ys[1025];
     test_crack crack = {0}; /* bulk_type and coupled unset: their defaults */
+    *r = (kgd_result){0};
     references(c, r);
     if (write_deck(c, deck_path, &crack, xs, ys) != 0)
         return -1;
@@ -190,6 +191,7 @@ int kgd_run(const kgd_case *c, const char *deck_path, kgd_result *r)
         r->iterations = ppcz_analysis_newton_iterations(analysis);
         r->cutbacks = ppcz_analysis_cutbacks(analysis);
         r->increments = ppcz_analysis_increment(analysis);
+        r->dofs = ppcz_analysis_dof_count(analysis);
     }
     ppcz_analysis_destroy(analysis);
     ppcz_model_destroy(model);

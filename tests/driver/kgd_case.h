@@ -34,7 +34,7 @@ typedef struct kgd_result {
     double length_ref, opening_ref, pressure_ref;
     double balance_error, toughness_number; /* K_m */
     double seconds;
-    int increments, iterations, cutbacks, status;
+    int increments, iterations, cutbacks, status, dofs;
 } kgd_result;
 
 /* The M-vertex gap g0 of the accuracy runs (t10, kgd-bench).  g0 joins the

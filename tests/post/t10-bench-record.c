@@ -78,6 +78,14 @@ int main(int argc, char **argv)
     printf("record metrics against ppcz-post --json: %g\n", metrics);
     CHECK(metrics == 0);
 
+    /* --commit: a run another checkout made keeps that checkout's commit */
+    snprintf(command, sizeof command, "scripts/bench-record %s/run --commit deadbee -o %s/other.json > /dev/null",
+             data, data);
+    CHECK(run_shell(command) == 0);
+    snprintf(expr, sizeof expr, "print(int(json.load(open(sys.argv[1]))['commit'] == 'deadbee'))\" "
+             "%s/other.json \"", data);
+    CHECK_MSG(py_value(expr) == 1.0, "--commit REV is the record's commit");
+
     /* an unfinished run: a log without the summary and no result */
     snprintf(command, sizeof command, "echo 'step 3/3 INJECTION' > %s/unfinished/run.log; "
              "scripts/bench-record %s/unfinished 2>&1", data, data);

@@ -8,7 +8,9 @@
  * 1, 0.5 m.  Arguments: cell sizes in metres; "K" first for the
  * toughness-dominated case.  Each row also goes to the CSV $KGD_BENCH_CSV
  * (default build/bench/kgd-bench.csv, started anew by each run), which
- * scripts/kgd-orders reads for the observed orders and the picture. */
+ * scripts/kgd-orders reads for the observed orders and the picture.
+ * PPCZ_REUSE_FACTORIZATION=1 (ppcz-run's variable) runs the cases with
+ * factorization reuse; the CSV's reuse column says which. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +23,13 @@
 #include "test_decks.h"
 
 static FILE *csv;
+
+/* ppcz_run_options_default reads the same variable */
+static const char *reuse_state(void)
+{
+    const char *reuse = getenv("PPCZ_REUSE_FACTORIZATION");
+    return reuse && strcmp(reuse, "1") == 0 ? "on" : "off";
+}
 
 /* kgd_run in a child; its result comes back through a pipe, its peak memory
  * (MB) from wait4.  status -1 when the child died or sent nothing. */
@@ -64,8 +73,8 @@ static void run_apart(const kgd_case *c, const char *deck, kgd_result *r, double
 static void table(int toughness, const double *cells, int count)
 {
     printf("KGD %s-dominated (docs/verification), Gauss points, element-opening "
-           "conductance, dtmax = cell x 1 s/m; OpenBLAS 1 thread, METIS + UMFPACK\n",
-           toughness ? "toughness" : "viscosity");
+           "conductance, dtmax = cell x 1 s/m; OpenBLAS 1 thread, METIS + UMFPACK, "
+           "factorization reuse %s\n", toughness ? "toughness" : "viscosity", reuse_state());
     printf("%8s %10s %9s %8s %8s %8s %9s %8s %8s %8s %10s %9s\n", "cell_m", "cells/l", "seconds",
            "dofs", "peak_MB", "newton", "cutbacks", "err_l", "err_w0", "err_p0", "mass_bal", "status");
     fflush(stdout);
@@ -86,12 +95,12 @@ static void table(int toughness, const double *cells, int count)
                r.status == 0 ? "done" : "failed");
         fflush(stdout);
         if (csv) {
-            fprintf(csv, "%c,%g,%.1f,%.1f,%d,%.1f,%d,%d,%+.2f,%+.2f,%+.2f,%.2e,%s\n",
+            fprintf(csv, "%c,%g,%.1f,%.1f,%d,%.1f,%d,%d,%+.2f,%+.2f,%+.2f,%.2e,%s,%s\n",
                     toughness ? 'K' : 'M', cells[i], r.length_ref / cells[i], r.seconds, r.dofs,
                     peak_mb, r.iterations, r.cutbacks,
                     100 * (r.length / r.length_ref - 1), 100 * (r.opening / r.opening_ref - 1),
                     100 * (r.pressure / r.pressure_ref - 1), r.balance_error,
-                    r.status == 0 ? "done" : "failed");
+                    r.status == 0 ? "done" : "failed", reuse_state());
             fflush(csv);
         }
     }
@@ -105,7 +114,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "kgd-bench: cannot write %s: the table is printed only\n", path);
     else
         fputs("vertex,cell_m,cells_per_l,seconds,dofs,peak_MB,newton,cutbacks,err_l_pct,err_w0_pct,"
-              "err_p0_pct,mass_balance,status\n", csv);
+              "err_p0_pct,mass_balance,status,reuse\n", csv);
     if (argc == 1) { /* make bench: both vertices */
         const double m_cells[4] = {2.0, 1.0, 0.5, 0.25}, k_cells[3] = {2.0, 1.0, 0.5};
         table(0, m_cells, 4);

@@ -49,8 +49,12 @@ int main(int argc, char **argv)
              "> %s/run/run.log 2>&1; %sbin/ppcz-post %s/run/demo.h5 --last --json -o %s/run > %s/post.json",
              build, data, data, data, build, data, data, data);
     CHECK_MSG(run_shell(command) == 0, "the cut-down demo runs and ppcz-post measures it");
-    snprintf(command, sizeof command, "PPCZ_POST=%sbin/ppcz-post scripts/bench-record %s/run --command 'the demo'",
-             build, data);
+    /* bench-field's header names this machine's folder; the record must not */
+    snprintf(command, sizeof command, "printf 'field specimen: mesh 0.004 m, shortcuts none, scheme default, "
+             "reuse off, threads default, into %s/run\ndeck: %s/run/demo.inp, 0.1 s in all\n' > %s/run/header.txt",
+             data, data, data);
+    CHECK(run_shell(command) == 0);
+    snprintf(command, sizeof command, "scripts/bench-record %s/run --command 'the demo'", data);
     CHECK(run_capture(command, out, sizeof out) == 0);
     printf("bench-record:\n%s", out);
     CHECK_MSG(strstr(out, "increments ") != NULL, "the increments line bench-field shows");
@@ -67,6 +71,11 @@ int main(int argc, char **argv)
              "r['newton'] >= r['increments'] and abs(r['mass_balance']) < 1e-6 and "
              "r['command'] == 'the demo' and len(r['commit']) >= 7))\" %s/run/record.json \"", rec, data);
     CHECK_MSG(py_value(expr) == 1.0, "dofs, wall, memory, Newton, mass balance, command and commit");
+    snprintf(command, sizeof command, "grep -c 't10-data' %s/run/record.json", data);
+    CHECK(run_capture(command, out, sizeof out) == 1 && atoi(out) == 0);
+    snprintf(command, sizeof command, "grep -c '\"deck: DIR/demo.inp, 0.1 s in all\"\\|, into DIR\"' "
+             "%s/run/record.json", data);
+    CHECK_MSG(run_capture(command, out, sizeof out) == 0 && atoi(out) == 2, "the folder written DIR");
     snprintf(command, sizeof command, "/usr/bin/python3 -c \"import json, sys; r = json.load(open(sys.argv[1])); "
              "print(r['dofs'], r['wall_s'], r['peak_MB'], r['newton'], r['mass_balance'])\" %s/run/record.json",
              data);

@@ -87,6 +87,67 @@ int main(int argc, char **argv)
     snprintf(command, sizeof command, "grep -q '^L,1.36667,-0.025,0.98684' %s/trends.csv", data);
     CHECK(run_shell(command) == 0);
 
+    /* A seeded study: the sweep with seed 2023, seeds 1 and 2 at the end points.
+     * End slopes per seed: L -0.020 -0.024 -0.016 (mean -0.02, standard error
+     * 0.004 / sqrt 3), SRS +0.001 -0.001 0, D -0.005 -0.005 -0.006, D_paper_grid
+     * -0.005 -0.006 -0.004; against the paper's L -, SRS -, D 0, D_paper_grid +. */
+    snprintf(command, sizeof command, "%s/seeded/study.csv", data);
+    snprintf(out, sizeof out, "mkdir -p %s/seeded", data);
+    CHECK(run_shell(out) == 0);
+    table = fopen(command, "w");
+    CHECK(table != NULL);
+    if (table) {
+        fputs("# seeded: a made-up study with seeds\n# parameter: x (-)\n# paper: made up\n"
+              "# paper trend: L -, SRS -, D 0, D_paper_grid +\n"
+              "run,x,seed,L,SRS,D,D_paper_grid,status\n"
+              "0,10,2023,1.0,0.10,1.10,0.90,done\n"
+              "1,20,2023,0.9,0.20,1.05,0.85,done\n"
+              "2,30,2023,0.6,0.12,1.00,0.80,done\n"
+              "3,10,1,1.1,0.10,1.10,0.92,done\n"
+              "4,30,1,0.62,0.08,1.00,0.80,done\n"
+              "5,10,2,0.95,0.10,1.12,0.90,not converged\n"
+              "6,30,2,0.63,0.10,1.00,0.82,done\n", table);
+        fclose(table);
+    }
+    snprintf(command, sizeof command, "/usr/bin/python3 scripts/plot-study %s/seeded/study.csv", data);
+    CHECK(run_shell(command) == 0);
+    snprintf(command, sizeof command, "cat %s/seeded/trends.csv", data);
+    CHECK(run_capture(command, out, sizeof out) == 0);
+    printf("%s", out);
+    CHECK_MSG(strstr(out, "\nL,1.23333,-0.02,0.923077,3,3,-0.02,0.0023094,-,reproduced\n") != NULL,
+              "L: the sweep's line, three seeds' end slope and its standard error, reproduced");
+    CHECK_MSG(strstr(out, "\nSRS,0.12,0.001,") && strstr(out, ",0.00057735,-,not resolved (within 2 standard "
+                                                   "errors of 0)\n"),
+              "SRS: a mean slope inside two standard errors is not resolved");
+    CHECK_MSG(strstr(out, ",0,not reproduced (a clear effect)\n") != NULL,
+              "D: a clear slope against the paper's no effect");
+    CHECK_MSG(strstr(out, ",+,opposite\n") != NULL, "D_paper_grid: a clear slope the other way");
+    /* scripts/study expands the seeds after the sweep and passes the options on */
+    snprintf(command, sizeof command, "%s/seeded.study", data);
+    table = fopen(command, "w");
+    CHECK(table != NULL);
+    if (table) {
+        fputs("name = seeded\nscene = decks/demo.ini\nkeys = stress.sigma_H_mpa\n"
+              "options = --reuse-factorization on\nseeds = 2023, 1, 2\ntrend = L -, SRS 0\n"
+              "run = 3: 8\nrun = 5: 10\nrun = 7: 12\n", table);
+        fclose(table);
+    }
+    snprintf(command, sizeof command, "/usr/bin/python3 scripts/study %s/seeded.study --dry-run -o %s/sd "
+             "| grep ppcz-run | grep -c -- '--reuse-factorization on$'", data, data);
+    CHECK(run_capture(command, out, sizeof out) == 0 && atoi(out) == 7);
+    snprintf(command, sizeof command, "/usr/bin/python3 scripts/study %s/seeded.study --dry-run -o %s/sd "
+             "| grep ppcz-prep | grep -o 'packing.seed=[0-9]*' | tr '\\n' ' '", data, data);
+    CHECK(run_capture(command, out, sizeof out) == 0);
+    printf("seeds of the runs: %s\n", out);
+    CHECK_MSG(strcmp(out, "packing.seed=2023 packing.seed=2023 packing.seed=2023 packing.seed=1 "
+                          "packing.seed=1 packing.seed=2 packing.seed=2 ") == 0,
+              "the sweep with the first seed, then each further seed at both ends");
+    snprintf(command, sizeof command, "printf 'scene = decks/demo.ini\\nkeys = a.b\\ntrend = L up\\n"
+             "run = 1: 2\\n' > %s/bad.study && /usr/bin/python3 scripts/study %s/bad.study --dry-run "
+             "2>&1 >/dev/null", data, data);
+    CHECK(run_capture(command, out, sizeof out) == 1 && strstr(out, "bad.study:3: trend") != NULL);
+    printf("%s", out);
+
     for (int k = 0; k < 3; k++) {
         snprintf(command, sizeof command, "/usr/bin/python3 scripts/%s %s/missing.h5 -o %s 2>/dev/null",
                  scripts[k], data, data);

@@ -111,7 +111,7 @@ int main(int argc, char **argv)
              "scripts/study tests/post/smoke.study -o %s/study", data, build, build, data);
     CHECK(run_shell(command) == 0);
     snprintf(path, sizeof path, "%s/study/study.csv", data);
-    CHECK(count_lines(path) == 2 + 1 + 2);
+    CHECK(count_lines(path) == 3 + 1 + 2); /* name, parameter, paper; header; two runs */
     snprintf(command, sizeof command, "grep -c ',done,' %s/study/study.csv", data);
     CHECK(run_capture(command, out, sizeof out) == 0 && atoi(out) == 2);
     snprintf(command, sizeof command,

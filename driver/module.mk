@@ -102,10 +102,12 @@ $(BUILD)/tests/driver/t14-user-element: | $(UEL_SO)
 # The PETSc tests rerun decks the verification tests write, and the demo's.
 $(OBJ)/tests/driver/t3%.o: CPPFLAGS += -DPPCZ_TEST_BIN=\"$(BUILD)/tests/driver\" \
                                       -DPPCZ_PREP_PATH=\"$(BUILD)/bin/ppcz-prep\"
-# t31 runs ppcz-prep's native and user-element decks of the demo; t41 two meshes of it.
+# t31 runs ppcz-prep's native and user-element decks of the demo; t41 two meshes of it; t42 its faces.
 $(BUILD)/tests/driver/t31-prep-native: | $(BUILD)/bin/ppcz-prep
 $(OBJ)/tests/driver/t41-cohesive-zone.o: CPPFLAGS += -DPPCZ_PREP_PATH=\"$(BUILD)/bin/ppcz-prep\"
 $(BUILD)/tests/driver/t41-cohesive-zone: | $(BUILD)/bin/ppcz-prep
+$(OBJ)/tests/driver/t42-traction-boundary.o: CPPFLAGS += -DPPCZ_PREP_PATH=\"$(BUILD)/bin/ppcz-prep\"
+$(BUILD)/tests/driver/t42-traction-boundary: | $(BUILD)/bin/ppcz-prep
 $(BUILD)/tests/driver/t30-petsc-decks: | $(BUILD)/tests/driver/t04-patch \
     $(BUILD)/tests/driver/t06-terzaghi $(BUILD)/tests/driver/t07-mandel \
     $(BUILD)/tests/driver/t09-sneddon $(BUILD)/bin/ppcz-prep

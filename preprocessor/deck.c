@@ -566,15 +566,66 @@ static int write_initial_conditions(const struct deck *d)
     return written(d);
 }
 
-/* The geostatic step: rollers on the four faces, the drained boundary, the
- * outlet, the ghosts fixed, the wall held at the in-situ stress. */
+/* The lowest bulk node on both sides of a corner, -1 if none. */
+static int corner_node(const struct ppcz_prep_model *m, int sides)
+{
+    for (int v = 0; v < m->bulk_node_count; v++)
+        if ((m->boundary_flags[v] & sides) == sides)
+            return v;
+    return -1;
+}
+
+/* The side a quad's face lies on: both its nodes on one face of the box
+ * (a straight side, so the edge between them is on it too); 0 if none. */
+static int outer_face_side(const struct ppcz_prep_model *m, int quad, int face)
+{
+    const int *v = &m->quad[4 * quad];
+    return m->boundary_flags[v[face]] & m->boundary_flags[v[(face + 1) % 4]];
+}
+
+/* Traction on the faces: the specimen held against rigid motion by the
+ * bottom-left corner (x and y) and the bottom-right one (y); the reactions
+ * there stay zero while the face loads balance the initial stress. */
+static int write_corner_pins(const struct deck *d)
+{
+    const struct ppcz_prep_model *m = d->m;
+    int left = corner_node(m, PPCZ_ON_LEFT | PPCZ_ON_BOTTOM), right = corner_node(m, PPCZ_ON_RIGHT | PPCZ_ON_BOTTOM);
+    PPCZ_CHECK(left >= 0 && right >= 0, PPCZ_ERR_INPUT,
+               "%s: traction on the faces pins the bottom corners, but the mesh has no node at the %s "
+               "corner", ppcz_prep_scene_origin(d->s, "boundary", "mechanical"),
+               left < 0 ? "bottom-left" : "bottom-right");
+    fprintf(d->f, "%d, 1, 2\n%d, 2, 2\n", left + 1, right + 1);
+    return 0;
+}
+
+/* Each outer face loaded by the in-situ total stress, so that the initial
+ * state is in equilibrium, as with rollers. */
+static int write_face_tractions(const struct deck *d)
+{
+    const struct ppcz_prep_model *m = d->m;
+    fputs("** outer faces held at the in-situ total stress\n*DLOAD\n", d->f);
+    for (int q = 0; q < m->quad_count; q++)
+        for (int k = 0; k < 4; k++)
+            if (outer_face_side(m, q, k))
+                fprintf(d->f, "%d, P%d, %.10g\n", d->quad_id[q], k + 1, in_situ_wall_pressure(d->s, m, q, k));
+    return written(d);
+}
+
+/* The geostatic step: rollers on the four faces (or their in-situ traction),
+ * the drained boundary, the outlet, the ghosts fixed, the wall held at the
+ * in-situ stress. */
 static int write_geostatic_step(const struct deck *d)
 {
     const struct ppcz_prep_scene *s = d->s;
     const struct ppcz_prep_model *m = d->m;
     FILE *f = d->f;
-    fprintf(f, "*STEP, NAME=GEOSTATIC\n*GEOSTATIC\n*BOUNDARY\n%s, 1, 1\n%s, 1, 1\n%s, 2, 2\n%s, 2, 2\n",
-            PPCZ_NSET_LEFT, PPCZ_NSET_RIGHT, PPCZ_NSET_BOTTOM, PPCZ_NSET_TOP);
+    int traction = s->mechanical_boundary == PPCZ_BOUNDARY_TRACTION;
+    fputs("*STEP, NAME=GEOSTATIC\n*GEOSTATIC\n*BOUNDARY\n", f);
+    if (traction)
+        PPCZ_CALL(write_corner_pins(d));
+    else
+        fprintf(f, "%s, 1, 1\n%s, 1, 1\n%s, 2, 2\n%s, 2, 2\n", PPCZ_NSET_LEFT, PPCZ_NSET_RIGHT,
+                PPCZ_NSET_BOTTOM, PPCZ_NSET_TOP);
     if (d->poro && s->drained_boundary)
         fprintf(f, "%s, 8, 8, %.10g\n", PPCZ_NSET_OUTER, s->pore_pressure);
     /* held from the start, so a fracture reaching a face vents there */
@@ -595,6 +646,8 @@ static int write_geostatic_step(const struct deck *d)
                     in_situ_wall_pressure(s, m, m->wall_face[2 * i], m->wall_face[2 * i + 1]) -
                         (d->well ? s->pore_pressure : 0.0));
     }
+    if (traction)
+        PPCZ_CALL(write_face_tractions(d));
     fputs("*END STEP\n", f);
     return written(d);
 }

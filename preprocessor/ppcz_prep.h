@@ -39,6 +39,9 @@ enum ppcz_prep_insertion {
 enum ppcz_prep_penalty_rule { PPCZ_PENALTY_MODULUS = 0, PPCZ_PENALTY_FIXED = 1 };
 enum ppcz_prep_injection_location { PPCZ_INJECT_WELLBORE = 0, PPCZ_INJECT_POINT = 1 };
 enum ppcz_prep_injection_mode { PPCZ_INJECT_RATE = 0, PPCZ_INJECT_PRESSURE = 1 };
+/* How the four faces hold the specimen: rollers (no normal displacement) or
+ * loaded by the in-situ total stress, two corners pinned against rigid motion */
+enum ppcz_prep_mechanical_boundary { PPCZ_BOUNDARY_ROLLERS = 0, PPCZ_BOUNDARY_TRACTION = 1 };
 
 #define PPCZ_MAX_CLASSES 8
 #define PPCZ_MAX_INCLUSIONS 64
@@ -139,6 +142,7 @@ struct ppcz_prep_scene {
 
     int drained_boundary;       /* 1: outer boundary pore pressure fixed */
     int fracture_outlet;        /* 1: fracture fluid at the outer boundary held at p0 */
+    int mechanical_boundary;    /* enum ppcz_prep_mechanical_boundary */
 };
 
 /* Fill *scene with the documented defaults. */

@@ -119,6 +119,7 @@ static const struct scene_key keys[] = {
     {"time", "max_increments", K_INT, F(max_increments), 1, 1, 100000000, NULL},
     {"boundary", "drained", K_INT, F(drained_boundary), 1, 0, 1, NULL},
     {"boundary", "fracture_outlet", K_INT, F(fracture_outlet), 1, 0, 1, NULL},
+    {"boundary", "mechanical", K_ENUM, F(mechanical_boundary), 1, 0, 0, "rollers|traction"},
 };
 #define KEY_COUNT ((int)(sizeof keys / sizeof keys[0]))
 
@@ -506,6 +507,14 @@ int ppcz_prep_scene_validate(const struct ppcz_prep_scene *s)
                PPCZ_ERR_INPUT, "%s: a fracture outlet needs injection.mode = rate (the pressure "
                "mode holds all the fracture fluid at the injection pressure)",
                ppcz_prep_scene_origin(s, "boundary", "fracture_outlet"));
+    /* the faces' pressure load carries the normal stress only: the in-situ
+     * stress must have no shear on them */
+    PPCZ_CHECK(!(s->mechanical_boundary == PPCZ_BOUNDARY_TRACTION &&
+                 fabs(0.5 * (s->sigma_H - s->sigma_h) * sin(2 * s->sigma_H_azimuth)) >
+                     1e-9 * fmax(fabs(s->sigma_H), fabs(s->sigma_h))),
+               PPCZ_ERR_INPUT, "%s: traction on the faces needs sigma_H along x or y "
+               "(stress.sigma_H_azimuth_deg 0 or 90, here %g): the faces' pressure load has no shear",
+               ppcz_prep_scene_origin(s, "boundary", "mechanical"), s->sigma_H_azimuth / DEG);
     /* measured (scripts/stress, docs/reliability.md): from 50 to 10^4 E/h the
      * demo's peak pressure moves by 1.6 %; below, the intact elements' own
      * compliance, h/(f E) each, softens the rock (-4.6 % at 10) */

@@ -147,6 +147,12 @@ void ppcz_analysis_solver_report(const ppcz_analysis *a, char *line, int size)
                  a->dof_count, a->pattern.nnz, st.ordering, st.ranks, st.ranks == 1 ? "" : "s",
                  st.factorizations, st.numeric_seconds, st.krylov_solves, st.krylov_iterations,
                  st.krylov_failures, st.solve_seconds);
+        if (a->options.reuse_factorization) {
+            size_t used = strlen(line);
+            snprintf(line + used, (size_t)size - used,
+                     "; reuse on: %d GMRES solves (%d iterations, %d given up), %.2f s",
+                     st.reuse_solves, st.reuse_iterations, st.reuse_failures, st.reuse_seconds);
+        }
         return;
     }
     snprintf(line, (size_t)size, "linear solver: %d dofs, %d nonzeros, %s ordering, %d "
@@ -168,7 +174,7 @@ void ppcz_analysis_time_report(const ppcz_analysis *a, char *line, int size)
     ppcz_solver_statistics(a->solver, &st);
     double total = ppcz_clock_seconds() - a->wall_start;
     double factorization = st.symbolic_seconds + st.numeric_seconds + st.copy_seconds;
-    double solve = st.solve_seconds + st.krylov_seconds;
+    double solve = st.solve_seconds + st.krylov_seconds + st.reuse_seconds;
     double other = total - a->assembly_seconds - factorization - solve;
     double percent = total > 0 ? 100 / total : 0;
     snprintf(

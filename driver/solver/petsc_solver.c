@@ -16,11 +16,20 @@
  * block has block size 2 and, unless -ppcz_near_null_space false, carries
  * the rigid-body modes of the nodes' coordinates (two translations and the
  * in-plane rotation) as the near-null space its multigrid (-fieldsplit_u_pc_type
- * gamg, hypre) coarsens with. */
+ * gamg, hypre) coarsens with.
+ *
+ * With --reuse-factorization on, Newton's next systems are first tried by
+ * GMRES on the current matrix, right-preconditioned by the last set-up (the
+ * factored matrix's KSP applied as a PCSHELL), as the UMFPACK backend does:
+ * each field's rows weighted by 1 / |b_field| (force and flow rows lie many
+ * orders apart), at most REUSE_ITERATIONS iterations to Newton's forcing
+ * term, a new factorization when GMRES gives up or took more than half of
+ * them.  Its KSP has the options prefix ppcz_reuse_ (-ppcz_reuse_ksp_monitor). */
 #include "solver_private.h"
 
 #ifdef PPCZ_HAVE_PETSC
 
+#include <math.h>
 #include <petscksp.h>
 #include <stdlib.h>
 #include <string.h>
@@ -67,13 +76,27 @@ typedef struct petsc_state {
     int block_checked; /* the u block's near-null space read back after the first set-up */
     ppcz_solver_stats stats;
     char method[192]; /* "PETSc preonly/lu mumps", and for fieldsplit what the u block has */
+    /* the reuse (--reuse-factorization on) */
+    int reuse, factored, refactor_next;
+    const char *row_field; /* [n] 0 displacement, 1 pressure; NULL: one field */
+    Mat current;           /* this system's matrix, rows weighted */
+    KSP reuse_ksp;         /* GMRES on it, preconditioned by ksp's set-up */
+    Vec weight, scratch;   /* the row weights; the shell's work vector */
 } petsc_state;
+
+/* GMRES's budget on the last factorization: MUMPS's solve costs a small
+ * share of its factorization at the specimens' sizes, as UMFPACK's does. */
+#define REUSE_ITERATIONS 40
 
 static void petsc_destroy(void *state)
 {
     petsc_state *s = state;
     if (!s)
         return;
+    KSPDestroy(&s->reuse_ksp);
+    MatDestroy(&s->current);
+    VecDestroy(&s->weight);
+    VecDestroy(&s->scratch);
     VecScatterDestroy(&s->to_all);
     VecDestroy(&s->x_all);
     VecDestroy(&s->x);
@@ -296,6 +319,37 @@ static PetscErrorCode name_fields(petsc_state *s, const char *row_field,
     return 0;
 }
 
+/* The reuse's preconditioner: the last set-up applied to in / weight (it
+ * approximates A^-1, and the GMRES operator is W A). */
+static PetscErrorCode apply_last_set_up(PC pc, Vec in, Vec out)
+{
+    petsc_state *s;
+    PetscCall(PCShellGetContext(pc, &s));
+    PetscCall(VecPointwiseDivide(s->scratch, in, s->weight));
+    PetscCall(KSPSolve(s->ksp, s->scratch, out));
+    return 0;
+}
+
+static PetscErrorCode create_reuse(petsc_state *s)
+{
+    PC pc;
+    PetscCall(MatDuplicate(s->matrix, MAT_DO_NOT_COPY_VALUES, &s->current));
+    PetscCall(MatCreateVecs(s->matrix, NULL, &s->weight));
+    PetscCall(VecDuplicate(s->weight, &s->scratch));
+    PetscCall(KSPCreate(PETSC_COMM_WORLD, &s->reuse_ksp));
+    PetscCall(KSPSetOptionsPrefix(s->reuse_ksp, "ppcz_reuse_"));
+    PetscCall(KSPSetType(s->reuse_ksp, KSPGMRES));
+    PetscCall(KSPGMRESSetRestart(s->reuse_ksp, REUSE_ITERATIONS));
+    PetscCall(KSPSetPCSide(s->reuse_ksp, PC_RIGHT)); /* the true residual's norm */
+    PetscCall(KSPGetPC(s->reuse_ksp, &pc));
+    PetscCall(PCSetType(pc, PCSHELL));
+    PetscCall(PCShellSetContext(pc, s));
+    PetscCall(PCShellSetApply(pc, apply_last_set_up));
+    PetscCall(PCShellSetName(pc, "the last set-up"));
+    PetscCall(KSPSetFromOptions(s->reuse_ksp));
+    return 0;
+}
+
 static int petsc_create(const ppcz_sparse_pattern *pattern, const ppcz_solver_options *options,
                         void **out)
 {
@@ -317,6 +371,12 @@ static int petsc_create(const ppcz_sparse_pattern *pattern, const ppcz_solver_op
                     "naming the fields of -pc_type fieldsplit");
     s->stats.ordering = s->method;
     s->stats.ranks = ppcz_parallel_size();
+    s->reuse = options->reuse_factorization;
+    s->row_field = options->row_field;
+    if (s->reuse) {
+        PETSC_CALL_GOTO(create_reuse(s), "setting up the reuse of the factorization");
+        s->stats.preconditioner = "the last set-up";
+    }
 done:
     if (status < 0)
         petsc_destroy(s);
@@ -421,16 +481,19 @@ static int petsc_factor(void *state, const double *values)
     s->stats.numeric_seconds += ppcz_clock_seconds() - started;
     if (code)
         return ppcz_parallel_petsc_failure(code, "setting up the preconditioner");
+    s->factored = 0;
+    s->refactor_next = 0;
     PPCZ_CHECK(why == PC_NOERROR, PPCZ_ERR_NUMERIC,
                "PETSc: the preconditioner failed (%s): the matrix is singular or too "
                "ill-conditioned",
                PCFailedReasons[why]);
     s->stats.factorizations++;
+    s->factored = 1;
     return 0;
 }
 
-static PetscErrorCode solve_and_gather(petsc_state *s, const double *b, double *x,
-                                       KSPConvergedReason *why)
+/* This rank's rows of b, less the eliminated columns' share. */
+static PetscErrorCode fill_rhs(petsc_state *s, const double *b)
 {
     PetscScalar *local;
     PetscCall(VecGetArray(s->b, &local));
@@ -438,11 +501,12 @@ static PetscErrorCode solve_and_gather(petsc_state *s, const double *b, double *
     for (int k = 0; k < s->eliminated; k++)
         local[s->eliminated_row[k]] -= s->eliminated_factor[k] * b[s->eliminated_column[k]];
     PetscCall(VecRestoreArray(s->b, &local));
-    PetscCall(KSPSolve(s->ksp, s->b, s->x));
-    PetscCall(KSPGetConvergedReason(s->ksp, why));
-    PetscInt its;
-    PetscCall(KSPGetIterationNumber(s->ksp, &its));
-    s->stats.krylov_iterations += (int)its;
+    return 0;
+}
+
+/* s->x whole on every rank. */
+static PetscErrorCode gather(petsc_state *s, double *x)
+{
     PetscCall(VecScatterBegin(s->to_all, s->x, s->x_all, INSERT_VALUES, SCATTER_FORWARD));
     PetscCall(VecScatterEnd(s->to_all, s->x, s->x_all, INSERT_VALUES, SCATTER_FORWARD));
     const PetscScalar *all;
@@ -450,6 +514,88 @@ static PetscErrorCode solve_and_gather(petsc_state *s, const double *b, double *
     memcpy(x, all, (size_t)s->pattern->n * sizeof *x);
     PetscCall(VecRestoreArrayRead(s->x_all, &all));
     return 0;
+}
+
+static PetscErrorCode solve_and_gather(petsc_state *s, const double *b, double *x,
+                                       KSPConvergedReason *why)
+{
+    PetscCall(fill_rhs(s, b));
+    PetscCall(KSPSolve(s->ksp, s->b, s->x));
+    PetscCall(KSPGetConvergedReason(s->ksp, why));
+    PetscInt its;
+    PetscCall(KSPGetIterationNumber(s->ksp, &its));
+    s->stats.krylov_iterations += (int)its;
+    return gather(s, x);
+}
+
+/* GMRES on this system, weighted, with the last set-up as preconditioner;
+ * *its < 0 when it gave up. */
+static PetscErrorCode reuse_solve(petsc_state *s, const double *values, const double *b,
+                                  double forcing, double *x, PetscInt *its)
+{
+    int n = s->pattern->n;
+    double norm[2] = {0, 0}, field_weight[2];
+    for (int i = 0; i < n; i++) /* b is whole on every rank: the same weights everywhere */
+        norm[s->row_field && s->row_field[i] ? 1 : 0] += b[i] * b[i];
+    for (int k = 0; k < 2; k++)
+        field_weight[k] = norm[k] > 0 ? 1.0 / sqrt(norm[k]) : 1.0;
+    take_values(s, values);
+    for (PetscInt i = 0; i < s->rows; i++) {
+        PetscInt row = s->first_row + i, start = s->row_start[i];
+        PetscCall(MatSetValues(s->current, 1, &row, s->row_start[i + 1] - start, &s->column[start],
+                               &s->row_values[start], INSERT_VALUES));
+    }
+    PetscCall(MatAssemblyBegin(s->current, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(s->current, MAT_FINAL_ASSEMBLY));
+    PetscScalar *w;
+    PetscCall(VecGetArray(s->weight, &w));
+    for (PetscInt i = 0; i < s->rows; i++)
+        w[i] = field_weight[s->row_field && s->row_field[s->first_row + i] ? 1 : 0];
+    PetscCall(VecRestoreArray(s->weight, &w));
+    PetscCall(MatDiagonalScale(s->current, s->weight, NULL));
+    PetscCall(fill_rhs(s, b));
+    PetscCall(VecPointwiseMult(s->b, s->b, s->weight));
+    PetscCall(KSPSetOperators(s->reuse_ksp, s->current, s->current));
+    PetscCall(KSPSetTolerances(s->reuse_ksp, forcing, 0.0, PETSC_DEFAULT, REUSE_ITERATIONS));
+    PetscCall(KSPSolve(s->reuse_ksp, s->b, s->x));
+    KSPConvergedReason why;
+    PetscCall(KSPGetConvergedReason(s->reuse_ksp, &why));
+    PetscCall(KSPGetIterationNumber(s->reuse_ksp, its));
+    if (why < 0) {
+        *its = -*its - 1;
+        return 0;
+    }
+    return gather(s, x);
+}
+
+/* Try GMRES on the last factorization: 1 solved, 0 not tried or gave up
+ * (x untouched), negative an error. */
+static int petsc_reuse(void *state, const double *values, const double *b, double forcing,
+                       double *x)
+{
+    petsc_state *s = state;
+    if (!s->reuse || !s->factored)
+        return 0;
+    if (s->refactor_next) {
+        s->refactor_next = 0;
+        return 0;
+    }
+    double started = ppcz_clock_seconds();
+    PetscInt its = 0;
+    PetscErrorCode code = reuse_solve(s, values, b, forcing, x, &its);
+    s->stats.reuse_seconds += ppcz_clock_seconds() - started;
+    if (code)
+        return ppcz_parallel_petsc_failure(code, "solving on the last factorization");
+    if (its < 0) {
+        s->stats.reuse_failures++;
+        s->stats.reuse_iterations += (int)(-its - 1);
+        return 0;
+    }
+    s->stats.reuse_solves++;
+    s->stats.reuse_iterations += (int)its;
+    /* past half the budget the tangent has drifted: factor the next one */
+    s->refactor_next = 2 * its > REUSE_ITERATIONS;
+    return 1;
 }
 
 static int petsc_solve(void *state, const double *b, double *x)
@@ -482,7 +628,7 @@ const ppcz_solver_backend ppcz_solver_petsc_backend = {
     .analyse = petsc_analyse,
     .factor = petsc_factor,
     .solve = petsc_solve,
-    .reuse = NULL,
+    .reuse = petsc_reuse,
     .statistics = petsc_statistics,
     .destroy = petsc_destroy,
 };

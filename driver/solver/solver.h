@@ -89,6 +89,10 @@ typedef struct ppcz_solver_stats {
     const char *ordering;  /* "METIS" or "AMD" */
     const char *preconditioner; /* of the reuse: "single-precision copy" or "UMFPACK solve" */
     int ranks;                  /* processes the solve runs on */
+    /* petsc with --reuse-factorization on: GMRES on the last factorization
+     * (its krylov_* count the KSP solves after each factorization) */
+    int reuse_solves, reuse_iterations, reuse_failures;
+    double reuse_seconds;
 } ppcz_solver_stats;
 void ppcz_solver_statistics(const ppcz_solver *solver, ppcz_solver_stats *stats);
 

@@ -139,12 +139,15 @@ static int last_frame(hid_t file, char *group)
     return k > 0 ? 0 : -1;
 }
 
-static void compare_history(hid_t fa, hid_t fb, results_difference *d)
+/* The history's columns; with effort 0, not the two the solver's work
+ * writes (the last two). */
+static void compare_history(hid_t fa, hid_t fb, results_difference *d, int effort)
 {
     static const char *history[] = {
-        "time",           "injection_pressure", "injected_volume", "fracture_volume",
-        "leakoff_volume", "newton_iterations",  "cutbacks",        "vented_volume"};
-    for (size_t i = 0; i < sizeof history / sizeof *history; i++) {
+        "time",           "injection_pressure", "injected_volume",   "fracture_volume",
+        "leakoff_volume", "vented_volume",      "newton_iterations", "cutbacks"};
+    size_t count = sizeof history / sizeof *history - (effort ? 0 : 2);
+    for (size_t i = 0; i < count; i++) {
         char name[64];
         snprintf(name, sizeof name, "/history/%s", history[i]);
         if (compare_set(fa, fb, name, d) < 0)
@@ -173,7 +176,7 @@ int results_compare_end(const char *reference, const char *other, results_differ
         }
         d->frames = 1;
         if (!d->mismatch[0])
-            compare_history(fa, fb, d);
+            compare_history(fa, fb, d, 1);
     }
     H5Fclose(fb);
     H5Fclose(fa);
@@ -186,7 +189,19 @@ int results_compare(const char *reference, const char *other, results_difference
     if (open_pair(reference, other, d, &fa, &fb) < 0)
         return -1;
     if (compare_frames(fa, fb, d) == 0)
-        compare_history(fa, fb, d);
+        compare_history(fa, fb, d, 1);
+    H5Fclose(fb);
+    H5Fclose(fa);
+    return 0;
+}
+
+int results_compare_state(const char *reference, const char *other, results_difference *d)
+{
+    hid_t fa, fb;
+    if (open_pair(reference, other, d, &fa, &fb) < 0)
+        return -1;
+    if (compare_frames(fa, fb, d) == 0)
+        compare_history(fa, fb, d, 0);
     H5Fclose(fb);
     H5Fclose(fa);
     return 0;

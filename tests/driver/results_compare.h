@@ -19,6 +19,11 @@ typedef struct results_difference {
  * time or count), -1 when one could not be. */
 int results_compare(const char *reference, const char *other, results_difference *d);
 
+/* The same without the history's newton_iterations and cutbacks: the
+ * solver's work, which an iterative solve may change while the state stays
+ * within Newton's tolerance. */
+int results_compare_state(const char *reference, const char *other, results_difference *d);
+
 /* The same for a run that stopped and went on: a stop writes a frame of its
  * last state, so only the last frames (and the whole history) compare. */
 int results_compare_end(const char *reference, const char *other, results_difference *d);

@@ -95,6 +95,22 @@ int main(int argc, char **argv)
              "%s/other.json \"", data);
     CHECK_MSG(py_value(expr) == 1.0, "--commit REV is the record's commit");
 
+    /* a run in two pieces: the first piece's summary, then the run that went on
+     * from its checkpoint; the record is the last piece's, its wall time the sum */
+    snprintf(command, sizeof command,
+             "rm -rf %s/pieces && cp -r %s/run %s/pieces && cd %s/pieces && "
+             "{ printf 'newton iterations 1 (1 with the attempts cut back or repeated for UTOL), "
+             "cutbacks 0\nwall time: 111.00 s = assembly 1.00 s (1 %%%%)\n"
+             "ppcz-run: going on from demo.restart.h5: step 3, time 2, increment 5\n'; "
+             "sed 's/^\\(wall time: .*\\)$/\\1; this run only, 100.00 s before the restart/' run.log; } "
+             "> both.log && mv both.log run.log && cd - > /dev/null && "
+             "scripts/bench-record %s/pieces > /dev/null", data, data, data, data, data);
+    CHECK(run_shell(command) == 0);
+    snprintf(expr, sizeof expr, "p = json.load(open(sys.argv[1])); r = json.load(open(sys.argv[2])); "
+             "print(int(abs(p['wall_s'] - r['wall_s'] - 100) < 0.011 and p['wall_before_restart_s'] == 100 "
+             "and p['newton'] == r['newton']))\" %s/pieces/record.json %s/run/record.json \"", data, data);
+    CHECK_MSG(py_value(expr) == 1.0, "two pieces: the last one's summary, the wall time of both");
+
     /* an unfinished run: a log without the summary and no result */
     snprintf(command, sizeof command, "echo 'step 3/3 INJECTION' > %s/unfinished/run.log; "
              "scripts/bench-record %s/unfinished 2>&1", data, data);

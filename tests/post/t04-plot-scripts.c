@@ -1,7 +1,8 @@
 /* t04-plot-scripts: the picture scripts end to end on a synthetic result in the
  * driver's layout (tests/post/make-synthetic-result.py): ppcz-post's tables,
  * then plot-morphology (both pictures), plot-boxcount, plot-history and
- * plot-study each write a PNG; each fails cleanly on a missing file. */
+ * plot-study each write a PNG; each fails cleanly on a missing file;
+ * plot-sensitivity's z against a spread. */
 #include "program_runs.h"
 #include "test_report.h"
 
@@ -147,6 +148,27 @@ int main(int argc, char **argv)
              "2>&1 >/dev/null", data, data);
     CHECK(run_capture(command, out, sizeof out) == 1 && strstr(out, "bad.study:3: trend") != NULL);
     printf("%s", out);
+
+    /* plot-sensitivity: a spread of L 1, 2, 3 (mean 2, std 1) and peaks 9, 10, 11;
+     * a sensitivity run at L 5 and peak 7 is z = +3 and -3 */
+    snprintf(command, sizeof command,
+             "cd %s && printf '# spread\\nrun,x,time.k [scene],L,SRS,D_paper_grid,peak_pressure_MPa,status\\n"
+             "0,1,1,1,0.1,0.8,9,done\\n1,2,2,2,0.2,0.9,10,done\\n2,3,3,3,0.3,1.0,11,done\\n"
+             "3,4,4,99,9,9,99,run failed (exit 1)\\n' > spread.csv && "
+             "printf 'run,x,a.b [scene],L,SRS,D_paper_grid,peak_pressure_MPa,status\\n"
+             "0,0,rollers,5,0.2,0.9,7,done\\n' > sens.csv && "
+             "printf 'run,x,a.b [scene],c.d [scene],L,SRS,D_paper_grid,peak_pressure_MPa,status\\n' > two.csv",
+             data);
+    CHECK(run_shell(command) == 0);
+    snprintf(command, sizeof command, "/usr/bin/python3 scripts/plot-sensitivity %s/spread.csv %s/sens.csv "
+             "-o %s/sens > /dev/null && tail -n 1 %s/sens/sensitivity.csv", data, data, data, data);
+    CHECK(run_capture(command, out, sizeof out) == 0);
+    printf("plot-sensitivity: %s", out);
+    CHECK_MSG(strcmp(out, "a.b,rollers,3,0,0,-3\n") == 0, "z of L, SRS, D and the peak against the spread");
+    CHECK(is_picture("sens/sensitivity.png"));
+    snprintf(command, sizeof command, "/usr/bin/python3 scripts/plot-sensitivity %s/spread.csv %s/two.csv "
+             "-o %s/sens 2>&1", data, data, data);
+    CHECK(run_capture(command, out, sizeof out) == 1 && strstr(out, "two.csv: 2 scene keys") != NULL);
 
     for (int k = 0; k < 3; k++) {
         snprintf(command, sizeof command, "/usr/bin/python3 scripts/%s %s/missing.h5 -o %s 2>/dev/null",

@@ -71,7 +71,7 @@ void ppcz_post_metrics_write_summary(FILE *out, const ppcz_post_result *result,
                                      const ppcz_post_fracture_metrics *m)
 {
     fprintf(out, "%s (run %s), frame %ld (time %g s): %ld fractured cohesive elements "
-            "(damage >= %g)\n", result->path,
+            "(share of strength lost >= %g)\n", result->path,
             result->run_status[0] ? result->run_status : "status not recorded", frame->number,
             frame->time, m->n_fractured, options->damage_threshold);
     if (options->wellbore_network)

@@ -114,6 +114,14 @@ int main(int argc, char **argv)
     CHECK(count_lines(path) == 3 + 1 + 2); /* name, parameter, paper; header; two runs */
     snprintf(command, sizeof command, "grep -c ',done,' %s/study/study.csv", data);
     CHECK(run_capture(command, out, sizeof out) == 0 && atoi(out) == 2);
+    /* the fractured elements by class add up to n_fractured in every row */
+    snprintf(command, sizeof command,
+             "/usr/bin/python3 -c \"import csv, sys; rows = [{k.split(' [')[0]: v for k, v in r.items()} "
+             "for r in csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith('#'))]; "
+             "print(sum(int(float(r['n_fractured'])) == sum(int(float(r['fractured_' + c])) for c in "
+             "('matrix', 'gravel', 'interface')) > 0 for r in rows))\" %s/study/study.csv", data);
+    CHECK_MSG(run_capture(command, out, sizeof out) == 0 && atoi(out) == 2,
+              "fractured_matrix + fractured_gravel + fractured_interface = n_fractured > 0");
     snprintf(command, sizeof command,
              "grep -c ',breakdown_MPa \\[MPa\\],peak_pressure_MPa \\[MPa\\],' %s/study/study.csv", data);
     CHECK_MSG(run_capture(command, out, sizeof out) == 0 && atoi(out) == 1,

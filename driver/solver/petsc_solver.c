@@ -338,8 +338,12 @@ static PetscErrorCode create_reuse(petsc_state *s)
     PetscCall(VecDuplicate(s->weight, &s->scratch));
     PetscCall(KSPCreate(PETSC_COMM_WORLD, &s->reuse_ksp));
     PetscCall(KSPSetOptionsPrefix(s->reuse_ksp, "ppcz_reuse_"));
-    PetscCall(KSPSetType(s->reuse_ksp, KSPGMRES));
-    PetscCall(KSPGMRESSetRestart(s->reuse_ksp, REUSE_ITERATIONS));
+    /* an iterative set-up (-pc_type fieldsplit under -ksp_type fgmres) is no
+     * fixed preconditioner: then the flexible variant */
+    PetscBool direct;
+    PetscCall(PetscObjectTypeCompare((PetscObject)s->ksp, KSPPREONLY, &direct));
+    PetscCall(KSPSetType(s->reuse_ksp, direct ? KSPGMRES : KSPFGMRES));
+    PetscCall(KSPGMRESSetRestart(s->reuse_ksp, REUSE_ITERATIONS)); /* FGMRES's too */
     PetscCall(KSPSetPCSide(s->reuse_ksp, PC_RIGHT)); /* the true residual's norm */
     PetscCall(KSPGetPC(s->reuse_ksp, &pc));
     PetscCall(PCSetType(pc, PCSHELL));

@@ -183,28 +183,56 @@ int results_compare_end(const char *reference, const char *other, results_differ
     return 0;
 }
 
-int results_compare(const char *reference, const char *other, results_difference *d)
+static int compare_whole(const char *reference, const char *other, results_difference *d,
+                         int effort)
 {
     hid_t fa, fb;
     if (open_pair(reference, other, d, &fa, &fb) < 0)
         return -1;
     if (compare_frames(fa, fb, d) == 0)
-        compare_history(fa, fb, d, 1);
+        compare_history(fa, fb, d, effort);
     H5Fclose(fb);
     H5Fclose(fa);
     return 0;
 }
 
+int results_compare(const char *reference, const char *other, results_difference *d)
+{
+    return compare_whole(reference, other, d, 1);
+}
+
 int results_compare_state(const char *reference, const char *other, results_difference *d)
 {
-    hid_t fa, fb;
-    if (open_pair(reference, other, d, &fa, &fb) < 0)
-        return -1;
-    if (compare_frames(fa, fb, d) == 0)
-        compare_history(fa, fb, d, 0);
-    H5Fclose(fb);
-    H5Fclose(fa);
-    return 0;
+    return compare_whole(reference, other, d, 0);
+}
+
+double results_largest(const char *path, const char *dataset, int columns)
+{
+    double largest = NAN;
+    hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (file < 0)
+        return NAN;
+    hid_t set = H5Dopen2(file, dataset, H5P_DEFAULT);
+    hid_t space = set >= 0 ? H5Dget_space(set) : -1;
+    hsize_t dims[2] = {0, 1};
+    int rank = space >= 0 ? H5Sget_simple_extent_dims(space, dims, NULL) : -1;
+    hsize_t count = rank == 1 || rank == 2 ? dims[0] * (rank == 2 ? dims[1] : 1) : 0;
+    double *v = count > 0 ? malloc(sizeof *v * (size_t)count) : NULL;
+    if (v && H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0) {
+        hsize_t width = rank == 2 ? dims[1] : 1;
+        hsize_t used = columns > 0 && (hsize_t)columns < width ? (hsize_t)columns : width;
+        largest = 0;
+        for (hsize_t i = 0; i < count; i++)
+            if (i % width < used)
+                largest = fmax(largest, fabs(v[i]));
+    }
+    free(v);
+    if (space >= 0)
+        H5Sclose(space);
+    if (set >= 0)
+        H5Dclose(set);
+    H5Fclose(file);
+    return largest;
 }
 
 void results_status(const char *path, char *text)

@@ -28,6 +28,10 @@ int results_compare_state(const char *reference, const char *other, results_diff
  * last state, so only the last frames (and the whole history) compare. */
 int results_compare_end(const char *reference, const char *other, results_difference *d);
 
+/* The largest magnitude in a results file's dataset (e.g. "/frames/000003/U"),
+ * over the first `columns` columns of each row (0: all); NaN if it cannot be read. */
+double results_largest(const char *path, const char *dataset, int columns);
+
 /* The root attribute "status" of a results file into text (64 bytes); "" if
  * the file or the attribute cannot be read. */
 void results_status(const char *path, char *text);

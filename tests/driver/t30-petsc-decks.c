@@ -208,6 +208,26 @@ static int reports_u_block(const char *log, int vectors)
     return strstr(log, expected) != NULL;
 }
 
+/* An iterative configuration's results against UMFPACK's: the same frames
+ * and history rows (with state_only, not the solver's effort columns), every
+ * field within Newton's tolerance (1e-6 of its largest value, the bound t16
+ * holds reused factorizations to). */
+static void within_newton_tolerance(const char *umfpack, const char *petsc, int state_only,
+                                    const char *label, const char *what, const char *where)
+{
+    results_difference d;
+    int read = state_only ? results_compare_state(umfpack, petsc, &d)
+                          : results_compare(umfpack, petsc, &d);
+    CHECK_MSG(read == 0, "both results files read");
+    if (d.mismatch[0])
+        printf("%s: %s\n", label, d.mismatch);
+    CHECK_MSG(!d.mismatch[0] && d.frames > 1, "the same frames and history rows");
+    char name[512];
+    snprintf(name, sizeof name, "%s: %s %s against umfpack, %d frames, worst at %s", label, what,
+             where, d.frames, d.where);
+    test_error_bound(name, d.worst, 1e-6);
+}
+
 /* The block preconditioner on one process and 2 ranks against UMFPACK: the
  * same exit status and frames, every field within Newton's tolerance (1e-6
  * of its largest value, the bound t16 holds reused factorizations to); the
@@ -236,14 +256,7 @@ static void fieldsplit_against_umfpack(const char *label, const char *deck, int 
         const char *line = strstr(log, "linear solver:");
         if (line)
             printf("%s, %s: %.*s\n", label, where, (int)strcspn(line, "\n"), line);
-        results_difference d;
-        CHECK_MSG(results_compare(umfpack, petsc, &d) == 0, "both results files read");
-        if (d.mismatch[0])
-            printf("%s: %s\n", label, d.mismatch);
-        CHECK_MSG(!d.mismatch[0] && d.frames > 1, "the same frames and history rows");
-        snprintf(name, sizeof name, "%s: fieldsplit %s against umfpack, %d frames, worst at %s",
-                 label, where, d.frames, d.where);
-        test_error_bound(name, d.worst, 1e-6);
+        within_newton_tolerance(umfpack, petsc, 0, label, "fieldsplit", where);
         remove(petsc);
     }
     snprintf(arguments, sizeof arguments,
@@ -300,14 +313,7 @@ static void reuse_against_umfpack(const char *label, const char *deck, int ranks
                  "factorization, %d set-ups against umfpack's %d factorizations", label, where,
                  reused, set_ups, factorizations);
         CHECK_MSG(reused > 0 && set_ups > 0 && set_ups < factorizations, name);
-        results_difference d;
-        CHECK_MSG(results_compare_state(umfpack, petsc, &d) == 0, "both results files read");
-        if (d.mismatch[0])
-            printf("%s: %s\n", label, d.mismatch);
-        CHECK_MSG(!d.mismatch[0] && d.frames > 1, "the same frames and history rows");
-        snprintf(name, sizeof name, "%s: petsc reuse on %s against umfpack, %d frames, worst at %s",
-                 label, where, d.frames, d.where);
-        test_error_bound(name, d.worst, 1e-6);
+        within_newton_tolerance(umfpack, petsc, 1, label, "petsc reuse on", where);
         remove(petsc);
     }
     remove(umfpack);

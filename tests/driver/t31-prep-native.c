@@ -45,33 +45,6 @@ static int contains(const char *path, const char *text)
     return found;
 }
 
-/* The largest SDEG of frame `frame` (NaN if unreadable). */
-static double largest_damage(const char *h5, int frame)
-{
-    char name[64];
-    double largest = NAN;
-    snprintf(name, sizeof name, "/frames/%06d/SDEG", frame);
-    hid_t file = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (file < 0)
-        return NAN;
-    hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
-    hid_t space = set >= 0 ? H5Dget_space(set) : -1;
-    hssize_t n = space >= 0 ? H5Sget_simple_extent_npoints(space) : 0;
-    double *sdeg = n > 0 ? malloc(sizeof *sdeg * (size_t)n) : NULL;
-    if (sdeg && H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, sdeg) >= 0) {
-        largest = 0;
-        for (hssize_t i = 0; i < n; i++)
-            largest = fmax(largest, sdeg[i]);
-    }
-    free(sdeg);
-    if (space >= 0)
-        H5Sclose(space);
-    if (set >= 0)
-        H5Dclose(set);
-    H5Fclose(file);
-    return largest;
-}
-
 int main(void)
 {
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
@@ -98,7 +71,9 @@ int main(void)
            "relative difference %.3e (%s)\n",
            d.frames, d.worst, d.where);
     CHECK(d.frames >= 3);
-    double damage = largest_damage(results[1], d.frames - 1);
+    char sdeg[64];
+    snprintf(sdeg, sizeof sdeg, "/frames/%06d/SDEG", d.frames - 1);
+    double damage = results_largest(results[1], sdeg, 0);
     printf("largest damage at the end: %.6g (the fracture softens)\n", damage);
     CHECK(damage > 0.5);
     test_error_bound("ppcz-prep native deck against its user-element deck", d.worst, 1e-12);

@@ -14,6 +14,7 @@
 #include <string.h>
 #include <sys/wait.h>
 
+#include "results_compare.h"
 #include "test_decks.h"
 #include "test_report.h"
 
@@ -41,33 +42,10 @@ static int solve(const char *deck, const char *h5, char *message, size_t size)
     return test_run_program(arguments, message, size);
 }
 
-/* The largest in-plane displacement of frame `frame` (NaN if unreadable). */
-static double largest_displacement(const char *h5, int frame)
+/* The largest in-plane displacement after the GEOSTATIC step (frame 1). */
+static double moved_after_geostatic(const char *h5)
 {
-    char name[64];
-    double largest = NAN;
-    snprintf(name, sizeof name, "/frames/%06d/U", frame);
-    hid_t file = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (file < 0)
-        return NAN;
-    hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
-    hid_t space = set >= 0 ? H5Dget_space(set) : -1;
-    hsize_t dims[2] = {0, 0};
-    int rank = space >= 0 ? H5Sget_simple_extent_dims(space, dims, NULL) : 0;
-    double *u = rank == 2 && dims[0] > 0 ? malloc(sizeof *u * (size_t)(dims[0] * dims[1])) : NULL;
-    if (u && H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, u) >= 0) {
-        largest = 0;
-        for (hsize_t i = 0; i < dims[0]; i++)
-            for (hsize_t k = 0; k < 2 && k < dims[1]; k++)
-                largest = fmax(largest, fabs(u[i * dims[1] + k]));
-    }
-    free(u);
-    if (space >= 0)
-        H5Sclose(space);
-    if (set >= 0)
-        H5Dclose(set);
-    H5Fclose(file);
-    return largest;
+    return results_largest(h5, "/frames/000001/U", 2);
 }
 
 /* The face loads of the deck's "outer faces" block: count, and how many carry
@@ -121,7 +99,7 @@ int main(void)
         snprintf(extra, sizeof extra, "%s --set boundary.mechanical=%s", homogeneous, mode[k]);
         CHECK_MSG(prep(deck, extra, message, sizeof message) == 0, message);
         CHECK_MSG(solve(deck, h5, message, sizeof message) == 0, message);
-        moved[k] = largest_displacement(h5, 1);
+        moved[k] = moved_after_geostatic(h5);
         printf("homogeneous block, %s: largest displacement after GEOSTATIC %.3e m\n", mode[k], moved[k]);
     }
     test_error_bound("rollers: displacement from the balanced initial state (m)", moved[0], 1e-13);
@@ -137,7 +115,7 @@ int main(void)
     /* the check can fail: without the face loads the block expands */
     const char *unloaded = test_path("traction-unloaded.h5");
     CHECK_MSG(solve(stripped, unloaded, message, sizeof message) == 0, message);
-    double free_expansion = largest_displacement(unloaded, 1);
+    double free_expansion = moved_after_geostatic(unloaded);
     printf("the same deck without its face loads: largest displacement %.3e m\n", free_expansion);
     CHECK(free_expansion > 1e-7);
 

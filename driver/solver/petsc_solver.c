@@ -454,16 +454,23 @@ static void take_values(petsc_state *s, const double *values)
         }
 }
 
-static PetscErrorCode fill_and_set_up(petsc_state *s, const double *values, PCFailedReason *why)
+/* This rank's rows of the values into matrix (s->matrix or s->current). */
+static PetscErrorCode fill_matrix(petsc_state *s, Mat matrix, const double *values)
 {
     take_values(s, values);
     for (PetscInt i = 0; i < s->rows; i++) {
         PetscInt row = s->first_row + i, start = s->row_start[i];
-        PetscCall(MatSetValues(s->matrix, 1, &row, s->row_start[i + 1] - start, &s->column[start],
+        PetscCall(MatSetValues(matrix, 1, &row, s->row_start[i + 1] - start, &s->column[start],
                                &s->row_values[start], INSERT_VALUES));
     }
-    PetscCall(MatAssemblyBegin(s->matrix, MAT_FINAL_ASSEMBLY));
-    PetscCall(MatAssemblyEnd(s->matrix, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY));
+    return 0;
+}
+
+static PetscErrorCode fill_and_set_up(petsc_state *s, const double *values, PCFailedReason *why)
+{
+    PetscCall(fill_matrix(s, s->matrix, values));
     PetscCall(KSPSetOperators(s->ksp, s->matrix, s->matrix));
     PetscCall(KSPSetUp(s->ksp));
     PC pc;
@@ -543,14 +550,7 @@ static PetscErrorCode reuse_solve(petsc_state *s, const double *values, const do
         norm[s->row_field && s->row_field[i] ? 1 : 0] += b[i] * b[i];
     for (int k = 0; k < 2; k++)
         field_weight[k] = norm[k] > 0 ? 1.0 / sqrt(norm[k]) : 1.0;
-    take_values(s, values);
-    for (PetscInt i = 0; i < s->rows; i++) {
-        PetscInt row = s->first_row + i, start = s->row_start[i];
-        PetscCall(MatSetValues(s->current, 1, &row, s->row_start[i + 1] - start, &s->column[start],
-                               &s->row_values[start], INSERT_VALUES));
-    }
-    PetscCall(MatAssemblyBegin(s->current, MAT_FINAL_ASSEMBLY));
-    PetscCall(MatAssemblyEnd(s->current, MAT_FINAL_ASSEMBLY));
+    PetscCall(fill_matrix(s, s->current, values));
     PetscScalar *w;
     PetscCall(VecGetArray(s->weight, &w));
     for (PetscInt i = 0; i < s->rows; i++)

@@ -44,13 +44,37 @@ def ensure_tables(results, directory, extra=()):
         fail(done.stderr.strip() or "ppcz-post failed")
 
 
-def read_table(path):
-    """A CSV with a header as a dict of columns (numbers where they parse), keyed by
-    the header's names without their units."""
+def table_lines(path):
+    """A CSV's lines, the '#' comment lines a study table starts with apart:
+    (comments without their '#', the table's lines)."""
     if not os.path.exists(path):
         fail("%s: no such table" % path)
     with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+        lines = f.readlines()
+    comments = [l[1:].strip() for l in lines if l.startswith("#")]
+    return comments, [l for l in lines if not l.startswith("#")]
+
+
+def table_units(path):
+    """Each header name without its unit, and the unit ("L1 [m]": L1, m; "" if none)."""
+    _, lines = table_lines(path)
+    header = next(csv.reader(lines[:1]), [])
+    return [(c.split(" [")[0], c.split(" [", 1)[1].rstrip("]") if " [" in c else "") for c in header]
+
+
+def mean_std(values):
+    """Mean and sample standard deviation (None below two values)."""
+    mean = sum(values) / len(values)
+    if len(values) < 2:
+        return mean, None
+    return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
+
+
+def read_table(path):
+    """A CSV with a header as a dict of columns (numbers where they parse), keyed by
+    the header's names without their units; '#' comment lines before it are skipped."""
+    _, lines = table_lines(path)
+    rows = list(csv.DictReader(lines))
     columns = {}
     for row in rows:
         for key, value in row.items():

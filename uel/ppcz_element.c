@@ -117,19 +117,27 @@ static void shape_at(double xi, double shape[4])
     shape[3] = n1;
 }
 
-/* Separation from a displacement vector.  The face jumps are formed first,
+/* The face jumps u_top - u_bottom at the two node pairs (1-4 and 2-3), formed
  * pair by pair, so a rigid motion gives exactly zero: round-off in the
  * displacements is not multiplied by the penalty stiffness. */
-static void separation_of(const struct dof_layout *l, const struct midplane *g, double xi,
-                          const double *u, double separation[2])
+static void end_jumps_of(const struct dof_layout *l, const double *u, double jump[2][2])
+{
+    for (int d = 0; d < 2; d++) {
+        jump[0][d] = u[l->displacement[3][d]] - u[l->displacement[0][d]];
+        jump[1][d] = u[l->displacement[2][d]] - u[l->displacement[1][d]];
+    }
+}
+
+/* Normal and shear separation at xi from the end jumps. */
+static void separation_of(const double jump[2][2], const struct midplane *g, double xi,
+                          double separation[2])
 {
     const double n1 = 0.5 * (1 - xi), n2 = 0.5 * (1 + xi);
-    double jump[2];
+    double at[2];
     for (int d = 0; d < 2; d++)
-        jump[d] = n1 * (u[l->displacement[3][d]] - u[l->displacement[0][d]]) +
-                  n2 * (u[l->displacement[2][d]] - u[l->displacement[1][d]]);
-    separation[0] = g->normal[0] * jump[0] + g->normal[1] * jump[1];
-    separation[1] = g->tangent[0] * jump[0] + g->tangent[1] * jump[1];
+        at[d] = n1 * jump[0][d] + n2 * jump[1][d];
+    separation[0] = g->normal[0] * at[0] + g->normal[1] * at[1];
+    separation[1] = g->tangent[0] * at[0] + g->tangent[1] * at[1];
 }
 
 /* The element's mean open width <delta_n> over its integration points and its
@@ -137,14 +145,14 @@ static void separation_of(const struct dof_layout *l, const struct midplane *g, 
  * element, open at one end and shut at the other, from conducting as if it
  * were half open: a per-point conductance gives it (w1^3 + w2^3)/2. */
 static double mean_opening(const struct dof_layout *l, const struct midplane *g, const double *xi,
-                           int npoints, const double *u, int nd, double *d_mean)
+                           int npoints, const double jump[2][2], int nd, double *d_mean)
 {
     double mean = 0.0;
     for (int k = 0; k < nd; k++)
         d_mean[k] = 0.0;
     for (int ip = 0; ip < npoints; ip++) {
         double separation[2], shape[4];
-        separation_of(l, g, xi[ip], u, separation);
+        separation_of(jump, g, xi[ip], separation);
         if (separation[0] <= 0)
             continue;
         shape_at(xi[ip], shape);
@@ -163,6 +171,7 @@ struct element_frame {
     struct dof_layout l;
     struct midplane g;
     double u_old[MAX_DOF];      /* start-of-increment values, U - DU */
+    double jump[2][2], jump_old[2][2]; /* face jumps at the node pairs, of U and U - DU */
     double pf5, pf6;            /* fracture-fluid pressures at nodes 5, 6 */
     double gradient;            /* dp_f/ds */
     double dpsi_ds[2];          /* derivatives of the p_f shape functions */
@@ -187,6 +196,7 @@ struct element_point {
 struct element_sums {
     int nd;
     double internal[MAX_DOF];
+    double end_force[2][2];       /* [a][d]: ds N_a (R^T (traction - p_f e_n))[d] */
     double stiffness[2][2][2][2]; /* [a][b][d][e]: ds N_a N_b (R^T T R)[d][e] */
     double mass[2][2];            /* ds N_a N_b */
     double opening[2][2];         /* [f][a]: flow row f by the opening's weight N_a */
@@ -203,8 +213,8 @@ static void point_at(const struct element_frame *e, double xi, double weight,
     p->psi[1] = n2;
     shape_at(xi, p->shape);
     p->ds = weight * 0.5 * e->g.length * e->m->thickness;
-    separation_of(&e->l, &e->g, xi, e->call->u, p->separation);
-    separation_of(&e->l, &e->g, xi, e->u_old, p->separation_old);
+    separation_of(e->jump, &e->g, xi, p->separation);
+    separation_of(e->jump_old, &e->g, xi, p->separation_old);
     p->pf = n1 * e->pf5 + n2 * e->pf6;
 }
 
@@ -223,36 +233,50 @@ static void add_energy(const struct element_frame *e, const struct element_point
     s->elastic_old += p->ds * energy_old;
 }
 
-/* Mechanical rows: faces carry traction - p_f (normal). */
+/* Mechanical rows: faces carry traction - p_f (normal).  The point adds to
+ * the end sums only; the corners' rows are written from them once (see
+ * finish_sums).  Every sum is symmetric in the ends a, b, so
+ * only a <= b is kept. */
 static void add_mechanical_rows(const struct element_frame *e, const struct element_point *p,
                                 const struct uel_cohesive_response *r, struct element_sums *s)
 {
     const double ds = p->ds, *psi = p->psi;
-    const double *frame[2] = {e->g.normal, e->g.tangent};
+    const double *n = e->g.normal, *t = e->g.tangent;
     const double face_traction[2] = {r->traction[0] - p->pf, r->traction[1]};
-    for (int c = 0; c < 4; c++)
-        for (int d = 0; d < 2; d++) {
-            const double b0 = p->shape[c] * frame[0][d], b1 = p->shape[c] * frame[1][d];
-            s->internal[e->l.displacement[c][d]] +=
-                ds * (b0 * face_traction[0] + b1 * face_traction[1]);
-        }
-    /* The point's tangent in x, y directions: R^T T R. */
+    for (int d = 0; d < 2; d++) {
+        const double force = n[d] * face_traction[0] + t[d] * face_traction[1];
+        for (int a = 0; a < 2; a++)
+            s->end_force[a][d] += ds * psi[a] * force;
+    }
+    /* The point's tangent in x, y directions: R^T T R, R = (n; t). */
+    const double (*T)[2] = r->tangent;
     double global[2][2];
     for (int d = 0; d < 2; d++)
-        for (int f = 0; f < 2; f++) {
-            global[d][f] = 0.0;
-            for (int i = 0; i < 2; i++)
-                for (int j = 0; j < 2; j++)
-                    global[d][f] += frame[i][d] * r->tangent[i][j] * frame[j][f];
-        }
+        for (int f = 0; f < 2; f++)
+            global[d][f] = n[d] * (T[0][0] * n[f] + T[0][1] * t[f]) +
+                           t[d] * (T[1][0] * n[f] + T[1][1] * t[f]);
     for (int a = 0; a < 2; a++)
-        for (int b = 0; b < 2; b++) {
+        for (int b = a; b < 2; b++) {
             const double w = ds * psi[a] * psi[b];
             s->mass[a][b] += w;
             for (int d = 0; d < 2; d++)
                 for (int f = 0; f < 2; f++)
                     s->stiffness[a][b][d][f] += w * global[d][f];
         }
+}
+
+/* After the points: the corners' displacement rows of the internal vector
+ * from the end sums (d separation / d u(corner c) = corner_sign[c] N_end(c) R),
+ * and the b < a halves of the symmetric sums. */
+static void finish_sums(const struct element_frame *e, struct element_sums *s)
+{
+    for (int c = 0; c < 4; c++)
+        for (int d = 0; d < 2; d++)
+            s->internal[e->l.displacement[c][d]] = corner_sign[c] * s->end_force[corner_end[c]][d];
+    s->mass[1][0] = s->mass[0][1];
+    for (int d = 0; d < 2; d++)
+        for (int f = 0; f < 2; f++)
+            s->stiffness[1][0][d][f] = s->stiffness[0][1][d][f];
 }
 
 /* The leaked volume arrives at the faces' corner pore-pressure nodes
@@ -395,6 +419,8 @@ static int frame_of(const struct uel_element_call *call, const double xi[2], int
         return UEL_FATAL;
     for (int i = 0; i < nd; i++)
         e->u_old[i] = call->u[i] - call->du[i];
+    end_jumps_of(&e->l, call->u, e->jump);
+    end_jumps_of(&e->l, e->u_old, e->jump_old);
     e->pf5 = call->u[e->l.fluid[0]];
     e->pf6 = call->u[e->l.fluid[1]];
     e->gradient = (e->pf6 - e->pf5) / e->g.length;
@@ -403,7 +429,7 @@ static int frame_of(const struct uel_element_call *call, const double xi[2], int
     e->rate_factor = call->transient && call->dtime > 0 ? 1.0 / call->dtime : 0.0;
     e->element_channel = e->m->conductance == PPCZ_CONDUCTANCE_ELEMENT;
     e->channel = e->element_channel
-                     ? mean_opening(&e->l, &e->g, xi, npoints, call->u, nd, e->d_channel)
+                     ? mean_opening(&e->l, &e->g, xi, npoints, e->jump, nd, e->d_channel)
                      : 0.0;
     return UEL_OK;
 }
@@ -442,12 +468,14 @@ int uel_element_evaluate(const struct uel_element_call *call, double *rhs, doubl
         point_svars[PPCZ_SVAR_VISCOUS_DAMAGE] = r.state.viscous_damage;
         point_svars[PPCZ_SVAR_OPENING] = p.separation[0];
     }
+    finish_sums(&e, &s);
 
-    for (int i = 0; i < nd; i++)
-        if (!isfinite(s.internal[i])) {
-            snprintf(why, why_size, "non-finite residual in row %d", i + 1);
-            return UEL_CUTBACK;
-        }
+    if (!uel_all_finite(s.internal, nd))
+        for (int i = 0; i < nd; i++)
+            if (!isfinite(s.internal[i])) {
+                snprintf(why, why_size, "non-finite residual in row %d", i + 1);
+                return UEL_CUTBACK;
+            }
     if (call->want_residual)
         for (int i = 0; i < nd; i++)
             rhs[i] = -s.internal[i];

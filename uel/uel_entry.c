@@ -1,19 +1,10 @@
 /* uel_entry.c: the Abaqus UEL entry point of the PPCZ element.  It checks
  * what Abaqus passes, picks the form and procedure, and turns the kernel's
  * status into the way a user element talks to its host: PNEWDT. */
-#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "uel_private.h"
-
-static int all_finite(const double *x, int n)
-{
-    for (int i = 0; i < n; i++)
-        if (!isfinite(x[i]))
-            return 0;
-    return 1;
-}
 
 static int procedure_is_transient(int procedure, int *known)
 {
@@ -69,7 +60,7 @@ static void check_call(int nd, int nnode, int mcrd, int nsvars, int mlvarx, int 
              request != PPCZ_REQUEST_MASS && request != PPCZ_REQUEST_RESIDUAL)
         snprintf(why, why_size, "LFLAGS(3) = %d: request not supported (1, 2, 4, 5)",
                  request);
-    else if (!all_finite(coords, mcrd * 6))
+    else if (!uel_all_finite(coords, mcrd * 6))
         snprintf(why, why_size, "non-finite nodal coordinates");
     else if (!(dtime >= 0))
         snprintf(why, why_size, "DTIME = %g: a time increment must not be negative", dtime);
@@ -124,7 +115,7 @@ void uel_(double *rhs, double *amatrx, double *svars, double *energy,
     if (request == PPCZ_REQUEST_MASS)
         return; /* zero mass: the outputs are already cleared */
 
-    if (!all_finite(u, nd) || !all_finite(du, nd) || !all_finite(svars, PPCZ_SVARS_COUNT)) {
+    if (!uel_all_finite(u, nd) || !uel_all_finite(du, nd) || !uel_all_finite(svars, PPCZ_SVARS_COUNT)) {
         ask_cutback(pnewdt);
         return;
     }

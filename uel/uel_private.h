@@ -11,6 +11,8 @@
 #define PPCZ_UEL_PRIVATE_H
 
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "ppcz_uel.h"
 
@@ -111,6 +113,22 @@ struct uel_element_call {
  * snap-back) or UEL_CUTBACK (a non-finite result); why[] explains. */
 int uel_element_evaluate(const struct uel_element_call *call, double *rhs, double *amatrx,
                          double *svars, double *energy, char *why, size_t why_size);
+
+/* Whether none of x[0..n) is an infinity or a NaN.  It tests the exponent
+ * bits without a branch per value, so the loop vectorizes: adding 1 to an
+ * all-ones exponent carries into the sign bit, which nothing else sets (the
+ * sign itself is masked off).  Every call checks some 50 values this way. */
+static inline int uel_all_finite(const double *x, int n)
+{
+    const uint64_t exponent = 0x7ff0000000000000u, one = 0x0010000000000000u;
+    uint64_t carry = 0;
+    for (int i = 0; i < n; i++) {
+        uint64_t bits;
+        memcpy(&bits, &x[i], sizeof bits);
+        carry |= (bits & exponent) + one;
+    }
+    return !(carry >> 63);
+}
 
 /* The thread's last fatal error, recorded by uel_. */
 void uel_record_error(int jelem, const char *why);

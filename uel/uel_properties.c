@@ -19,9 +19,11 @@ static int check_props(const double *props, int nprops, char *why, size_t why_si
                  nprops);
         return UEL_FATAL;
     }
-    for (int i = 0; i < nprops; i++)
-        if (!isfinite(props[i]))
-            return reject(why, why_size, "PROPS(%d) = %g is not a finite number", i + 1, props[i]);
+    if (!uel_all_finite(props, nprops)) /* then find which, to name it */
+        for (int i = 0; i < nprops; i++)
+            if (!isfinite(props[i]))
+                return reject(why, why_size, "PROPS(%d) = %g is not a finite number", i + 1,
+                              props[i]);
 
     /* Properties that must be strictly positive, and those that may be zero. */
     static const int positive[] = {PPCZ_PROP_KN, PPCZ_PROP_KS, PPCZ_PROP_TN0, PPCZ_PROP_TS0,

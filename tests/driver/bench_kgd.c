@@ -5,7 +5,7 @@
  * bench`; not part of check.  Each case runs in a child process, so that its
  * peak resident memory is its own (a process's high-water mark only rises).
  * Without arguments: the M-vertex at 2, 1, 0.5, 0.25 m and the K-vertex at 2,
- * 1, 0.5 m.  Arguments: cell sizes in metres; "K" first for the
+ * 1.5, 1, 0.5 m.  Arguments: cell sizes in metres; "K" first for the
  * toughness-dominated case.  Each row also goes to the CSV $KGD_BENCH_CSV
  * (default build/bench/kgd-bench.csv, started anew by each run), which
  * scripts/kgd-orders reads for the observed orders and the picture.
@@ -116,9 +116,9 @@ int main(int argc, char **argv)
         fputs("vertex,cell_m,cells_per_l,seconds,dofs,peak_MB,newton,cutbacks,err_l_pct,err_w0_pct,"
               "err_p0_pct,mass_balance,status,reuse\n", csv);
     if (argc == 1) { /* make bench: both vertices */
-        const double m_cells[4] = {2.0, 1.0, 0.5, 0.25}, k_cells[3] = {2.0, 1.0, 0.5};
+        const double m_cells[4] = {2.0, 1.0, 0.5, 0.25}, k_cells[4] = {2.0, 1.5, 1.0, 0.5};
         table(0, m_cells, 4);
-        table(1, k_cells, 3);
+        table(1, k_cells, 4);
         if (csv)
             fclose(csv);
         return 0;

@@ -34,10 +34,13 @@ kgd_case kgd_viscosity_case(double cell)
 
 kgd_case kgd_toughness_case(double cell)
 {
-    /* same rock and rate, mu = 1e-6 Pa s, K_Ic = 1 MPa m^0.5 (G_c = K_Ic^2 / E') */
+    /* same rock and rate, K_Ic = 1 MPa m^0.5 (G_c = K_Ic^2 / E'), mu = 1e-8 Pa s:
+     * K_m = 22.7.  The closed form is the limit mu -> 0; at the verification
+     * notes' mu = 1e-6 (K_m = 7.2) the fluid's own pressure drop keeps p0 about
+     * 1.6 % above it whatever the mesh (docs/accuracy.md, "K-vertex"). */
     kgd_case c = kgd_viscosity_case(cell);
     c.regime = KGD_TOUGHNESS;
-    c.viscosity = 1e-6;
+    c.viscosity = 1e-8;
     double e_plane = c.young / (1 - c.poisson * c.poisson);
     c.fracture_energy = 1e12 / e_plane;
     c.strength = sqrt(e_plane * c.fracture_energy / (4 * cell)); /* zone about 4 cells */

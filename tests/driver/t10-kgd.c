@@ -40,7 +40,8 @@ static void overrides(kgd_case *c)
         c->penalty = atof(getenv("KGD_PENALTY"));
 }
 
-static void check(const char *label, kgd_case *c, const char *deck)
+/* bound: the largest relative error of l, w0 and p0 accepted */
+static void check(const char *label, kgd_case *c, const char *deck, double bound)
 {
     overrides(c);
     kgd_result r;
@@ -57,30 +58,32 @@ static void check(const char *label, kgd_case *c, const char *deck)
     CHECK_MSG(c->regime == KGD_VISCOSITY ? r.toughness_number < 0.1 : r.toughness_number > 5,
               "regime: K_m");
     snprintf(name, sizeof name, "%s: half-length (relative)", label);
-    test_error_bound(name, r.length / r.length_ref - 1, 0.03);
+    test_error_bound(name, r.length / r.length_ref - 1, bound);
     snprintf(name, sizeof name, "%s: wellbore opening (relative)", label);
-    test_error_bound(name, r.opening / r.opening_ref - 1, 0.03);
+    test_error_bound(name, r.opening / r.opening_ref - 1, bound);
     snprintf(name, sizeof name, "%s: net pressure (relative)", label);
-    test_error_bound(name, r.pressure / r.pressure_ref - 1, 0.03);
+    test_error_bound(name, r.pressure / r.pressure_ref - 1, bound);
     snprintf(name, sizeof name, "%s: mass balance (relative)", label);
     test_error_bound(name, r.balance_error, 1e-6);
 }
 
 int main(void)
 {
-    /* 31 and 40 cells per half-length (about 40 s and 50 s here on a shared
-     * machine); make bench has the other meshes */
+    /* 31 and 20 cells per half-length (about 40 s and 20 s here on a shared
+     * machine); make bench has the other meshes.  The M-vertex is within
+     * 1.6 % there (1 % from 62 cells on), the K-vertex within 0.6 %: the
+     * bounds are 3 % and the run-time target's 1 %. */
     double cell_m = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 0.5;
-    double cell_k = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 0.5;
+    double cell_k = getenv("KGD_CELL") ? atof(getenv("KGD_CELL")) : 1.0;
     const char *only = getenv("KGD_ONLY");
     if (!only || only[0] == 'M') {
         kgd_case m = kgd_viscosity_case(cell_m);
         m.gap = KGD_M_GAP;
-        check("KGD M-vertex", &m, test_path("kgd-viscosity.inp"));
+        check("KGD M-vertex", &m, test_path("kgd-viscosity.inp"), 0.03);
     }
     if (!only || only[0] == 'K') {
         kgd_case k = kgd_toughness_case(cell_k);
-        check("KGD K-vertex", &k, test_path("kgd-toughness.inp"));
+        check("KGD K-vertex", &k, test_path("kgd-toughness.inp"), 0.01);
     }
     return test_summary();
 }

@@ -170,7 +170,6 @@ struct element_frame {
     const struct uel_element_call *call;
     struct dof_layout l;
     struct midplane g;
-    double u_old[MAX_DOF];      /* start-of-increment values, U - DU */
     double jump[2][2], jump_old[2][2]; /* face jumps at the node pairs, of U and U - DU */
     double pf5, pf6;            /* fracture-fluid pressures at nodes 5, 6 */
     double gradient;            /* dp_f/ds */
@@ -184,7 +183,6 @@ struct element_frame {
 /* One integration point: shape values, area weight, separations. */
 struct element_point {
     double psi[2];              /* N1, N2 along the element */
-    double shape[4];            /* corner weights of the jump */
     double ds;                  /* area weight: weight * L/2 * thickness */
     double separation[2], separation_old[2];
     double pf;                  /* p_f at the point */
@@ -211,7 +209,6 @@ static void point_at(const struct element_frame *e, double xi, double weight,
     const double n1 = 0.5 * (1 - xi), n2 = 0.5 * (1 + xi);
     p->psi[0] = n1;
     p->psi[1] = n2;
-    shape_at(xi, p->shape);
     p->ds = weight * 0.5 * e->g.length * e->m->thickness;
     separation_of(e->jump, &e->g, xi, p->separation);
     separation_of(e->jump_old, &e->g, xi, p->separation_old);
@@ -417,10 +414,11 @@ static int frame_of(const struct uel_element_call *call, const double xi[2], int
     layout_for(nd, &e->l);
     if (midplane_of(call->coords, call->mcrd, &e->g, why, why_size) != UEL_OK)
         return UEL_FATAL;
+    double u_old[MAX_DOF]; /* start-of-increment values, U - DU */
     for (int i = 0; i < nd; i++)
-        e->u_old[i] = call->u[i] - call->du[i];
+        u_old[i] = call->u[i] - call->du[i];
     end_jumps_of(&e->l, call->u, e->jump);
-    end_jumps_of(&e->l, e->u_old, e->jump_old);
+    end_jumps_of(&e->l, u_old, e->jump_old);
     e->pf5 = call->u[e->l.fluid[0]];
     e->pf6 = call->u[e->l.fluid[1]];
     e->gradient = (e->pf6 - e->pf5) / e->g.length;

@@ -330,10 +330,10 @@ static void write_properties(FILE *f, const struct ppcz_prep_scene *s, const cha
         ppcz_prep_write_property(f, p[i], i % 8 == 7 || i == PPCZ_PROP_MAX_COUNT - 1 ? "\n" : ", ");
     if (element_scheme_set(s)) {
         int jprops[PPCZ_JPROP_COUNT];
-        jprops[PPCZ_JPROP_INTEGRATION] = s->integration ? PPCZ_INTEGRATION_GAUSS
-                                                        : PPCZ_INTEGRATION_NODAL;
-        jprops[PPCZ_JPROP_CONDUCTANCE] = s->conductance ? PPCZ_CONDUCTANCE_ELEMENT
-                                                        : PPCZ_CONDUCTANCE_POINT;
+        jprops[PPCZ_JPROP_INTEGRATION] = s->integration ? PPCZ_INTEGRATION_NODAL
+                                                        : PPCZ_INTEGRATION_GAUSS;
+        jprops[PPCZ_JPROP_CONDUCTANCE] = s->conductance ? PPCZ_CONDUCTANCE_POINT
+                                                        : PPCZ_CONDUCTANCE_ELEMENT;
         for (int i = 0; i < PPCZ_JPROP_COUNT; i++)
             fprintf(f, i == PPCZ_JPROP_COUNT - 1 ? "%d\n" : "%d, ", jprops[i]);
     }

@@ -17,9 +17,9 @@ int ppcz_prep_native_check(const struct ppcz_prep_scene *s)
                "pressure at its corners, so the bulk is CPE4P); this scene has %d",
                s->path, s->element_form);
     PPCZ_CHECK(s->integration == 0 && s->conductance == 0, PPCZ_ERR_INPUT,
-               "%s: --deck-format native: cohesive.integration and cohesive.conductance have "
-               "no Abaqus keyword (COH2D4P runs with the element's defaults); use the "
-               "user-element deck",
+               "%s: --deck-format native: cohesive.integration = nodal and cohesive.conductance "
+               "= point have no Abaqus keyword (ppcz-run runs COH2D4P with the element's "
+               "defaults, gauss and element); use the user-element deck",
                s->path);
     return 0;
 }

@@ -123,8 +123,8 @@ struct ppcz_prep_scene {
     double viscous_regularization; /* zeta (s) */
     double max_damage;          /* Dmax; 0: from residual_traction */
     double residual_traction;   /* broken element's traction at delta_f / strength */
-    int integration;            /* JPROPS(1): 0 nodal (the element's default), 1 Gauss */
-    int conductance;            /* JPROPS(2): 0 per point (default), 1 element opening */
+    int integration;            /* JPROPS(1): 0 Gauss (the element's default), 1 nodal */
+    int conductance;            /* JPROPS(2): 0 element opening (default), 1 per point */
 
     int injection_location;     /* enum ppcz_prep_injection_location */
     int injection_mode;         /* enum ppcz_prep_injection_mode */

@@ -97,8 +97,8 @@ enum ppcz_uel_prop {
 
 /* JPROPS (optional integer properties). */
 enum ppcz_uel_jprop {
-    PPCZ_JPROP_INTEGRATION = 0, /* 0 default (nodal), 1 Gauss, 2 nodal (Newton-Cotes) */
-    PPCZ_JPROP_CONDUCTANCE = 1, /* 0 default (per point), 1 per point, 2 element opening */
+    PPCZ_JPROP_INTEGRATION = 0, /* 0 default (Gauss), 1 Gauss, 2 nodal (Newton-Cotes) */
+    PPCZ_JPROP_CONDUCTANCE = 1, /* 0 default (element opening), 1 per point, 2 element opening */
     PPCZ_JPROP_COUNT = 2
 };
 /* NNODE of the element (the node order above). */

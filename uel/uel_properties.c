@@ -59,26 +59,29 @@ static int check_softening(const struct uel_material *m, char *why, size_t why_s
     return UEL_OK;
 }
 
-/* JPROPS(1) integration scheme and JPROPS(2) conductance rule, each optional. */
+/* JPROPS(1) integration scheme and JPROPS(2) conductance rule, each optional.
+ * The defaults are the scheme KGD verifies (Gauss points, the element's mean
+ * opening as the flow width; docs/accuracy.md); nodal points and a width per
+ * point must be asked for. */
 static int read_jprops(const int *jprops, int njprop, struct uel_material *m, char *why,
                        size_t why_size)
 {
-    m->integration = PPCZ_INTEGRATION_NODAL;
+    m->integration = PPCZ_INTEGRATION_GAUSS;
     if (njprop > 0 && jprops) {
         int scheme = jprops[PPCZ_JPROP_INTEGRATION];
-        if (scheme == PPCZ_INTEGRATION_GAUSS)
-            m->integration = PPCZ_INTEGRATION_GAUSS;
-        else if (scheme != PPCZ_INTEGRATION_DEFAULT && scheme != PPCZ_INTEGRATION_NODAL)
+        if (scheme == PPCZ_INTEGRATION_NODAL)
+            m->integration = PPCZ_INTEGRATION_NODAL;
+        else if (scheme != PPCZ_INTEGRATION_DEFAULT && scheme != PPCZ_INTEGRATION_GAUSS)
             return reject(why, why_size,
                           "JPROPS(%d) = %g: integration must be 0 (default), 1 (Gauss) "
                           "or 2 (nodal)", PPCZ_JPROP_INTEGRATION + 1, (double)scheme);
     }
-    m->conductance = PPCZ_CONDUCTANCE_POINT;
+    m->conductance = PPCZ_CONDUCTANCE_ELEMENT;
     if (njprop > PPCZ_JPROP_CONDUCTANCE && jprops) {
         int rule = jprops[PPCZ_JPROP_CONDUCTANCE];
-        if (rule == PPCZ_CONDUCTANCE_ELEMENT)
-            m->conductance = PPCZ_CONDUCTANCE_ELEMENT;
-        else if (rule != PPCZ_CONDUCTANCE_DEFAULT && rule != PPCZ_CONDUCTANCE_POINT)
+        if (rule == PPCZ_CONDUCTANCE_POINT)
+            m->conductance = PPCZ_CONDUCTANCE_POINT;
+        else if (rule != PPCZ_CONDUCTANCE_DEFAULT && rule != PPCZ_CONDUCTANCE_ELEMENT)
             return reject(why, why_size,
                           "JPROPS(%d) = %g: conductance must be 0 (default), 1 (per point) "
                           "or 2 (element opening)", PPCZ_JPROP_CONDUCTANCE + 1, (double)rule);

@@ -57,7 +57,7 @@ double ppcz_volumes_fracture(const ppcz_analysis *a, const double *x)
         if (!is_ppcz(a, e))
             continue;
         const ppcz_user_property *p = &m->user_properties[e->property];
-        int gauss = p->njprops > 0 && p->jprops[0] == PPCZ_INTEGRATION_GAUSS;
+        int gauss = !(p->njprops > 0 && p->jprops[0] == PPCZ_INTEGRATION_NODAL);
         double n[2], length = face_normal(m, e, n);
         double jump[2][2]; /* at the node pairs (1, 4) and (2, 3) */
         static const int bottom[2] = {0, 1}, top[2] = {3, 2};

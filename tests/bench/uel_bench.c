@@ -1,6 +1,7 @@
 /* uel_bench: element evaluations per second of uel_ (residual + tangent),
  * intact and on the softening branch, both dof forms and both integration
- * schemes.  A benchmark: it prints figures and asserts nothing.  An optional
+ * schemes (each with the per-point conductance, so rows compare across
+ * builds).  A benchmark: it prints figures and asserts nothing.  An optional
  * argument sets the calls per row (default 2,000,000; fewer under valgrind).  Each rate is given
  * per second of elapsed time and per second of this process's CPU time; on a shared machine the
  * second is the steadier one. */
@@ -30,8 +31,8 @@ static struct rates evaluations_per_second(int ndofel, int scheme, double base_o
                         1e-6, 0.0, 1.0, 0.0, 1.0};
     double coords[12] = {0, 0, 0.01, 0, 0.01, 0, 0, 0, 0, 0, 0.01, 0};
     int nrhs = 1, nsvars = 8, nprops = 16, mcrd = 2, nnode = 6, jtype = 1, kstep = 1, kinc = 1;
-    int jelem = 1, ndload = 0, npredf = 0, mdload = 1, jdltyp[1] = {0}, njprop = 1;
-    int jprops[1] = {scheme}, lflags[5] = {PPCZ_PROC_TRANSIENT_AUTO, 0, 1, 0, 0};
+    int jelem = 1, ndload = 0, npredf = 0, mdload = 1, jdltyp[1] = {0}, njprop = 2;
+    int jprops[2] = {scheme, PPCZ_CONDUCTANCE_POINT}, lflags[5] = {PPCZ_PROC_TRANSIENT_AUTO, 0, 1, 0, 0};
     double v[14] = {0}, a[14] = {0}, time[2] = {0, 0}, params[3] = {0}, adlmag[1] = {0};
     double ddlmag[1] = {0}, predef[1] = {0}, period = 1, dtime = 1e-3;
     double rhs[14], amatrx[196], svars[8], energy[8], u[14] = {0}, du[14] = {0};

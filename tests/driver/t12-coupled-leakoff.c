@@ -16,18 +16,20 @@
 #include "test_report.h"
 
 /* The coupled crack deck; with an outlet at the fluid node next to the injection when asked:
- * most of the injection then leaves there.  For measurements (docs/uel.md), not for make
- * check: T12_REFINE=r divides the cells by r, T12_SCHEME=verified gives the element Gauss
- * points and the element-opening conductance. */
+ * most of the injection then leaves there.  The element runs nodal points with a width per
+ * point (JPROPS 2, 1): on these 8 coarse cells the default Gauss scheme turns the leak-off
+ * negative (docs/uel.md), which the balance below refuses.  For measurements, not for make
+ * check: T12_REFINE=r divides the cells by r, T12_SCHEME=verified gives the element its
+ * defaults (Gauss points, the element-opening conductance). */
 static const char *write_deck(const char *name, int outlet)
 {
     static double xs[512], ys[512];
     const char *refine = getenv("T12_REFINE"), *scheme = getenv("T12_SCHEME");
     int r = refine && atoi(refine) > 0 && atoi(refine) <= 32 ? atoi(refine) : 1;
-    static const int verified[2] = {PPCZ_INTEGRATION_GAUSS, PPCZ_CONDUCTANCE_ELEMENT};
+    static const int nodal[2] = {PPCZ_INTEGRATION_NODAL, PPCZ_CONDUCTANCE_POINT};
     int gauss = scheme && strcmp(scheme, "verified") == 0;
     test_crack c = {.xs = xs, .ys = ys, .path_cells = 8 * r, .bulk_type = "CPE4P", .coupled = 1,
-                    .integer_properties = gauss ? 2 : 0};
+                    .integer_properties = gauss ? 0 : 2};
     c.nx = test_graded_lines(0.5 / r, 8 * r, 1.4, 20.0, xs, 512);
     c.ny = test_graded_lines(0.25 / r, 0, 1.4, 20.0, ys, 512);
     const char *deck = test_path(name);
@@ -36,7 +38,7 @@ static const char *write_deck(const char *name, int outlet)
     if (outlet)
         fprintf(f, "*NSET, NSET=OUTLET\n%d\n*BOUNDARY\nOUTLET, 8, 8, 0.0\n",
                 TEST_FLUID_BASE + 1);
-    test_write_coupled_injection(f, 1e12, 5.0, 0.5, 10, gauss ? verified : NULL);
+    test_write_coupled_injection(f, 1e12, 5.0, 0.5, 10, gauss ? NULL : nodal);
     fclose(f);
     return deck;
 }

@@ -84,9 +84,9 @@ int main(void)
                     sizeof message);
     printf("10-dof form: exit %d: %s", code, message);
     CHECK(code == 1 && strstr(message, "cohesive.element_form") != NULL);
-    code = prep(refused, "--deck-format native --set cohesive.integration=gauss", message,
+    code = prep(refused, "--deck-format native --set cohesive.integration=nodal", message,
                 sizeof message);
-    printf("Gauss integration: exit %d: %s", code, message);
+    printf("nodal integration: exit %d: %s", code, message);
     CHECK(code == 1 && strstr(message, "cohesive.integration") != NULL);
     code = prep(refused, "--deck-format abaqus", message, sizeof message);
     printf("unknown format: exit %d: %s", code, message);

@@ -194,17 +194,23 @@ int main(void)
     CHECK(d && !strstr(d, "CPE4P") && !strstr(d, "*PERMEABILITY"));
     free(d);
 
-    /* The element scheme: JPROPS(1) Gauss, JPROPS(2) element opening, after
-     * the 16 PROPS of every PPCZ property; none by default. */
-    CHECK(run(DIR "t06.ini -o " DIR "t06-s.inp --set cohesive.integration=gauss "
-              "--set cohesive.conductance=element") == 0);
+    /* The element scheme: the nodal one is JPROPS(1) 2 (nodal), JPROPS(2) 1
+     * (per point), after the 16 PROPS of every PPCZ property; the defaults
+     * (Gauss, element opening), asked for or not, write no JPROPS. */
+    CHECK(run(DIR "t06.ini -o " DIR "t06-s.inp --set cohesive.integration=nodal "
+              "--set cohesive.conductance=point") == 0);
     char *sch = read_text(DIR "t06-s.inp", NULL);
     CHECK(sch && strstr(sch, "UNSYMM, I PROPERTIES=2\n"));
     const char *props = sch ? strstr(sch, "*UEL PROPERTY, ELSET=COH_MATRIX\n") : NULL;
     for (int line = 0; props && line < 3; line++) /* the keyword, 8 + 8 PROPS */
         props = strchr(props, '\n') ? strchr(props, '\n') + 1 : NULL;
-    CHECK(props && !strncmp(props, "1, 2\n", 5));
+    CHECK(props && !strncmp(props, "2, 1\n", 5));
     free(sch);
+    CHECK(run(DIR "t06.ini -o " DIR "t06-g.inp --set cohesive.integration=gauss "
+              "--set cohesive.conductance=element") == 0);
+    char *asked = read_text(DIR "t06-g.inp", NULL);
+    CHECK(asked && !strstr(asked, "I PROPERTIES"));
+    free(asked);
     char *plain = read_text(DIR "t06-d.inp", NULL);
     CHECK(plain && !strstr(plain, "I PROPERTIES"));
     CHECK(plain && !strstr(plain, "FRACTURE_OUTLET"));

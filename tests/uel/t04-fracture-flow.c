@@ -156,5 +156,46 @@ int main(void)
         snprintf(name, sizeof name, "element volume balance: flow rows sum to -storage, %s", scheme);
         test_error_bound(name, (flow_sum + storage) / storage, 1e-12);
     }
+
+    /* A deck that sets no JPROPS gets the scheme KGD verifies: the rows of a
+     * tapered, pressurized element without JPROPS equal those of Gauss
+     * points with the element-opening conductance, and differ from nodal
+     * points with a width per point. */
+    {
+        const int asked[3][2] = {{PPCZ_INTEGRATION_GAUSS, PPCZ_CONDUCTANCE_ELEMENT},
+                                 {PPCZ_INTEGRATION_NODAL, PPCZ_CONDUCTANCE_POINT},
+                                 {0, 0}};
+        double rows[4][14 + 196];
+        for (int k = 0; k < 4; k++) {
+            struct uel_host h;
+            setup(&h, 14, 0, PPCZ_PROC_TRANSIENT_AUTO);
+            if (k < 3) {
+                h.jprops[0] = asked[k][0];
+                h.jprops[1] = asked[k][1];
+            } else {
+                h.njprop = 0; /* no I PROPERTIES at all */
+            }
+            double u[14] = {0}, du[14] = {0};
+            const double normal[2] = {1.5e-4, 0.2e-4}, shear[2] = {0, 0};
+            host_set_separation(&h, u, normal, shear);
+            for (int i = 0; i < 14; i++)
+                du[i] = 0.5 * u[i];
+            u[host_pf_dof(&h, 0)] = 5e6;
+            u[host_pf_dof(&h, 1)] = 1e6;
+            host_call(&h, u, du, rows[k], rows[k] + 14);
+        }
+        double to_verified[2] = {0, 0}, to_nodal = 0, scale = 0;
+        for (int i = 0; i < 14 + 196; i++) {
+            scale = fmax(scale, fabs(rows[0][i]));
+            to_verified[0] = fmax(to_verified[0], fabs(rows[2][i] - rows[0][i]));
+            to_verified[1] = fmax(to_verified[1], fabs(rows[3][i] - rows[0][i]));
+            to_nodal = fmax(to_nodal, fabs(rows[2][i] - rows[1][i]));
+        }
+        test_error_bound("JPROPS 0, 0: the rows of Gauss + element opening", to_verified[0] / scale, 0);
+        test_error_bound("no JPROPS: the rows of Gauss + element opening", to_verified[1] / scale, 0);
+        printf("  JPROPS 0, 0 against nodal + per point: largest row difference %.3e of %.3e\n",
+               to_nodal, scale);
+        CHECK_MSG(to_nodal > 1e-6 * scale, "nodal + per point differs from the default");
+    }
     return test_summary();
 }

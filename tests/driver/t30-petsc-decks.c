@@ -79,12 +79,16 @@ static int kgd_deck(int regime, char *deck, size_t size)
     return kgd_run(&c, deck, &r) == 0 || exists(deck) ? 0 : -1;
 }
 
+/* The demo to 0.05 s of injection: past its breakdown (0.036 s) and into the
+ * growth of its wings, 63 of its 169 increments, so that the comparisons on
+ * 1 and 2 ranks fit make check. */
 static int demo_deck(char *deck, size_t size)
 {
     snprintf(deck, size, "%s", test_path("demo.inp"));
     char command[1024];
-    snprintf(command, sizeof command, "%s decks/demo.ini -o %s >/dev/null 2>&1", PPCZ_PREP_PATH,
-             deck);
+    snprintf(command, sizeof command,
+             "%s decks/demo.ini --set injection.duration_s=0.05 -o %s >/dev/null 2>&1",
+             PPCZ_PREP_PATH, deck);
     return system(command) == 0 && exists(deck) ? 0 : -1;
 }
 

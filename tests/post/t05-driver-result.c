@@ -1,6 +1,8 @@
 /* t05-driver-result: ppcz-post on a real ppcz-run result.  The demo scene
  * (decks/demo.ini) cut down to run in seconds: a 40 mm specimen, 4 mm mesh,
- * 4-8 mm gravel, 0.2 s of injection.  ppcz-prep writes the deck, ppcz-run
+ * 4-8 mm gravel, 0.2 s of injection, the nodal element scheme (what is tested
+ * here is the post-processing of a result, at a quarter of the default
+ * scheme's cost).  ppcz-prep writes the deck, ppcz-run
  * solves it, and ppcz-post must give the nine JSON keys with finite values, a
  * fracture, the wellbore at the scene's (0, 0), a CSV row per frame, a
  * history.csv that agrees with /history and units in every CSV header
@@ -34,7 +36,8 @@ int main(int argc, char **argv)
     snprintf(command, sizeof command,
              "%sbin/ppcz-prep decks/demo.ini -o %s/demo.inp --quiet --set domain.width_m=0.04 "
              "--set domain.height_m=0.04 --set mesh.size_m=0.004 --set packing.classes_mm=4-8 "
-             "--set packing.fraction=0.3 --set injection.duration_s=0.2", build, data);
+             "--set packing.fraction=0.3 --set injection.duration_s=0.2 "
+             "--set cohesive.integration=nodal --set cohesive.conductance=point", build, data);
     CHECK_MSG(run_shell(command) == 0, "ppcz-prep the cut-down demo");
     snprintf(command, sizeof command, "%sbin/ppcz-run %s/demo.inp -o %s/demo.h5 --quiet", build, data, data);
     int solved = run_shell(command);

@@ -5,7 +5,10 @@
  * way to the specimen's edge, with the volume balance closed.  This guards the
  * modelling that makes it so: sigma_h read apart from sigma_H, the drilling
  * step, and the well fluid pushing the wall (without any of them the rock
- * spalls along the wall and L stays at the hole's size, 0.20 m). */
+ * spalls along the wall and L stays at the hole's size, 0.20 m).  It runs the
+ * nodal element scheme, a quarter of the default's increments here; the
+ * default gives the same two wings (L 0.425 against 0.429 m,
+ * docs/field-specimen.md, "The KGD-verified element scheme"). */
 #include "program_runs.h"
 #include "test_report.h"
 
@@ -32,7 +35,8 @@ int main(int argc, char **argv)
              "%sbin/ppcz-prep decks/field.ini -o %s/cutout.inp --quiet --set domain.width_m=0.5 "
              "--set domain.height_m=0.5 --set mesh.size_m=0.0125 --set mesh.wellbore_size_m=0.0125 "
              "--set mesh.gravel_size_m=0.0125 --set packing.classes_mm=40-50,20-30,10-20 "
-             "--set injection.duration_s=0.2", build, data);
+             "--set injection.duration_s=0.2 --set cohesive.integration=nodal "
+             "--set cohesive.conductance=point", build, data);
     CHECK_MSG(run_capture(command, NULL, 0) == 0, "ppcz-prep the field cut-out");
     snprintf(command, sizeof command, "%sbin/ppcz-run %s/cutout.inp -o %s/cutout.h5 2>&1", build,
              data, data);

@@ -1,5 +1,5 @@
 /* t10-bench-record: the frontier's inputs and its table.  A real run of the
- * cut-down demo (as t05) in the layout scripts/bench-field leaves (run.log
+ * cut-down demo (as t05, the nodal scheme) in the layout scripts/bench-field leaves (run.log
  * with ppcz-run's summary and /usr/bin/time -v, the result, ppcz-post's
  * tables); scripts/bench-record must make its record: the history's increment
  * count, ppcz-post's metrics, a positive dof count, wall time and peak memory,
@@ -43,7 +43,8 @@ int main(int argc, char **argv)
     snprintf(command, sizeof command,
              "%sbin/ppcz-prep decks/demo.ini -o %s/run/demo.inp --quiet --set domain.width_m=0.04 "
              "--set domain.height_m=0.04 --set mesh.size_m=0.004 --set packing.classes_mm=4-8 "
-             "--set packing.fraction=0.3 --set injection.duration_s=0.2", build, data);
+             "--set packing.fraction=0.3 --set injection.duration_s=0.2 "
+             "--set cohesive.integration=nodal --set cohesive.conductance=point", build, data);
     CHECK(run_shell(command) == 0);
     snprintf(command, sizeof command, "/usr/bin/time -v %sbin/ppcz-run %s/run/demo.inp -o %s/run/demo.h5 "
              "> %s/run/run.log 2>&1; %sbin/ppcz-post %s/run/demo.h5 --last --json -o %s/run > %s/post.json",

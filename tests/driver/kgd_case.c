@@ -20,12 +20,11 @@ kgd_case kgd_viscosity_case(double cell)
                   .viscosity = 1e-3, .fracture_energy = 0.05, .penalty = 1e12, .gap = 1e-6,
                   .duration = 100, .cell = cell, .path_length = 24, .domain = 800,
                   .tolerance = 1e-9};
-    /* The scheme that converges on this case (docs/driver.md): Gauss points,
-     * the element's mean opening as its flow width, and increments of at
-     * most cell x 1 s/m, about ten while the tip (0.1 m/s at 100 s) crosses
-     * a cell. */
-    c.integration = PPCZ_INTEGRATION_GAUSS;
-    c.conductance = PPCZ_CONDUCTANCE_ELEMENT;
+    /* The scheme that converges on this case (docs/driver.md) is the
+     * element's default, Gauss points with the element's mean opening as its
+     * flow width: the deck writes no JPROPS (c.integration = c.conductance =
+     * 0) unless an experiment asks for another.  Increments of at most cell x
+     * 1 s/m, about ten while the tip (0.1 m/s at 100 s) crosses a cell. */
     c.max_increment = cell * 1.0;
     double e_plane = c.young / (1 - c.poisson * c.poisson);
     c.strength = sqrt(e_plane * c.fracture_energy / (2 * cell));
@@ -74,7 +73,8 @@ static int write_deck(const kgd_case *c, const char *path, test_crack *crack, do
     crack->ys = ys;
     crack->ny = test_graded_lines(0.5 * c->cell, 0, 1.25, c->domain, ys, 1024);
     crack->path_cells = path_cells;
-    crack->integer_properties = 2;
+    int jprops = c->integration != 0 || c->conductance != 0; /* else the defaults */
+    crack->integer_properties = jprops ? 2 : 0;
     FILE *f = fopen(path, "w");
     if (!f)
         return -1;
@@ -85,10 +85,11 @@ static int write_deck(const kgd_case *c, const char *path, test_crack *crack, do
                "*ELASTIC\n%.9g, %.9g\n", c->young, c->poisson);
     /* Kn, Ks, tn0, ts0, GIc, GIIc, eta, mu, n', ct, cb, g0, zeta, thick, p_far, Dmax */
     fprintf(f, "*UEL PROPERTY, ELSET=CRACK\n%.9g, %.9g, %.9g, %.9g, %.9g, %.9g, 2.0, %.9g,\n"
-               "1.0, %.9g, %.9g, %.9g, %.9g, 1.0, 0.0, 1.0, %d, %d\n",
+               "1.0, %.9g, %.9g, %.9g, %.9g, 1.0, 0.0, 1.0\n",
             c->penalty, c->penalty, c->strength, c->strength, c->fracture_energy,
-            c->fracture_energy, c->viscosity, c->leakoff, c->leakoff, c->gap, c->regularization,
-            c->integration, c->conductance);
+            c->fracture_energy, c->viscosity, c->leakoff, c->leakoff, c->gap, c->regularization);
+    if (jprops)
+        fprintf(f, "%d, %d\n", c->integration, c->conductance);
     fprintf(f, "*BOUNDARY\nXSYMM, 1, 1\nFAR_X, 1, 2\nFAR_Y, 1, 2\n");
     fprintf(f, "*STEP, NAME=inject, INC=100000, AMPLITUDE=STEP\n*SOILS, CONSOLIDATION, UTOL=1e9\n"
                "%.9g, %.9g, %.9g, %.9g\n", 1e-3, c->duration, 1e-9, c->max_increment);

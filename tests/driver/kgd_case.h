@@ -20,8 +20,8 @@ typedef struct kgd_case {
     double tolerance;                 /* flow R_n */
     double regularization;            /* viscous regularization time zeta (s) */
     double max_increment;             /* largest time increment (s) */
-    int integration;                  /* JPROPS(1): 0 default (nodal), 1 Gauss */
-    int conductance;                  /* JPROPS(2): 0 default (per point), 2 element opening */
+    int integration;                  /* JPROPS(1): 0 default (Gauss), 1 Gauss, 2 nodal */
+    int conductance;                  /* JPROPS(2): 0 default (element), 1 per point, 2 element */
     double leakoff;                   /* ct = cb (m/(Pa s)), to the formation at p_far = 0 */
 } kgd_case;
 

@@ -1,7 +1,8 @@
-/* t09-penalty: the answer does not depend on the cohesive penalty once it is
- * stiff.  The cut-down demo of t05 run at 50 and 5000 E/h with the element's
- * default scheme: peak injection pressure within 2 % (the time stepping alone
- * moves it by up to 2.6 % on the demo, docs/reliability.md).  The count of
+/* t09-penalty: how far the cohesive penalty reaches into the answer once it
+ * is stiff.  The cut-down demo of t05 run at 50 and 5000 E/h: peak injection
+ * pressure within 2 % with either scheme (measured +0.24 % default, +0.7 %
+ * nodal; the whole demo's moves 6.3 % under Gauss points from 50 to 10^4
+ * E/h, 1.6 % under nodal ones: docs/reliability.md).  The count of
  * fractured elements (share of strength lost >= 0.99) is the same at both
  * with the nodal scheme; with the default Gauss scheme it is not (17 against
  * 13 here, 16-17 and 13 under time-step perturbations: docs/reliability.md),

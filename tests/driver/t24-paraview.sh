@@ -44,14 +44,17 @@ fi
 run_check() {
     local out rc line
     out=$(cd "$2" && "${pv[@]}" "$check" "$work/demo/demo.h5" "$3" "$4" 2>&1); rc=$?
-    # Xvfb not yet serving under a heavy load is the harness's failure, not
-    # ParaView's or ours: once more, on a display of its own
-    if [ $rc != 0 ] && printf '%s\n' "$out" | grep -q "bad X server connection" &&
-       [ "${pv[0]}" = xvfb-run ]; then
+    # Xvfb not serving under a heavy load is the harness's failure, not
+    # ParaView's or ours: twice more, each on a display of its own, after a pause
+    local tries=1
+    while [ $rc != 0 ] && [ $tries -lt 3 ] && [ "${pv[0]}" = xvfb-run ] &&
+          printf '%s\n' "$out" | grep -q "bad X server connection"; do
         echo "     [$1] the X server did not answer (Xvfb under load): once more"
+        tries=$((tries + 1))
         pv[3]=$((${pv[3]} + 1))
+        sleep 2
         out=$(cd "$2" && "${pv[@]}" "$check" "$work/demo/demo.h5" "$3" "$4" 2>&1); rc=$?
-    fi
+    done
     printf "%s\n" "$out" | grep -E "^(ok|FAIL) " | sed -E "s#^(ok  |FAIL) #\1 [$1] #"
     line=$(printf '%s\n' "$out" | grep -E '^[0-9]+ passed, [0-9]+ failed$' | tail -n 1)
     if [ -z "$line" ] || [ $rc != 0 ]; then

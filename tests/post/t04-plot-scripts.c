@@ -2,7 +2,7 @@
  * driver's layout (tests/post/make-synthetic-result.py): ppcz-post's tables,
  * then plot-morphology (both pictures), plot-boxcount, plot-history and
  * plot-study each write a PNG; each fails cleanly on a missing file;
- * plot-sensitivity's z against a spread. */
+ * plot-sensitivity's z against a spread (and its --name). */
 #include "program_runs.h"
 #include "test_report.h"
 
@@ -166,6 +166,11 @@ int main(int argc, char **argv)
     printf("plot-sensitivity: %s", out);
     CHECK_MSG(strcmp(out, "a.b,rollers,3,0,0,-3\n") == 0, "z of L, SRS, D and the peak against the spread");
     CHECK(is_picture("sens/sensitivity.png"));
+    snprintf(command, sizeof command, "/usr/bin/python3 scripts/plot-sensitivity %s/spread.csv %s/sens.csv "
+             "-o %s/sens --name named > /dev/null && tail -n 1 %s/sens/named.csv", data, data, data, data);
+    CHECK(run_capture(command, out, sizeof out) == 0);
+    CHECK_MSG(strcmp(out, "a.b,rollers,3,0,0,-3\n") == 0, "--name: the same table under its name");
+    CHECK(is_picture("sens/named.png"));
     snprintf(command, sizeof command, "/usr/bin/python3 scripts/plot-sensitivity %s/spread.csv %s/two.csv "
              "-o %s/sens 2>&1", data, data, data);
     CHECK(run_capture(command, out, sizeof out) == 1 && strstr(out, "two.csv: 2 scene keys") != NULL);

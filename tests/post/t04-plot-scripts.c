@@ -123,6 +123,17 @@ int main(int argc, char **argv)
     CHECK_MSG(strstr(out, ",0,not reproduced (a clear effect)\n") != NULL,
               "D: a clear slope against the paper's no effect");
     CHECK_MSG(strstr(out, ",+,opposite\n") != NULL, "D_paper_grid: a clear slope the other way");
+    /* every run alike (the 2 m S_m/S_g study): a zero slope with a zero
+     * standard error is the paper's no effect, not a clear one */
+    snprintf(command, sizeof command, "mkdir -p %s/flat && printf '# flat\n# parameter: x (-)\n"
+             "# paper trend: L 0\nrun,x,seed,L,SRS,D,D_paper_grid,status\n"
+             "0,1,2023,2,0.1,1,0.9,done\n1,2,2023,2,0.1,1,0.9,done\n2,1,1,2,0.2,1,0.9,done\n"
+             "3,2,1,2,0.2,1,0.9,done\n' > %s/flat/study.csv && /usr/bin/python3 scripts/plot-study "
+             "%s/flat/study.csv && grep '^L,' %s/flat/trends.csv", data, data, data, data);
+    CHECK(run_capture(command, out, sizeof out) == 0);
+    printf("flat: %s", out);
+    CHECK_MSG(strstr(out, ",0,reproduced (no clear effect)\n") != NULL,
+              "L: every run alike is no effect");
     /* scripts/study expands the seeds after the sweep and passes the options on */
     snprintf(command, sizeof command, "%s/seeded.study", data);
     table = fopen(command, "w");

@@ -67,6 +67,8 @@ def mean_std(values):
     mean = sum(values) / len(values)
     if len(values) < 2:
         return mean, None
+    if max(values) == min(values):  # all alike: exactly no spread, not the sum's round-off
+        return values[0], 0.0
     return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
 
 

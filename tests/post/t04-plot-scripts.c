@@ -182,6 +182,20 @@ int main(int argc, char **argv)
     CHECK(run_capture(command, out, sizeof out) == 0);
     CHECK_MSG(strcmp(out, "a.b,rollers,3,0,0,-3\n") == 0, "--name: the same table under its name");
     CHECK(is_picture("sens/named.png"));
+    /* a metric alike in every spread run has no spread, so no z: ten equal
+     * values sum with round-off (0.4253673296 gave a std of 1.2e-16) */
+    snprintf(command, sizeof command,
+             "printf 'run,x,time.k [scene],L,SRS,D_paper_grid,peak_pressure_MPa,status\\n"
+             "0,1,1,0.4253673296,0.1,0.8,9,done\\n1,2,2,0.4253673296,0.2,0.9,10,done\\n"
+             "2,3,3,0.4253673296,0.3,1.0,11,done\\n3,4,4,0.4253673296,0.1,0.8,9,done\\n"
+             "4,5,5,0.4253673296,0.2,0.9,10,done\\n5,6,6,0.4253673296,0.3,1.0,11,done\\n"
+             "6,7,7,0.4253673296,0.1,0.8,9,done\\n7,8,8,0.4253673296,0.2,0.9,10,done\\n"
+             "8,9,9,0.4253673296,0.3,1.0,11,done\\n9,10,10,0.4253673296,0.2,0.9,10,done\\n' > %s/alike.csv && "
+             "/usr/bin/python3 scripts/plot-sensitivity %s/alike.csv %s/sens.csv -o %s/sens --name alike "
+             "> /dev/null && tail -n 1 %s/sens/alike.csv", data, data, data, data, data);
+    CHECK(run_capture(command, out, sizeof out) == 0);
+    printf("alike spread: %s", out);
+    CHECK_MSG(strncmp(out, "a.b,rollers,nan,", 16) == 0, "L alike in the spread: no z");
     snprintf(command, sizeof command, "/usr/bin/python3 scripts/plot-sensitivity %s/spread.csv %s/two.csv "
              "-o %s/sens 2>&1", data, data, data);
     CHECK(run_capture(command, out, sizeof out) == 1 && strstr(out, "two.csv: 2 scene keys") != NULL);
